@@ -1,0 +1,25 @@
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
+
+# Experiment files in, results out: the YAML loader, the runner and the HDF5
+# writer, as a library the tests link too.
+add_library(hopperlab_experiments STATIC
+  Experiment.cpp
+  ExperimentLoader.cpp
+  Report.cpp
+  ResultsFile.cpp
+  Runner.cpp
+  SceneParameters.cpp
+  Statistics.cpp)
+target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim Threads::Threads
+  PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
+
+add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp)
+target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(hopperlab PRIVATE CLI11::CLI11)
+endif()

@@ -1,0 +1,35 @@
+#pragma once
+#include <optional>
+#include <string>
+
+namespace hopperlab {
+
+// Exit codes of every command.
+constexpr int kExitDone = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+struct RunCommandArgs {
+    std::string experimentFile;
+    std::string outDir;          // default: out/<experiment name>
+    int jobs = 0;                // 0: all cores
+    std::optional<int> samples;
+    std::optional<double> duration;
+    bool quiet = false;
+};
+int runCommand(const RunCommandArgs& args);
+
+struct CheckCommandArgs {
+    std::string experimentFile;
+    std::optional<int> samples;
+    std::optional<double> duration;
+    int jobs = 0;
+};
+int checkCommand(const CheckCommandArgs& args);
+
+struct BenchCommandArgs {
+    double duration = 60.0;
+};
+int benchCommand(const BenchCommandArgs& args);
+
+}  // namespace hopperlab

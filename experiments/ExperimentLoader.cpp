@@ -1,0 +1,483 @@
+#include "ExperimentLoader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+
+#include "Hopper.h"
+#include "Placement.h"
+#include "SceneParameters.h"
+#include "TimeStep.h"
+
+namespace hopperlab {
+
+namespace {
+
+constexpr int kMaxSweepPoints = 100000;
+
+SourceMark markOf(const YAML::Node& n) {
+    const YAML::Mark m = n.Mark();
+    return {m.line + 1, m.column + 1};
+}
+
+// Carries the file name and the mark of each field read, so checks made
+// after parsing (at sweep points) can still point at the right line.
+class Reader {
+public:
+    Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const YAML::Node& n, const std::string& path,
+                           const std::string& message) const {
+        throw InputError(file_, markOf(n), path, message);
+    }
+    [[noreturn]] void fail(SourceMark m, const std::string& path, const std::string& message) const {
+        throw InputError(file_, m, path, message);
+    }
+
+    // A map whose keys must all be in `allowed`; duplicate keys are errors
+    // (yaml-cpp keeps both, silently using the first).
+    void expectMap(const YAML::Node& n, const std::string& path,
+                   const std::vector<std::string>& allowed) const {
+        if (!n.IsMap()) fail(n, path, "expected a map with keys " + join(allowed));
+        std::set<std::string> seen;
+        for (const auto& kv : n) {
+            const std::string key = kv.first.Scalar();
+            const std::string full = path.empty() ? key : path + "." + key;
+            if (!kv.first.IsScalar()) fail(kv.first, path, "keys must be plain names");
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+                fail(kv.first, full, "unknown key; expected one of " + join(allowed));
+            if (!seen.insert(key).second) fail(kv.first, full, "duplicate key");
+        }
+    }
+
+    double number(const YAML::Node& n, const std::string& path) const {
+        if (!n.IsScalar()) fail(n, path, "expected a number");
+        const std::string& text = n.Scalar();
+        std::string lower;
+        for (char c : text) lower += char(std::tolower((unsigned char)c));
+        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+            fail(n, path, "expected a finite number, got '" + text + "'");
+        std::size_t used = 0;
+        double v = 0.0;
+        try {
+            v = std::stod(text, &used);
+        } catch (const std::exception&) {
+            fail(n, path, "expected a number, got '" + text + "'");
+        }
+        if (used != text.size()) fail(n, path, "expected a number, got '" + text + "'");
+        if (!std::isfinite(v)) fail(n, path, "expected a finite number, got '" + text + "'");
+        marks[path] = markOf(n);
+        return v;
+    }
+
+    double checked(const YAML::Node& n, const std::string& path, ValueRule rule) const {
+        const double v = number(n, path);
+        const std::string expected = checkValue(rule, v);
+        if (!expected.empty()) fail(n, path, "expected " + expected + ", got " + n.Scalar());
+        return v;
+    }
+
+    long long integer(const YAML::Node& n, const std::string& path, long long lo,
+                      long long hi) const {
+        const double v = number(n, path);
+        if (v != std::floor(v) || v < double(lo) || v > double(hi))
+            fail(n, path, "expected a whole number from " + std::to_string(lo) + " to " +
+                              std::to_string(hi) + ", got " + n.Scalar());
+        return (long long)v;
+    }
+
+    std::string text(const YAML::Node& n, const std::string& path) const {
+        if (!n.IsScalar()) fail(n, path, "expected a string");
+        marks[path] = markOf(n);
+        return n.Scalar();
+    }
+
+    const std::string& file() const { return file_; }
+    mutable std::map<std::string, SourceMark> marks;
+
+private:
+    static std::string join(const std::vector<std::string>& v) {
+        std::string s;
+        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+        return s;
+    }
+    std::string file_;
+};
+
+bool isNone(const YAML::Node& n) {
+    return n.IsNull() || (n.IsScalar() && (n.Scalar() == "none" || n.Scalar() == "null"));
+}
+
+// Keys of one `scene:` subsection, taken from the parameter table.
+std::vector<std::string> keysUnder(const std::string& section) {
+    std::vector<std::string> keys;
+    for (const SceneParameter& p : sceneParameters()) {
+        const std::string path = p.path;
+        if (path.rfind(section + ".", 0) == 0) keys.push_back(path.substr(section.size() + 1));
+    }
+    return keys;
+}
+
+void readSceneSection(const Reader& r, const YAML::Node& node, const std::string& section,
+                      SceneDef& scene) {
+    r.expectMap(node, "scene." + section, keysUnder(section));
+    for (const auto& kv : node) {
+        const std::string path = section + "." + kv.first.Scalar();
+        const SceneParameter* p = findSceneParameter(path);
+        p->set(scene, r.checked(kv.second, "scene." + path, p->rule));
+    }
+}
+
+void readScene(const Reader& r, const YAML::Node& node, SceneDef& scene) {
+    r.expectMap(node, "scene",
+                {"box", "hopper", "obstacle", "particles", "contact", "gravity", "refill"});
+    scene.hopper.obstacle.reset();  // absent means none
+    for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar();
+        if (key == "gravity") {
+            scene.gravity = r.checked(kv.second, "scene.gravity", ValueRule::NonNegative);
+        } else if (key == "refill") {
+            const std::string v = r.text(kv.second, "scene.refill");
+            if (v == "keep")
+                scene.refill = RefillMode::Keep;
+            else if (v == "rest")
+                scene.refill = RefillMode::Rest;
+            else
+                r.fail(kv.second, "scene.refill", "expected 'keep' or 'rest', got '" + v + "'");
+        } else if (key == "obstacle") {
+            if (isNone(kv.second)) continue;
+            scene.hopper.obstacle = ObstacleDef{};
+            r.marks["scene.obstacle"] = markOf(kv.second);
+            readSceneSection(r, kv.second, key, scene);
+        } else {
+            readSceneSection(r, kv.second, key, scene);
+        }
+    }
+}
+
+void readRun(const Reader& r, const YAML::Node& node, Experiment& e) {
+    r.expectMap(node, "run", {"duration", "warmup", "dt", "dt_fraction", "samples", "seed", "band",
+                              "integrator"});
+    RunDef& run = e.run;
+    for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar(), path = "run." + key;
+        const YAML::Node& v = kv.second;
+        if (key == "duration") {
+            run.duration = r.checked(v, path, ValueRule::Positive);
+        } else if (key == "warmup") {
+            run.warmup = r.checked(v, path, ValueRule::NonNegative);
+        } else if (key == "dt") {
+            if (v.IsScalar() && v.Scalar() == "auto") {
+                e.dtAuto = true;
+                run.dt = 0.0;
+                r.marks[path] = markOf(v);
+            } else {
+                e.dtAuto = false;
+                run.dt = r.checked(v, path, ValueRule::Positive);
+            }
+        } else if (key == "dt_fraction") {
+            run.dtFraction = r.checked(v, path, ValueRule::Positive);
+            if (run.dtFraction > 0.2)
+                r.fail(v, path, "expected at most 0.2 (dt = t_c / 5 is the stability limit)");
+        } else if (key == "samples") {
+            run.samples = int(r.integer(v, path, 1, 100000));
+        } else if (key == "seed") {
+            run.seed = std::uint64_t(r.integer(v, path, 0, (1LL << 53)));
+        } else if (key == "integrator") {
+            const std::string name = r.text(v, path);
+            if (name != "velocity_verlet")
+                r.fail(v, path, "expected 'velocity_verlet', got '" + name + "'");
+            run.integrator = Integrator::VelocityVerlet;
+        } else if (key == "band") {
+            r.expectMap(v, path, {"half_height", "snapshots"});
+            for (const auto& b : v) {
+                const std::string bk = b.first.Scalar();
+                if (bk == "half_height")
+                    run.band.halfHeight = r.checked(b.second, path + ".half_height", ValueRule::Positive);
+                else
+                    run.band.snapshots = int(r.integer(b.second, path + ".snapshots", 0, 1000000));
+            }
+        }
+    }
+    if (run.warmup >= run.duration)
+        r.fail(r.marks.count("run.warmup") ? r.marks["run.warmup"] : markOf(node), "run.warmup",
+               "must be shorter than run.duration (" + std::to_string(run.duration) + " s)");
+}
+
+SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& path) {
+    r.expectMap(node, path, {"parameter", "values", "from", "to", "step"});
+    SweepAxis axis;
+    axis.mark = markOf(node);
+    if (!node["parameter"]) r.fail(node, path, "missing 'parameter' (a scene path such as obstacle.diameter)");
+    axis.parameter = r.text(node["parameter"], path + ".parameter");
+    const SceneParameter* p = findSceneParameter(axis.parameter);
+    if (!p) {
+        std::string known;
+        for (const SceneParameter& q : sceneParameters()) known += std::string(known.empty() ? "" : ", ") + q.path;
+        r.fail(node["parameter"], path + ".parameter",
+               "unknown scene parameter '" + axis.parameter + "'; expected one of " + known);
+    }
+    const bool obstacleAxis = axis.parameter.rfind("obstacle.", 0) == 0;
+    auto value = [&](const YAML::Node& v, const std::string& vpath) -> SweepValue {
+        if (obstacleAxis && isNone(v)) return std::nullopt;
+        return r.checked(v, vpath, p->rule);
+    };
+    const bool hasValues = bool(node["values"]);
+    const bool hasRange = node["from"] || node["to"] || node["step"];
+    if (hasValues == hasRange)
+        r.fail(node, path, "give either 'values: [...]' or 'from', 'to' and 'step'");
+    if (hasValues) {
+        const YAML::Node& list = node["values"];
+        if (!list.IsSequence()) r.fail(list, path + ".values", "expected a list of values");
+        if (list.size() == 0) r.fail(list, path + ".values", "expected at least one value");
+        if (list.size() > std::size_t(kMaxSweepPoints))
+            r.fail(list, path + ".values", "more than " + std::to_string(kMaxSweepPoints) + " values");
+        for (std::size_t k = 0; k < list.size(); ++k)
+            axis.values.push_back(value(list[k], path + ".values[" + std::to_string(k) + "]"));
+    } else {
+        for (const char* k : {"from", "to", "step"})
+            if (!node[k]) r.fail(node, path, std::string("missing '") + k + "' of the range");
+        const double from = *value(node["from"], path + ".from");
+        const double to = *value(node["to"], path + ".to");
+        const double step = r.number(node["step"], path + ".step");
+        if (step == 0.0) r.fail(node["step"], path + ".step", "must not be zero");
+        if ((to - from) / step < 0.0)
+            r.fail(node["step"], path + ".step", "has the wrong sign to go from " +
+                                                     node["from"].Scalar() + " to " + node["to"].Scalar());
+        const double count = std::floor((to - from) / step + 1e-9) + 1.0;
+        if (count > kMaxSweepPoints)
+            r.fail(node, path, "the range has " + std::to_string((long long)count) +
+                                   " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
+        for (int k = 0; k < int(count); ++k) {
+            // Round to 12 significant digits so 0.1-steps give 1.3, not 1.2999999999999998.
+            char rounded[32];
+            std::snprintf(rounded, sizeof rounded, "%.12g", from + k * step);
+            const double v = std::strtod(rounded, nullptr);
+            const std::string expected = checkValue(p->rule, v);
+            if (!expected.empty())
+                r.fail(node, path, "point " + std::to_string(v) + " is not " + expected);
+            axis.values.push_back(v);
+        }
+    }
+    return axis;
+}
+
+void readOutputs(const Reader& r, const YAML::Node& node, OutputsDef& out) {
+    r.expectMap(node, "outputs", {"results"});
+    if (node["results"]) {
+        out.resultsFile = r.text(node["results"], "outputs.results");
+        if (out.resultsFile.empty() || out.resultsFile.find('/') != std::string::npos)
+            r.fail(node["results"], "outputs.results", "expected a plain file name such as results.h5");
+    }
+}
+
+}  // namespace
+
+Experiment parseExperiment(const std::string& text, const std::string& sourceName) {
+    Reader r(sourceName);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& ex) {
+        throw InputError(sourceName, {ex.mark.line + 1, ex.mark.column + 1}, "",
+                         "YAML syntax error: " + ex.msg);
+    }
+    if (!root.IsMap()) r.fail(root, "", "expected a map with keys name, scene, run, sweep, outputs");
+    r.expectMap(root, "", {"name", "description", "scene", "run", "sweep", "outputs"});
+    Experiment e;
+    e.sourcePath = sourceName;
+    e.sourceText = text;
+    e.scene.hopper.obstacle.reset();
+    if (root["name"]) e.name = r.text(root["name"], "name");
+    if (root["description"]) r.text(root["description"], "description");
+    if (root["scene"]) readScene(r, root["scene"], e.scene);
+    if (root["run"]) readRun(r, root["run"], e);
+    if (root["sweep"]) {
+        const YAML::Node& s = root["sweep"];
+        if (s.IsMap()) {
+            e.sweep.push_back(readAxis(r, s, "sweep"));
+        } else if (s.IsSequence()) {
+            for (std::size_t k = 0; k < s.size(); ++k)
+                e.sweep.push_back(readAxis(r, s[k], "sweep[" + std::to_string(k) + "]"));
+        } else {
+            r.fail(s, "sweep", "expected an axis {parameter, values | from, to, step} or a list of them");
+        }
+        double points = 1.0;
+        for (const SweepAxis& a : e.sweep) points *= double(a.values.size());
+        if (points > kMaxSweepPoints)
+            r.fail(s, "sweep", "the axes nest to " + std::to_string((long long)points) +
+                                   " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
+        std::set<std::string> seen;
+        for (std::size_t k = 0; k < e.sweep.size(); ++k)
+            if (!seen.insert(e.sweep[k].parameter).second)
+                r.fail(e.sweep[k].mark, "sweep[" + std::to_string(k) + "].parameter",
+                       "'" + e.sweep[k].parameter + "' is swept twice");
+    }
+    if (root["outputs"]) readOutputs(r, root["outputs"], e.outputs);
+    e.marks = r.marks;
+    validatePoints(e);
+    return e;
+}
+
+Experiment loadExperiment(const std::string& path) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0)
+        throw InputError(path, {}, "", "cannot open the experiment file: " + std::string(strerror(errno)));
+    if (S_ISDIR(st.st_mode)) throw InputError(path, {}, "", "is a directory, not an experiment file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, {}, "", "cannot open the experiment file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseExperiment(text.str(), path);
+}
+
+void applyOverrides(Experiment& e, const RunOverrides& o) {
+    if (o.samples) {
+        if (*o.samples < 1) throw InputError("command line", {}, "--samples", "expected a whole number >= 1");
+        e.run.samples = *o.samples;
+    }
+    if (o.duration) {
+        if (!(*o.duration > e.run.warmup) || !std::isfinite(*o.duration))
+            throw InputError("command line", {}, "--duration",
+                             "expected a time longer than run.warmup (" + std::to_string(e.run.warmup) + " s)");
+        e.run.duration = *o.duration;
+    }
+}
+
+void validatePoints(const Experiment& e) {
+    const auto& marks = e.marks;
+    Reader r(e.sourcePath);
+    // Blame a swept field's axis, or the field itself, or its section.
+    auto blame = [&](const std::vector<std::string>& fields, int point) -> std::pair<SourceMark, std::string> {
+        for (std::size_t a = 0; a < e.sweep.size(); ++a)
+            for (const std::string& f : fields)
+                if (e.sweep[a].parameter == f)
+                    return {e.sweep[a].mark, "sweep[" + std::to_string(a) + "] (" + e.pointLabel(point) + ")"};
+        for (const std::string& f : fields) {
+            auto it = marks.find("scene." + f);
+            if (it != marks.end()) return {it->second, "scene." + f};
+        }
+        return {SourceMark{}, "scene." + fields.front()};
+    };
+    for (int k = 0; k < e.pointCount(); ++k) {
+        const SceneDef s = e.sceneAt(k);
+        const HopperDef& h = s.hopper;
+        if (h.neckWidth >= h.boxWidth) {
+            auto [m, path] = blame({"hopper.neck_width", "box.width"}, k);
+            r.fail(m, path, "the neck (" + std::to_string(h.neckWidth) + " m) must be narrower than the box");
+        }
+        if (s.particles.diameter * (1.0 + s.particles.polydispersity) >= h.neckWidth) {
+            auto [m, path] = blame({"particles.diameter", "hopper.neck_width"}, k);
+            r.fail(m, path, "a disc of diameter " + std::to_string(s.particles.diameter) +
+                                " m cannot pass a neck of " + std::to_string(h.neckWidth) + " m");
+        }
+        const Hopper hopper(h);
+        if (h.obstacle) {
+            if (h.obstacle->height + 0.5 * h.obstacle->diameter >= 0.5 * h.boxHeight) {
+                auto [m, path] = blame({"obstacle.height", "obstacle.diameter", "obstacle"}, k);
+                r.fail(m, path, "the obstacle reaches past the top of the box");
+            }
+            if (hopper.aperture() <= 0.0) {
+                auto [m, path] = blame({"obstacle.diameter", "obstacle.height", "obstacle"}, k);
+                std::ostringstream msg;
+                msg << "the obstacle (D = " << h.obstacle->diameter << " m, H = " << h.obstacle->height
+                    << " m) overlaps a hopper wall by " << -hopper.aperture() << " m";
+                r.fail(m, path, msg.str());
+            }
+        }
+        const int capacity = placementCapacity(hopper, s.particles);
+        if (s.particles.count > capacity) {
+            auto [m, path] = blame({"particles.count"}, k);
+            r.fail(m, path, std::to_string(s.particles.count) + " particles cannot be placed in this hopper; at most " +
+                                std::to_string(capacity) + " can");
+        }
+        const double tc = sceneCollisionTime(s);
+        if (!std::isfinite(tc)) {
+            auto [m, path] = blame({"contact.gamma_n", "contact.kn"}, k);
+            r.fail(m, path, "the normal contact is overdamped (gamma_n^2 / 4 >= kn / m_eff): discs never separate");
+        }
+        if (!e.dtAuto && e.run.dt > largestStableTimeStep(s)) {
+            std::ostringstream msg;
+            msg << "dt = " << e.run.dt << " s is above the stability limit t_c / 5 = "
+                << largestStableTimeStep(s) << " s (t_c = " << tc << " s)";
+            auto it = marks.find("run.dt");
+            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.dt", msg.str());
+        }
+    }
+}
+
+std::string resolvedYaml(const Experiment& e) {
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << e.name;
+    out << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+    std::string section;
+    bool open = false;
+    for (const SceneParameter& p : sceneParameters()) {
+        const std::string path = p.path;
+        const auto dot = path.find('.');
+        const std::string sec = dot == std::string::npos ? "" : path.substr(0, dot);
+        if (sec == "obstacle" && !e.scene.hopper.obstacle) continue;
+        if (sec != section && open) {
+            out << YAML::EndMap;
+            open = false;
+        }
+        if (!sec.empty() && sec != section) {
+            out << YAML::Key << sec << YAML::Value << YAML::BeginMap;
+            open = true;
+        }
+        section = sec;
+        out << YAML::Key << (sec.empty() ? path : path.substr(dot + 1)) << YAML::Value
+            << YAML::Precision(12) << p.get(e.scene);
+    }
+    if (open) out << YAML::EndMap;
+    if (!e.scene.hopper.obstacle) out << YAML::Key << "obstacle" << YAML::Value << "none";
+    out << YAML::Key << "refill" << YAML::Value << (e.scene.refill == RefillMode::Keep ? "keep" : "rest");
+    out << YAML::EndMap;
+    out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "duration" << YAML::Value << e.run.duration;
+    out << YAML::Key << "warmup" << YAML::Value << e.run.warmup;
+    if (e.dtAuto)
+        out << YAML::Key << "dt" << YAML::Value << "auto";
+    else
+        out << YAML::Key << "dt" << YAML::Value << e.run.dt;
+    out << YAML::Key << "dt_fraction" << YAML::Value << e.run.dtFraction;
+    out << YAML::Key << "samples" << YAML::Value << e.run.samples;
+    out << YAML::Key << "seed" << YAML::Value << e.run.seed;
+    out << YAML::Key << "integrator" << YAML::Value << "velocity_verlet";
+    out << YAML::Key << "band" << YAML::Value << YAML::BeginMap << YAML::Key << "half_height"
+        << YAML::Value << e.run.band.halfHeight << YAML::Key << "snapshots" << YAML::Value
+        << e.run.band.snapshots << YAML::EndMap;
+    out << YAML::EndMap;
+    if (!e.sweep.empty()) {
+        out << YAML::Key << "sweep" << YAML::Value << YAML::BeginSeq;
+        for (const SweepAxis& a : e.sweep) {
+            out << YAML::BeginMap << YAML::Key << "parameter" << YAML::Value << a.parameter;
+            out << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            for (const SweepValue& v : a.values) {
+                if (v)
+                    out << *v;
+                else
+                    out << "none";
+            }
+            out << YAML::EndSeq << YAML::EndMap;
+        }
+        out << YAML::EndSeq;
+    }
+    out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "results"
+        << YAML::Value << e.outputs.resultsFile << YAML::EndMap;
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace hopperlab

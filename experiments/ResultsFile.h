@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+#include "Experiment.h"
+#include "Runner.h"
+
+namespace hopperlab {
+
+// The only place that touches HDF5. The layout is documented in README
+// ("Results file"). The file is written under a temporary name in the same
+// folder and renamed into place only when complete, so an interrupted run
+// never leaves a file that looks finished; the root attribute `complete`
+// is 1 in every renamed file. Throws std::runtime_error on a write error,
+// leaving any earlier file at `path` untouched.
+void writeResults(const std::string& path, const Experiment& experiment,
+                  const ExperimentResult& result);
+
+}  // namespace hopperlab

@@ -1,0 +1,141 @@
+#include "Runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+
+#include "Hopper.h"
+#include "Random.h"
+#include "TimeStep.h"
+
+namespace hopperlab {
+
+namespace {
+
+std::string formatDuration(double seconds) {
+    if (!std::isfinite(seconds)) return "?";
+    char buf[32];
+    const long s = long(seconds + 0.5);
+    if (s >= 3600)
+        std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+    else if (s >= 60)
+        std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%lds", s);
+    return buf;
+}
+
+// Prints "points a/b, samples c/d, x sim s per wall s, ETA" on stderr: in
+// place on a terminal, one line every 10 s otherwise (logs of cluster jobs).
+class ProgressLine {
+public:
+    ProgressLine(int points, int samplesPerPoint, double simulatedTotal)
+        : points_(points), samplesPerPoint_(samplesPerPoint), total_(simulatedTotal),
+          tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+
+    void addSimulated(double s) {
+        double old = simulated_.load();
+        while (!simulated_.compare_exchange_weak(old, old + s)) {}
+    }
+    void sampleDone(int point) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++samplesDone_;
+        if (++perPoint_[point] == samplesPerPoint_) ++pointsDone_;
+    }
+    void start() {
+        perPoint_.assign(points_, 0);
+        thread_ = std::thread([this] {
+            std::unique_lock<std::mutex> lock(mutex_);
+            const auto period = std::chrono::seconds(tty_ ? 1 : 10);
+            while (!cv_.wait_for(lock, period, [this] { return stop_; })) print(false);
+            print(true);
+        });
+    }
+    void finish() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        cv_.notify_all();
+        thread_.join();
+    }
+
+private:
+    void print(bool last) {
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double sim = simulated_.load();
+        const double rate = wall > 0 ? sim / wall : 0.0;
+        const double eta = rate > 0 ? (total_ - sim) / rate : INFINITY;
+        std::fprintf(stderr, "%spoints %d/%d, samples %d/%d, %.1f sim s per wall s, %s %s%s",
+                     tty_ ? "\r" : "", pointsDone_, points_, samplesDone_, points_ * samplesPerPoint_,
+                     rate, last ? "took" : "ETA", formatDuration(last ? wall : eta).c_str(),
+                     tty_ && !last ? "   " : "\n");
+        std::fflush(stderr);
+    }
+
+    int points_, samplesPerPoint_;
+    double total_;
+    bool tty_;
+    std::chrono::steady_clock::time_point start_;
+    std::atomic<double> simulated_{0.0};
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool stop_ = false;
+    int samplesDone_ = 0, pointsDone_ = 0;
+    std::vector<int> perPoint_;
+    std::thread thread_;
+};
+
+}  // namespace
+
+ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    ExperimentResult result;
+    result.jobs = std::max(1, options.jobs);
+    const int points = e.pointCount(), samples = e.run.samples;
+    for (int k = 0; k < points; ++k) {
+        PointResult p;
+        p.scene = e.sceneAt(k);
+        p.label = e.pointLabel(k);
+        p.aperture = Hopper(p.scene.hopper).aperture();
+        p.dt = resolveTimeStep(p.scene, e.run);
+        p.samples.resize(samples);
+        result.points.push_back(std::move(p));
+    }
+
+    ProgressLine progress(points, samples, double(points) * samples * e.run.duration);
+    if (options.progress) progress.start();
+    std::atomic<int> nextTask{0};
+    auto worker = [&] {
+        for (int task; (task = nextTask.fetch_add(1)) < points * samples;) {
+            const int point = task / samples, sample = task % samples;
+            SampleHooks hooks;
+            if (options.progress) hooks.onProgress = [&](double s) { progress.addSimulated(s); };
+            SampleResult& out = result.points[point].samples[sample];
+            try {
+                out = runSample(result.points[point].scene, e.run,
+                                sampleSeed(e.run.seed, point, sample), hooks);
+            } catch (const std::exception& ex) {
+                out = SampleResult{};
+                out.failed = true;
+                out.failure = ex.what();
+            }
+            if (options.progress) progress.sampleDone(point);
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < result.jobs; ++t) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+    if (options.progress) progress.finish();
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace hopperlab

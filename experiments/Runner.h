@@ -1,0 +1,34 @@
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "Experiment.h"
+#include "Sample.h"
+
+namespace hopperlab {
+
+struct PointResult {
+    SceneDef scene;
+    std::string label;
+    double aperture = 0.0;  // m
+    double dt = 0.0;        // s
+    std::vector<SampleResult> samples;
+};
+
+struct ExperimentResult {
+    std::vector<PointResult> points;
+    double wallSeconds = 0.0;
+    int jobs = 1;
+};
+
+struct RunOptions {
+    int jobs = 1;
+    bool progress = true;  // a progress line on stderr
+};
+
+// Runs every (point, sample) task on `jobs` threads. Each task's seed is
+// sampleSeed(run.seed, point, sample) and tasks share nothing, so the
+// numbers are the same for every `jobs`.
+ExperimentResult runExperiment(const Experiment& experiment, const RunOptions& options);
+
+}  // namespace hopperlab

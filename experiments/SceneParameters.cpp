@@ -1,0 +1,98 @@
+#include "SceneParameters.h"
+
+#include <cmath>
+
+namespace hopperlab {
+
+namespace {
+
+ObstacleDef& obstacleOf(SceneDef& s) {
+    if (!s.hopper.obstacle) s.hopper.obstacle = ObstacleDef{};
+    return *s.hopper.obstacle;
+}
+
+double obstacleValue(const SceneDef& s, double ObstacleDef::*member) {
+    return s.hopper.obstacle ? (*s.hopper.obstacle).*member : NAN;
+}
+
+}  // namespace
+
+const std::vector<SceneParameter>& sceneParameters() {
+    static const std::vector<SceneParameter> table = {
+        {"box.width", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.hopper.boxWidth = v; },
+         [](const SceneDef& s) { return s.hopper.boxWidth; }},
+        {"box.height", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.hopper.boxHeight = v; },
+         [](const SceneDef& s) { return s.hopper.boxHeight; }},
+        {"hopper.neck_width", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.hopper.neckWidth = v; },
+         [](const SceneDef& s) { return s.hopper.neckWidth; }},
+        {"hopper.angle", "deg", ValueRule::Angle,
+         [](SceneDef& s, double v) { s.hopper.angleDeg = v; },
+         [](const SceneDef& s) { return s.hopper.angleDeg; }},
+        {"obstacle.diameter", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { obstacleOf(s).diameter = v; },
+         [](const SceneDef& s) { return obstacleValue(s, &ObstacleDef::diameter); }},
+        {"obstacle.height", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { obstacleOf(s).height = v; },
+         [](const SceneDef& s) { return obstacleValue(s, &ObstacleDef::height); }},
+        {"particles.count", "", ValueRule::Count,
+         [](SceneDef& s, double v) { s.particles.count = int(v); },
+         [](const SceneDef& s) { return double(s.particles.count); }},
+        {"particles.diameter", "m", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.particles.diameter = v; },
+         [](const SceneDef& s) { return s.particles.diameter; }},
+        {"particles.mass", "kg", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.particles.mass = v; },
+         [](const SceneDef& s) { return s.particles.mass; }},
+        {"particles.polydispersity", "", ValueRule::Fraction,
+         [](SceneDef& s, double v) { s.particles.polydispersity = v; },
+         [](const SceneDef& s) { return s.particles.polydispersity; }},
+        {"contact.kn", "N/m", ValueRule::Positive,
+         [](SceneDef& s, double v) { s.contact.kn = v; },
+         [](const SceneDef& s) { return s.contact.kn; }},
+        {"contact.kt_over_kn", "", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.contact.ktOverKn = v; },
+         [](const SceneDef& s) { return s.contact.ktOverKn; }},
+        {"contact.friction", "", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.contact.friction = v; },
+         [](const SceneDef& s) { return s.contact.friction; }},
+        {"contact.gamma_n", "1/s", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.contact.gammaN = v; },
+         [](const SceneDef& s) { return s.contact.gammaN; }},
+        {"contact.gamma_t", "1/s", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.contact.gammaT = v; },
+         [](const SceneDef& s) { return s.contact.gammaT; }},
+        {"gravity", "m/s^2", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.gravity = v; },
+         [](const SceneDef& s) { return s.gravity; }},
+    };
+    return table;
+}
+
+const SceneParameter* findSceneParameter(const std::string& path) {
+    for (const SceneParameter& p : sceneParameters())
+        if (path == p.path) return &p;
+    return nullptr;
+}
+
+std::string checkValue(ValueRule rule, double v) {
+    if (!std::isfinite(v)) return "a finite number";
+    switch (rule) {
+        case ValueRule::Positive:
+            return v > 0.0 ? "" : "a positive number";
+        case ValueRule::NonNegative:
+            return v >= 0.0 ? "" : "a number >= 0";
+        case ValueRule::Angle:
+            return v > 0.0 && v < 90.0 ? "" : "an angle in degrees strictly between 0 and 90";
+        case ValueRule::Count:
+            return v >= 1.0 && v == std::floor(v) && v <= 1e7 ? ""
+                                                               : "a whole number from 1 to 10000000";
+        case ValueRule::Fraction:
+            return v >= 0.0 && v < 1.0 ? "" : "a fraction in [0, 1)";
+    }
+    return "a valid value";
+}
+
+}  // namespace hopperlab

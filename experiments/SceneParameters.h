@@ -1,0 +1,34 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "SceneDef.h"
+
+namespace hopperlab {
+
+// Every numeric scene field, named by its YAML path. The loader reads the
+// `scene:` section through this table and a sweep may vary any entry, so the
+// names, the checks and the setters exist once.
+enum class ValueRule {
+    Positive,          // > 0
+    NonNegative,       // >= 0
+    Angle,             // in (0, 90) degrees
+    Count,             // integer >= 1
+    Fraction,          // in [0, 1)
+};
+
+struct SceneParameter {
+    const char* path;
+    const char* unit;
+    ValueRule rule;
+    void (*set)(SceneDef&, double);
+    double (*get)(const SceneDef&);
+};
+
+const std::vector<SceneParameter>& sceneParameters();
+const SceneParameter* findSceneParameter(const std::string& path);
+
+// An empty string when `value` satisfies `rule`, otherwise what was expected.
+std::string checkValue(ValueRule rule, double value);
+
+}  // namespace hopperlab

@@ -1,0 +1,45 @@
+#include <CLI/CLI.hpp>
+
+#include "Commands.h"
+
+// The command line (CLI11: subcommands, --help on each, typed options and
+// their validation come for free and read the same as every other CLI11 tool).
+int main(int argc, char** argv) {
+    using namespace hopperlab;
+    CLI::App app{"hopperlab: 2D DEM experiments of discs flowing through a hopper"};
+    app.require_subcommand(1);
+
+    RunCommandArgs run;
+    auto* runCmd = app.add_subcommand("run", "Run an experiment and write results.h5 and its table");
+    runCmd->add_option("file", run.experimentFile, "Experiment YAML file")->required();
+    runCmd->add_option("--out", run.outDir, "Output folder (default: out/<experiment name>)");
+    runCmd->add_option("--jobs,-j", run.jobs, "Threads (default: all cores); results do not depend on it")
+        ->check(CLI::PositiveNumber);
+    runCmd->add_option("--samples", run.samples, "Override run.samples")->check(CLI::PositiveNumber);
+    runCmd->add_option("--duration", run.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
+    runCmd->add_flag("--quiet,-q", run.quiet, "No progress line");
+
+    CheckCommandArgs check;
+    auto* checkCmd = app.add_subcommand(
+        "check", "Validate an experiment; print the resolved scene, A, A/d, t_c, dt, steps and cost");
+    checkCmd->add_option("file", check.experimentFile, "Experiment YAML file")->required();
+    checkCmd->add_option("--samples", check.samples, "Override run.samples")->check(CLI::PositiveNumber);
+    checkCmd->add_option("--duration", check.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
+    checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(CLI::PositiveNumber);
+
+    BenchCommandArgs bench;
+    auto* benchCmd = app.add_subcommand(
+        "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
+    benchCmd->add_option("--duration", bench.duration, "Simulated seconds (default 60)")
+        ->check(CLI::PositiveNumber);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? kExitDone : kExitBadInput;
+    }
+    if (*runCmd) return runCommand(run);
+    if (*checkCmd) return checkCommand(check);
+    return benchCommand(bench);
+}

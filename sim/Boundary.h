@@ -1,0 +1,57 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "Vec2.h"
+
+namespace hopperlab {
+
+// The fixed geometry a disc can touch. Every feature is stored once, in
+// "unwrapped" coordinates: a wall that crosses the periodic top/bottom edge
+// is one segment that extends past y = Ly, and the neighbour search looks at
+// it through the y-images of each disc.
+//
+// A wall is split into open segments and convex corners so that a disc near
+// the point where two walls meet feels exactly one contact: a segment acts
+// only where the disc centre projects inside it, a corner only where the
+// centre lies in the wedge beyond both its segments. Concave corners (the
+// hopper meeting a side wall, as seen from inside) need no corner feature,
+// because there the two segments already cover every interior point.
+struct WallSegment {
+    Vec2 a;
+    Vec2 b;
+};
+
+struct WallCorner {
+    Vec2 point;
+    Vec2 edge1;  // unit vectors from the corner along its two segments
+    Vec2 edge2;
+};
+
+struct ObstacleDisc {
+    Vec2 centre;
+    double radius = 0.0;
+};
+
+struct Boundary {
+    std::vector<WallSegment> segments;
+    std::vector<WallCorner> corners;
+    std::optional<ObstacleDisc> obstacle;
+
+    int featureCount() const {
+        return int(segments.size() + corners.size() + (obstacle ? 1 : 0));
+    }
+};
+
+// The closest point to p on segment [a, b] and the projection parameter
+// (0 at a, 1 at b) before clamping.
+struct SegmentProjection {
+    Vec2 closest;
+    double t = 0.0;
+};
+SegmentProjection projectOnSegment(Vec2 p, const WallSegment& s);
+
+// Distance from p to the nearest point of any segment or corner of the walls.
+double distanceToWalls(Vec2 p, const Boundary& boundary);
+
+}  // namespace hopperlab

@@ -1,0 +1,40 @@
+#pragma once
+#include "Boundary.h"
+#include "SceneDef.h"
+
+namespace hopperlab {
+
+// The hourglass of SPEC section 1: four straight walls through the neck
+// edges (Lx/2 +- W/2, y0) at angle theta from the vertical, running until
+// they meet the side walls x = 0 and x = Lx, which continue through the
+// periodic top/bottom edge. With a steep hopper the walls reach y = 0 and
+// y = Ly first and meet their own periodic images there.
+class Hopper {
+public:
+    explicit Hopper(const HopperDef& def);
+
+    const HopperDef& def() const { return def_; }
+    const Boundary& boundary() const { return boundary_; }
+
+    double neckHeight() const { return 0.5 * def_.boxHeight; }  // y0
+    double centreX() const { return 0.5 * def_.boxWidth; }
+    double tanAngle() const { return tanAngle_; }
+
+    // Half-width of the interior at height y (y taken modulo the period).
+    double halfWidthAt(double y) const;
+    // Is p inside the hopper and outside the obstacle, with a clearance
+    // `margin` from every wall (margin 0: the interior itself)?
+    bool inside(Vec2 p, double margin = 0.0) const;
+    bool insideObstacle(Vec2 p, double margin = 0.0) const;
+
+    // Aperture A: the smallest gap between the obstacle's surface and any
+    // wall (SPEC section 1). Without an obstacle, the neck width.
+    double aperture() const;
+
+private:
+    HopperDef def_;
+    double tanAngle_;
+    Boundary boundary_;
+};
+
+}  // namespace hopperlab

@@ -1,0 +1,190 @@
+#include "NeighborList.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hopperlab {
+
+namespace {
+
+double maxRadius(const Particles& p) {
+    double r = 0.0;
+    for (double ri : p.radius) r = std::max(r, ri);
+    return r;
+}
+
+bool withinReach(const Particles& p, int i, int j, double periodY, double extra) {
+    const double dx = p.x[i] - p.x[j];
+    const double dy = minimumImage(p.y[i] - p.y[j], periodY);
+    const double reach = p.radius[i] + p.radius[j] + extra;
+    return dx * dx + dy * dy < reach * reach;
+}
+
+// Copies xi of every (key) present in both the old and the new sorted lists.
+template <class OldKey, class NewKey>
+void carrySprings(const std::vector<double>& oldXi, const OldKey& oldKey, int oldCount,
+                  std::vector<double>& newXi, const NewKey& newKey, int newCount) {
+    int o = 0;
+    for (int k = 0; k < newCount; ++k) {
+        const auto key = newKey(k);
+        while (o < oldCount && oldKey(o) < key) ++o;
+        newXi[k] = (o < oldCount && oldKey(o) == key) ? oldXi[o] : 0.0;
+    }
+}
+
+}  // namespace
+
+NeighborList::NeighborList(double boxWidth, double periodY, double skin)
+    : boxWidth_(boxWidth), periodY_(periodY), skin_(skin) {}
+
+bool NeighborList::needsRebuild(const Particles& p) const {
+    const int n = p.size();
+    if (int(xAtBuild_.size()) != n) return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    for (int i = 0; i < n; ++i) {
+        const double dx = p.x[i] - xAtBuild_[i];
+        const double dy = minimumImage(p.y[i] - yAtBuild_[i], periodY_);
+        if (dx * dx + dy * dy > limit2) return true;
+    }
+    return false;
+}
+
+void NeighborList::buildPairs(const Particles& p, std::vector<std::uint64_t>& keys) {
+    const int n = p.size();
+    keys.clear();
+    const double cutoff = 2.0 * maxRadius(p) + skin_;
+    const int nx = std::max(1, int(boxWidth_ / cutoff));
+    const int ny = std::max(1, int(periodY_ / cutoff));
+    auto push = [&](int i, int j) {
+        if (i > j) std::swap(i, j);
+        keys.push_back(std::uint64_t(i) * std::uint64_t(n) + std::uint64_t(j));
+    };
+    if (ny < 3) {  // too few rows for a periodic stencil to see each pair once
+        keys = bruteForcePairs(p, periodY_, skin_);
+        return;
+    }
+    const double cellW = boxWidth_ / nx, cellH = periodY_ / ny;
+    auto& start = cellStart_;
+    auto& members = cellParticles_;
+    auto& cellOf = particleCell_;
+    start.assign(nx * ny + 1, 0);
+    members.resize(n);
+    cellOf.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const int cx = std::clamp(int(p.x[i] / cellW), 0, nx - 1);
+        const int cy = std::clamp(int(p.y[i] / cellH), 0, ny - 1);
+        cellOf[i] = cy * nx + cx;
+        ++start[cellOf[i] + 1];
+    }
+    for (int c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+    {
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (int i = 0; i < n; ++i) members[fill[cellOf[i]]++] = i;
+    }
+    // Half stencil: the cell itself, its right neighbour and the three above.
+    static const int stencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (int cy = 0; cy < ny; ++cy) {
+        for (int cx = 0; cx < nx; ++cx) {
+            const int c = cy * nx + cx;
+            for (int a = start[c]; a < start[c + 1]; ++a) {
+                const int i = members[a];
+                for (int b = a + 1; b < start[c + 1]; ++b)
+                    if (withinReach(p, i, members[b], periodY_, skin_)) push(i, members[b]);
+                for (const auto& s : stencil) {
+                    const int ox = cx + s[0];
+                    if (ox < 0 || ox >= nx) continue;
+                    const int oy = (cy + s[1]) % ny;
+                    const int o = oy * nx + ox;
+                    for (int b = start[o]; b < start[o + 1]; ++b)
+                        if (withinReach(p, i, members[b], periodY_, skin_)) push(i, members[b]);
+                }
+            }
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+}
+
+void NeighborList::buildFeatures(const Particles& p, const Boundary& boundary) {
+    segments.clear();
+    corners.clear();
+    obstacle.clear();
+    const int n = p.size();
+    const double shifts[3] = {0.0, periodY_, -periodY_};
+    for (int i = 0; i < n; ++i) {
+        const double reach = p.radius[i] + skin_;
+        for (double shift : shifts) {
+            const Vec2 c{p.x[i], p.y[i] + shift};
+            auto add = [&](FeatureContacts& list, int f) {
+                list.particle.push_back(i);
+                list.feature.push_back(f);
+                list.shiftY.push_back(shift);
+            };
+            for (int f = 0; f < int(boundary.segments.size()); ++f)
+                if (norm(c - projectOnSegment(c, boundary.segments[f]).closest) < reach)
+                    add(segments, f);
+            for (int f = 0; f < int(boundary.corners.size()); ++f)
+                if (norm(c - boundary.corners[f].point) < reach) add(corners, f);
+            if (boundary.obstacle &&
+                norm(c - boundary.obstacle->centre) < reach + boundary.obstacle->radius)
+                add(obstacle, 0);
+        }
+    }
+}
+
+void NeighborList::rebuild(const Particles& p, const Boundary& boundary, bool keepHistory) {
+    const int n = p.size();
+    ++rebuilds_;
+    std::vector<std::uint64_t> keys;
+    buildPairs(p, keys);
+
+    PairContacts next;
+    next.first.resize(keys.size());
+    next.second.resize(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        next.first[k] = int(keys[k] / std::uint64_t(n));
+        next.second[k] = int(keys[k] % std::uint64_t(n));
+    }
+    if (keepHistory) {
+        next.xi.resize(keys.size());
+        auto oldKey = [&](int k) {
+            return std::uint64_t(pairs.first[k]) * std::uint64_t(n) + std::uint64_t(pairs.second[k]);
+        };
+        auto newKey = [&](int k) { return keys[k]; };
+        carrySprings(pairs.xi, oldKey, int(pairs.xi.size()), next.xi, newKey, next.size());
+    }
+    pairs = std::move(next);
+
+    FeatureContacts oldSegments = std::move(segments), oldCorners = std::move(corners),
+                    oldObstacle = std::move(obstacle);
+    buildFeatures(p, boundary);
+    if (keepHistory) {
+        // Feature lists are generated in (particle, shift, feature) order.
+        auto carry = [&](const FeatureContacts& old, FeatureContacts& now) {
+            now.xi.assign(now.size(), 0.0);
+            auto key = [](const FeatureContacts& l, int k) {
+                const int s = l.shiftY[k] == 0.0 ? 0 : (l.shiftY[k] > 0.0 ? 1 : 2);
+                return (std::uint64_t(l.particle[k]) * 3 + s) * 1024 + std::uint64_t(l.feature[k]);
+            };
+            auto oldKey = [&](int k) { return key(old, k); };
+            auto newKey = [&](int k) { return key(now, k); };
+            carrySprings(old.xi, oldKey, int(old.xi.size()), now.xi, newKey, now.size());
+        };
+        carry(oldSegments, segments);
+        carry(oldCorners, corners);
+        carry(oldObstacle, obstacle);
+    }
+    xAtBuild_ = p.x;
+    yAtBuild_ = p.y;
+}
+
+std::vector<std::uint64_t> bruteForcePairs(const Particles& p, double periodY, double extra) {
+    const int n = p.size();
+    std::vector<std::uint64_t> keys;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (withinReach(p, i, j, periodY, extra))
+                keys.push_back(std::uint64_t(i) * std::uint64_t(n) + std::uint64_t(j));
+    return keys;
+}
+
+}  // namespace hopperlab

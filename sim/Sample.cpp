@@ -1,0 +1,92 @@
+#include "Sample.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "Guards.h"
+#include "Placement.h"
+#include "Probes.h"
+#include "TimeStep.h"
+
+namespace hopperlab {
+
+namespace {
+// Guards look at the state this often: a blow-up grows over many steps, and
+// checking every step would cost ~10% of a step.
+constexpr long long kGuardInterval = 100;
+constexpr long long kProgressInterval = 4096;
+}  // namespace
+
+World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed) {
+    WorldDef def;
+    def.boxWidth = scene.hopper.boxWidth;
+    def.periodY = scene.hopper.boxHeight;
+    def.gravityY = -scene.gravity;
+    def.contact = scene.contact;
+    def.dt = dt;
+    def.refill = scene.refill;
+    return World(def, hopper.boundary(), placeParticles(hopper, scene.particles, seed));
+}
+
+SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t seed,
+                       const SampleHooks& hooks) {
+    const auto start = std::chrono::steady_clock::now();
+    const Hopper hopper(scene.hopper);
+    SampleResult result;
+    result.dt = resolveTimeStep(scene, run);
+    World world = makeWorld(scene, hopper, result.dt, seed);
+
+    const long long totalSteps = stepsFor(run.duration, result.dt);
+    const long long warmupSteps = stepsFor(run.warmup, result.dt);
+    const std::vector<long long> bandSteps = bandSnapshotSteps(run, result.dt);
+    std::vector<long long> frameSteps;
+    for (double t : hooks.frameTimes) frameSteps.push_back(stepsFor(t, result.dt));
+    std::sort(frameSteps.begin(), frameSteps.end());
+
+    std::size_t nextBand = 0, nextFrame = 0;
+    long long refillsAtWarmup = 0, lastProgress = 0;
+    auto observe = [&](long long step) {
+        if (step == warmupSteps) refillsAtWarmup = world.refills();
+        while (nextBand < bandSteps.size() && bandSteps[nextBand] == step) {
+            const BandSnapshot b = observeBand(world.particles(), hopper, run.band);
+            result.bandDensity.push_back(b.density);
+            result.bandVelocity.push_back(b.velocity);
+            ++nextBand;
+        }
+        while (nextFrame < frameSteps.size() && frameSteps[nextFrame] == step) {
+            if (hooks.onFrame) hooks.onFrame(world, hopper);
+            ++nextFrame;
+        }
+    };
+    observe(0);
+    for (long long step = 1; step <= totalSteps; ++step) {
+        world.step();
+        observe(step);
+        if (step % kGuardInterval == 0 || step == totalSteps) {
+            if (auto f = checkGuards(world, hopper)) {
+                result.failed = true;
+                result.failure = f->message;
+                break;
+            }
+        }
+        if (hooks.onProgress && step % kProgressInterval == 0) {
+            hooks.onProgress(double(step - lastProgress) * result.dt);
+            lastProgress = step;
+        }
+    }
+    result.steps = world.steps();
+    if (hooks.onProgress) hooks.onProgress(double(result.steps - lastProgress) * result.dt);
+    if (!result.failed) {
+        result.refills = world.refills() - refillsAtWarmup;
+        const double window = double(totalSteps - warmupSteps) * result.dt;
+        result.flowrate = window > 0.0 ? double(result.refills) / window : 0.0;
+    } else {
+        result.bandDensity.clear();
+        result.bandVelocity.clear();
+    }
+    result.wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace hopperlab

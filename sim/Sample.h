@@ -1,0 +1,45 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "Hopper.h"
+#include "SceneDef.h"
+#include "World.h"
+
+namespace hopperlab {
+
+// What one sample measured (SPEC section 3). A failed sample keeps only its
+// failure message and cost; its measurements are not data.
+struct SampleResult {
+    bool failed = false;
+    std::string failure;
+    double flowrate = 0.0;        // refills per second over [warmup, duration]
+    long long refills = 0;        // over the measured window
+    std::vector<double> bandDensity, bandVelocity;  // one value per band snapshot
+    double wallSeconds = 0.0;
+    long long steps = 0;
+    double dt = 0.0;
+};
+
+// Optional hooks into a running sample; all may be left empty.
+struct SampleHooks {
+    // Called at each of `frameTimes` (s, simulated) with the world as it is.
+    std::vector<double> frameTimes;
+    std::function<void(const World&, const Hopper&)> onFrame;
+    // Called every few thousand steps with the simulated seconds since the
+    // last call, for progress reports.
+    std::function<void(double simulatedSeconds)> onProgress;
+};
+
+// Builds the hopper, places the discs with `seed`, runs `run.duration`
+// seconds and measures. Throws std::invalid_argument for a scene that cannot
+// be set up (e.g. too many particles); a blow-up is reported as failed.
+SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t seed,
+                       const SampleHooks& hooks = {});
+
+// The World a sample starts from, for tests and benchmarks.
+World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed);
+
+}  // namespace hopperlab

@@ -1,0 +1,152 @@
+#include "World.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ContactForces.h"
+#include "ContactGeometry.h"
+
+namespace hopperlab {
+
+namespace {
+double largestRadius(const Particles& p) {
+    double r = 0.0;
+    for (double ri : p.radius) r = std::max(r, ri);
+    return r;
+}
+}  // namespace
+
+World::World(const WorldDef& def, Boundary boundary, Particles particles)
+    : def_(def),
+      boundary_(std::move(boundary)),
+      particles_(std::move(particles)),
+      law_(HookeHistoryLaw::fromDef(def.contact)),
+      neighbors_(def.boxWidth, def.periodY, def.skinOverRadius * largestRadius(particles_)),
+      wraps_(particles_.size(), 0.0) {
+    resetForces();
+}
+
+void World::resetForces() {
+    neighbors_.rebuild(particles_, boundary_, law_.friction);
+    computeForces();
+}
+
+void World::computeForces() {
+    Particles& p = particles_;
+    const int n = p.size();
+    for (int i = 0; i < n; ++i) {
+        p.fx[i] = p.mass[i] * def_.gravityX;
+        p.fy[i] = p.mass[i] * def_.gravityY;
+    }
+    if (law_.friction) std::fill(p.torque.begin(), p.torque.end(), 0.0);
+    double worst = addPairForces(p, neighbors_.pairs, law_, def_.periodY, def_.dt);
+    worst = std::max(worst, addSegmentForces(p, neighbors_.segments, boundary_, law_, def_.dt));
+    worst = std::max(worst, addCornerForces(p, neighbors_.corners, boundary_, law_, def_.dt));
+    worst = std::max(worst, addObstacleForces(p, neighbors_.obstacle, boundary_, law_, def_.dt));
+    maxOverlapFraction_ = worst;
+}
+
+void World::halfKick() {
+    Particles& p = particles_;
+    const int n = p.size();
+    const double h = 0.5 * def_.dt;
+    for (int i = 0; i < n; ++i) {
+        p.vx[i] += h * p.fx[i] * p.invMass[i];
+        p.vy[i] += h * p.fy[i] * p.invMass[i];
+    }
+    if (law_.friction)
+        for (int i = 0; i < n; ++i) p.omega[i] += h * p.torque[i] * p.invInertia[i];
+}
+
+void World::drift() {
+    Particles& p = particles_;
+    const int n = p.size();
+    const double dt = def_.dt, Ly = def_.periodY;
+    for (int i = 0; i < n; ++i) {
+        p.x[i] += dt * p.vx[i];
+        p.y[i] += dt * p.vy[i];
+        // Refilling (SPEC section 1): leaving through y = 0 re-enters at y + Ly.
+        if (p.y[i] < 0.0) {
+            p.y[i] += Ly;
+            // -1e-17 + Ly rounds to Ly, which would wrap straight back.
+            if (p.y[i] >= Ly) p.y[i] = std::nextafter(Ly, 0.0);
+            ++refills_;
+            wraps_[i] -= 1.0;
+            if (def_.refill == RefillMode::Rest) {
+                p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+            }
+        } else if (p.y[i] >= Ly) {
+            p.y[i] -= Ly;
+            --refills_;
+            wraps_[i] += 1.0;
+        }
+    }
+}
+
+void World::step() {
+    halfKick();
+    drift();
+    if (neighbors_.needsRebuild(particles_)) neighbors_.rebuild(particles_, boundary_, law_.friction);
+    computeForces();
+    halfKick();
+    ++steps_;
+}
+
+double World::kineticEnergy() const {
+    const Particles& p = particles_;
+    double e = 0.0;
+    for (int i = 0; i < p.size(); ++i) {
+        e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+        e += 0.5 * p.omega[i] * p.omega[i] / p.invInertia[i];
+    }
+    return e;
+}
+
+double World::potentialEnergy() const {
+    const Particles& p = particles_;
+    double e = 0.0;
+    for (int i = 0; i < p.size(); ++i) {
+        const double x = p.x[i], y = p.y[i] + wraps_[i] * def_.periodY;
+        e -= p.mass[i] * (def_.gravityX * x + def_.gravityY * y);
+    }
+    return e;
+}
+
+double World::contactEnergy() const {
+    const Particles& p = particles_;
+    const double kn = law_.kn, kt = law_.kt;
+    double e = 0.0;
+    const PairContacts& pc = neighbors_.pairs;
+    for (int k = 0; k < pc.size(); ++k) {
+        const int i = pc.first[k], j = pc.second[k];
+        const double dx = p.x[i] - p.x[j];
+        const double dy = minimumImage(p.y[i] - p.y[j], def_.periodY);
+        const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+        if (overlap > 0.0) {
+            e += 0.5 * kn * overlap * overlap;
+            if (law_.friction) e += 0.5 * kt * pc.xi[k] * pc.xi[k];
+        }
+    }
+    auto featureSprings = [&](const FeatureContacts& c) {
+        if (law_.friction)
+            for (double xi : c.xi) e += 0.5 * kt * xi * xi;
+    };
+    featureSprings(neighbors_.segments);
+    featureSprings(neighbors_.corners);
+    featureSprings(neighbors_.obstacle);
+    auto featureNormalSprings = [&](const FeatureContacts& c, const auto* features, auto touch) {
+        for (int k = 0; k < c.size(); ++k) {
+            const int i = c.particle[k];
+            const FeatureTouch t =
+                touch(Vec2{p.x[i], p.y[i] + c.shiftY[k]}, p.radius[i], features[c.feature[k]]);
+            if (t.touching) e += 0.5 * kn * t.overlap * t.overlap;
+        }
+    };
+    featureNormalSprings(neighbors_.segments, boundary_.segments.data(), touchSegment);
+    featureNormalSprings(neighbors_.corners, boundary_.corners.data(), touchCorner);
+    if (boundary_.obstacle)
+        featureNormalSprings(neighbors_.obstacle, &*boundary_.obstacle, touchObstacle);
+    return e;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,81 @@
+#pragma once
+#include "Boundary.h"
+#include "ContactLaw.h"
+#include "NeighborList.h"
+#include "Particles.h"
+#include "SceneDef.h"
+
+namespace hopperlab {
+
+// What the engine needs to step: the box (periodic in y), the walls, the
+// contact law, gravity and the time step. Everything has a valid default so
+// a test can fill in only what it is about.
+struct WorldDef {
+    double boxWidth = 12.0;
+    double periodY = 32.0;
+    double gravityX = 0.0;  // m/s^2; a test tilts gravity instead of a wall
+    double gravityY = -10.0;
+    ContactDef contact;
+    double dt = 1e-5;
+    RefillMode refill = RefillMode::Keep;
+    // Verlet skin as a fraction of the largest radius: wider means fewer
+    // rebuilds but more candidates per step (measured in the benchmark).
+    double skinOverRadius = 0.4;
+};
+
+// The particle state, the fixed boundary and the step loop. Velocity Verlet
+// in the half-kick form of LAMMPS's fix nve/sphere, so the damping and the
+// tangential spring see the half-step velocity, as in LAMMPS:
+//
+//   v += F dt / 2m ; w += T dt / 2I ; x += v dt ; wrap y ; F, T = forces(x, v, w) ;
+//   v += F dt / 2m ; w += T dt / 2I
+class World {
+public:
+    World(const WorldDef& def, Boundary boundary, Particles particles);
+
+    void step();
+    void run(long long steps) {
+        for (long long s = 0; s < steps; ++s) step();
+    }
+
+    const Particles& particles() const { return particles_; }
+    // Direct access for tests and initial conditions; call resetForces()
+    // after changing positions or velocities by hand.
+    Particles& mutableParticles() { return particles_; }
+    void resetForces();
+
+    const Boundary& boundary() const { return boundary_; }
+    const WorldDef& def() const { return def_; }
+    const NeighborList& neighbors() const { return neighbors_; }
+    double time() const { return double(steps_) * def_.dt; }
+    long long steps() const { return steps_; }
+
+    // Net number of downward crossings of y = 0 (each one a refill); an
+    // upward crossing of y = Ly counts -1, so this is the net flux.
+    long long refills() const { return refills_; }
+    // Largest overlap / radius seen in the last force evaluation.
+    double maxOverlapFraction() const { return maxOverlapFraction_; }
+
+    double kineticEnergy() const;
+    double potentialEnergy() const;  // gravity only, relative to y = 0 of the unwrapped motion
+    // Elastic energy stored in the normal springs (1/2 kn delta^2) and the
+    // tangential springs (1/2 kt xi^2) of the contacts now closed.
+    double contactEnergy() const;
+
+private:
+    void computeForces();
+    void halfKick();
+    void drift();
+
+    WorldDef def_;
+    Boundary boundary_;
+    Particles particles_;
+    HookeHistoryLaw law_;
+    NeighborList neighbors_;
+    long long steps_ = 0;
+    long long refills_ = 0;
+    std::vector<double> wraps_;  // per-particle net periods crossed, for potential energy
+    double maxOverlapFraction_ = 0.0;
+};
+
+}  // namespace hopperlab

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+include(GoogleTest)
+
+# Physics and engine tests: analytic cases, geometry, neighbour search.
+add_executable(sim_tests
+  physics/BinaryCollisionTest.cpp
+  physics/CornerBounceTest.cpp
+  physics/FreeFallTest.cpp
+  physics/InclineTest.cpp
+  physics/RefillTest.cpp
+  physics/NeighborListTest.cpp
+  physics/ForceSymmetryTest.cpp
+  physics/HopperGeometryTest.cpp
+  physics/PlacementTest.cpp
+  physics/DefaultSampleTest.cpp)
+target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Experiment files, the runner, the results file and the command line.
+add_executable(experiment_tests
+  experiments/LoaderTest.cpp
+  experiments/SweepTest.cpp
+  experiments/RunnerTest.cpp
+  experiments/ResultsFileTest.cpp
+  experiments/CommandLineTest.cpp)
+target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
+target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(experiment_tests PRIVATE ${HDF5_C_LIBRARIES})
+target_compile_definitions(experiment_tests PRIVATE
+  HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
+  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(experiment_tests hopperlab)
+gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND TARGET hopperlab_render)
+  add_subdirectory(render)
+endif()

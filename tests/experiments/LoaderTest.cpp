@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ExperimentLoader.h"
+
+namespace hopperlab {
+namespace {
+
+// The error text for `yaml`, or "" when it loads.
+std::string errorOf(const std::string& yaml) {
+    try {
+        parseExperiment(yaml, "bad.yaml");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Loader, MinimalFileGivesTheDefaultsWithoutObstacle) {
+    const Experiment e = parseExperiment("name: x\n", "x.yaml");
+    EXPECT_EQ(e.name, "x");
+    EXPECT_FALSE(e.scene.hopper.obstacle.has_value());
+    EXPECT_EQ(e.scene.particles.count, 414);
+    EXPECT_DOUBLE_EQ(e.scene.hopper.angleDeg, 30.0);
+    EXPECT_EQ(e.run.samples, 32);
+    EXPECT_DOUBLE_EQ(e.run.duration, 60.0);
+    EXPECT_TRUE(e.dtAuto);
+    EXPECT_EQ(e.pointCount(), 1);
+}
+
+TEST(Loader, ReadsEverySection) {
+    const Experiment e = parseExperiment(R"(
+name: full
+scene:
+  box: {width: 14, height: 30}
+  hopper: {neck_width: 2.5, angle: 40}
+  obstacle: {diameter: 1.5, height: 2.5}
+  particles: {count: 300, diameter: 0.3, mass: 7, polydispersity: 0.1}
+  contact: {kn: 2e8, kt_over_kn: 0.2, friction: 0.5, gamma_n: 500, gamma_t: 50}
+  gravity: 9.81
+  refill: rest
+run: {duration: 20, warmup: 2, dt: 1e-5, samples: 4, seed: 7, band: {half_height: 0.1, snapshots: 10}}
+)",
+                                         "full.yaml");
+    EXPECT_DOUBLE_EQ(e.scene.hopper.boxWidth, 14);
+    EXPECT_DOUBLE_EQ(e.scene.hopper.angleDeg, 40);
+    ASSERT_TRUE(e.scene.hopper.obstacle);
+    EXPECT_DOUBLE_EQ(e.scene.hopper.obstacle->diameter, 1.5);
+    EXPECT_EQ(e.scene.particles.count, 300);
+    EXPECT_DOUBLE_EQ(e.scene.particles.polydispersity, 0.1);
+    EXPECT_DOUBLE_EQ(e.scene.contact.kn, 2e8);
+    EXPECT_DOUBLE_EQ(e.scene.contact.friction, 0.5);
+    EXPECT_DOUBLE_EQ(e.scene.gravity, 9.81);
+    EXPECT_EQ(e.scene.refill, RefillMode::Rest);
+    EXPECT_FALSE(e.dtAuto);
+    EXPECT_DOUBLE_EQ(e.run.dt, 1e-5);
+    EXPECT_EQ(e.run.seed, 7u);
+    EXPECT_EQ(e.run.band.snapshots, 10);
+}
+
+TEST(Loader, UnknownKeyNamesFileLineColumnAndPath) {
+    EXPECT_EQ(errorOf("scene:\n  hopper:\n    angel: 30\n"),
+              "bad.yaml:3:5: scene.hopper.angel: unknown key; expected one of neck_width, angle");
+}
+
+TEST(Loader, WrongTypeIsRejected) {
+    EXPECT_EQ(errorOf("scene:\n  hopper: {angle: steep}\n"),
+              "bad.yaml:2:19: scene.hopper.angle: expected a number, got 'steep'");
+    EXPECT_EQ(errorOf("run:\n  samples: 2.5\n"),
+              "bad.yaml:2:12: run.samples: expected a whole number from 1 to 100000, got 2.5");
+}
+
+TEST(Loader, NonPositivePhysicalQuantitiesAreRejected) {
+    EXPECT_EQ(errorOf("scene:\n  particles: {diameter: -0.3}\n"),
+              "bad.yaml:2:25: scene.particles.diameter: expected a positive number, got -0.3");
+    EXPECT_EQ(errorOf("scene:\n  contact: {kn: 0}\n"),
+              "bad.yaml:2:17: scene.contact.kn: expected a positive number, got 0");
+    EXPECT_EQ(errorOf("run: {duration: 0}\n"), "bad.yaml:1:17: run.duration: expected a positive number, got 0");
+}
+
+TEST(Loader, NanAndInfinityAreRejected) {
+    EXPECT_NE(errorOf("scene:\n  gravity: .nan\n").find("scene.gravity: expected a finite number"), std::string::npos);
+    EXPECT_NE(errorOf("scene:\n  contact: {kn: .inf}\n").find("scene.contact.kn: expected a finite number"),
+              std::string::npos);
+}
+
+TEST(Loader, AngleOutsideZeroToNinetyIsRejected) {
+    EXPECT_EQ(errorOf("scene:\n  hopper: {angle: 90}\n"),
+              "bad.yaml:2:19: scene.hopper.angle: expected an angle in degrees strictly between 0 and 90, got 90");
+    EXPECT_NE(errorOf("scene:\n  hopper: {angle: 0}\n"), "");
+}
+
+TEST(Loader, ObstacleOverlappingAWallIsRejected) {
+    const std::string e = errorOf("scene:\n  obstacle: {diameter: 6, height: 3}\n");
+    EXPECT_NE(e.find("bad.yaml:2:24: scene.obstacle.diameter: the obstacle (D = 6 m, H = 3 m) overlaps a hopper wall"),
+              std::string::npos)
+        << e;
+}
+
+TEST(Loader, TooManyParticlesSaysHowManyFit) {
+    const std::string e = errorOf("scene:\n  particles: {count: 50000}\n");
+    EXPECT_NE(e.find("bad.yaml:2:22: scene.particles.count: 50000 particles cannot be placed in this hopper; at most "),
+              std::string::npos)
+        << e;
+}
+
+TEST(Loader, DiscWiderThanTheNeckIsRejected) {
+    EXPECT_NE(errorOf("scene:\n  particles: {diameter: 2.5, mass: 100}\n").find("cannot pass a neck"), std::string::npos);
+}
+
+TEST(Loader, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
+    const std::string e = errorOf("run: {dt: 1e-3}\n");
+    EXPECT_NE(e.find("bad.yaml:1:11: run.dt: dt = 0.001 s is above the stability limit t_c / 5 = 0.000125"),
+              std::string::npos)
+        << e;
+}
+
+TEST(Loader, DuplicateKeysAreRejected) {
+    EXPECT_EQ(errorOf("run:\n  samples: 2\n  samples: 3\n"), "bad.yaml:3:3: run.samples: duplicate key");
+}
+
+TEST(Loader, SyntaxErrorsGiveTheirPlace) {
+    const std::string e = errorOf("scene:\n  hopper: {angle: 30\n");
+    EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
+    EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+TEST(Loader, WarmupMustBeShorterThanDuration) {
+    EXPECT_NE(errorOf("run: {duration: 5, warmup: 5}\n").find("run.warmup: must be shorter than run.duration"),
+              std::string::npos);
+}
+
+TEST(Loader, MissingFileAndDirectoryAreNamed) {
+    try {
+        loadExperiment("/nonexistent/x.yaml");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml: cannot open the experiment file: No such file or directory");
+    }
+    try {
+        loadExperiment("/tmp");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "/tmp: is a directory, not an experiment file");
+    }
+}
+
+TEST(Loader, OverridesAreValidated) {
+    Experiment e = parseExperiment("run: {duration: 10, warmup: 2}\n", "x.yaml");
+    applyOverrides(e, {3, 4.0});
+    EXPECT_EQ(e.run.samples, 3);
+    EXPECT_DOUBLE_EQ(e.run.duration, 4.0);
+    EXPECT_THROW(applyOverrides(e, {std::nullopt, 1.0}), InputError);
+}
+
+TEST(Loader, ResolvedYamlLoadsBackToTheSameExperiment) {
+    const Experiment a = parseExperiment(
+        "scene: {obstacle: {diameter: 1.5}, particles: {count: 200}}\nsweep: {parameter: hopper.angle, values: [30, 40]}\n",
+        "a.yaml");
+    const Experiment b = parseExperiment(resolvedYaml(a), "b.yaml");
+    EXPECT_EQ(resolvedYaml(a), resolvedYaml(b));
+    EXPECT_EQ(b.pointCount(), 2);
+    EXPECT_DOUBLE_EQ(b.scene.hopper.obstacle->diameter, 1.5);
+}
+
+TEST(Loader, TheShippedExperimentsLoad) {
+    const Experiment e = loadExperiment(std::string(HOPPERLAB_SOURCE_DIR) + "/experiments/default.yaml");
+    EXPECT_EQ(e.pointCount(), 2);
+    EXPECT_FALSE(e.sceneAt(0).hopper.obstacle.has_value());
+    EXPECT_DOUBLE_EQ(e.sceneAt(1).hopper.obstacle->diameter, 2.0);
+}
+
+}  // namespace
+}  // namespace hopperlab

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Runner.h"
+#include "Statistics.h"
+#include "TinyExperiment.h"
+
+namespace hopperlab {
+namespace {
+
+TEST(Runner, ResultsAreIdenticalForEveryThreadCount) {
+    const Experiment e = testing::tinyExperiment();
+    const ExperimentResult one = runExperiment(e, {1, false});
+    const ExperimentResult two = runExperiment(e, {2, false});
+    const ExperimentResult three = runExperiment(e, {3, false});
+    for (int k = 0; k < 2; ++k)
+        for (int s = 0; s < 3; ++s) {
+            const SampleResult& a = one.points[k].samples[s];
+            EXPECT_FALSE(a.failed) << a.failure;
+            for (const ExperimentResult* other : {&two, &three}) {
+                const SampleResult& b = other->points[k].samples[s];
+                EXPECT_EQ(a.refills, b.refills);
+                EXPECT_EQ(a.flowrate, b.flowrate);
+                EXPECT_EQ(a.bandDensity, b.bandDensity);
+                // NaN != NaN, so compare the velocities bit for bit.
+                ASSERT_EQ(a.bandVelocity.size(), b.bandVelocity.size());
+                for (std::size_t j = 0; j < a.bandVelocity.size(); ++j)
+                    EXPECT_TRUE(a.bandVelocity[j] == b.bandVelocity[j] ||
+                                (std::isnan(a.bandVelocity[j]) && std::isnan(b.bandVelocity[j])));
+            }
+        }
+}
+
+TEST(Runner, SamplesDifferAndFlowHappens) {
+    const ExperimentResult r = runExperiment(testing::tinyExperiment(), {2, false});
+    const PointResult& open = r.points[0];
+    EXPECT_EQ(open.samples[0].bandDensity.size(), 20u);
+    EXPECT_NE(open.samples[0].bandDensity, open.samples[1].bandDensity);
+    const PointSummary s = summarize(open.samples, 2.0);
+    EXPECT_GT(s.flowrate.mean, 0.0);
+    EXPECT_EQ(s.flowrate.count, 3);
+    EXPECT_TRUE(std::isfinite(s.flowrate.stderror));
+    EXPECT_NEAR(r.points[1].aperture, 1.3660254, 1e-6);
+}
+
+TEST(Statistics, StandardErrorIsSigmaOverRootS) {
+    const MeanError m = meanAndError({1.0, 2.0, 3.0, 4.0, NAN});
+    EXPECT_EQ(m.count, 4);
+    EXPECT_DOUBLE_EQ(m.mean, 2.5);
+    EXPECT_NEAR(m.stderror, std::sqrt(5.0 / 3.0) / 2.0, 1e-15);
+    EXPECT_EQ(samplesForError(m, m.stderror / 2.0), 16);
+}
+
+}  // namespace
+}  // namespace hopperlab
