@@ -19,9 +19,7 @@ endif()
 set(HOPPERLAB_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(sim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)
 add_subdirectory(experiments)
 
 include(CTest)

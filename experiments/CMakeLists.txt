@@ -8,6 +8,9 @@ find_package(Threads REQUIRED)
 add_library(hopperlab_experiments STATIC
   Experiment.cpp
   ExperimentLoader.cpp
+  FrameCapture.cpp
+  PlotFigures.cpp
+  SnapshotFigures.cpp
   Report.cpp
   ResultsFile.cpp
   Runner.cpp
@@ -15,10 +18,10 @@ add_library(hopperlab_experiments STATIC
   Statistics.cpp)
 target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim Threads::Threads
+target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
 
-add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp)
+add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)

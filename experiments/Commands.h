@@ -27,6 +27,12 @@ struct CheckCommandArgs {
 };
 int checkCommand(const CheckCommandArgs& args);
 
+struct PlotCommandArgs {
+    std::string resultsFile;
+    std::string outDir;  // default: the results file's folder
+};
+int plotCommand(const PlotCommandArgs& args);
+
 struct BenchCommandArgs {
     double duration = 60.0;
 };

@@ -17,6 +17,13 @@ InputError::InputError(std::string file, SourceMark mark, std::string path, std:
     text_ = s.str();
 }
 
+std::vector<double> SnapshotOutputs::resolvedTimes(double duration) const {
+    if (!every) return times;
+    std::vector<double> t;
+    for (long k = 0; k * *every <= duration * (1 + 1e-12); ++k) t.push_back(k * *every);
+    return t;
+}
+
 int Experiment::pointCount() const {
     int n = 1;
     for (const SweepAxis& a : sweep) n *= int(a.values.size());

@@ -23,8 +23,58 @@ struct SweepAxis {
     SourceMark mark;        // where the axis is written, for errors at its points
 };
 
+// Image size in pixels.
+struct ImageSize {
+    int width = 0;
+    int height = 0;
+};
+
+// PNG snapshots of chosen samples at chosen times, coloured by speed.
+struct SnapshotOutputs {
+    std::vector<double> times;          // s, simulated, from `times: [...]`
+    std::optional<double> every;        // or every this many seconds from t = 0
+    std::vector<int> samples = {0};     // which samples of each point
+    std::vector<int> points;            // empty: every point
+    ImageSize size{800, 1400};
+    // Speed range of the colour bar, fixed for the whole run so frames compare
+    // and play as a film; unset: 0 to a round number above the fastest disc
+    // of every frame drawn.
+    std::optional<double> speedMax;
+
+    std::vector<double> resolvedTimes(double duration) const;
+};
+
+// Several sweep points side by side at one time (one sample each).
+struct PanelOutputs {
+    double time = 20.0;
+    int sample = 0;
+    std::vector<int> points;            // empty: every point
+    ImageSize size{2000, 1200};
+    std::optional<double> speedMax;
+};
+
+enum class PlotType {
+    FlowrateVsParameter,  // Q +- stderr against a swept parameter, one curve per `curves` value
+    FlowrateVsAperture,   // the same data against A/d
+    BandVsParameter,      // band V and rho against a parameter, and counted Q beside J
+    VelocityDensity,      // V against rho: one dot per snapshot, time averages as circles
+};
+
+struct PlotOutputs {
+    PlotType type = PlotType::FlowrateVsParameter;
+    std::string x;        // a swept parameter (not for velocity_density / aperture)
+    std::string curves;   // optional second swept parameter: one curve per value
+    std::string file;     // PNG name; empty: derived from type and x
+    ImageSize size{1000, 700};
+};
+
 struct OutputsDef {
     std::string resultsFile = "results.h5";
+    std::optional<SnapshotOutputs> snapshots;
+    std::vector<PanelOutputs> panels;
+    std::vector<PlotOutputs> plots;
+
+    bool wantsFigures() const { return snapshots || !panels.empty() || !plots.empty(); }
 };
 
 // A validated experiment: a base scene, how each sample runs, the sweep

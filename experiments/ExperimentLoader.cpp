@@ -272,12 +272,173 @@ SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& p
     return axis;
 }
 
+ImageSize readSize(const Reader& r, const YAML::Node& n, const std::string& path) {
+    if (!n.IsSequence() || n.size() != 2) r.fail(n, path, "expected [width, height] in pixels");
+    return {int(r.integer(n[0], path + "[0]", 16, 16384)), int(r.integer(n[1], path + "[1]", 16, 16384))};
+}
+
+std::vector<int> readIndices(const Reader& r, const YAML::Node& n, const std::string& path) {
+    if (!n.IsSequence() || n.size() == 0) r.fail(n, path, "expected a non-empty list of indices");
+    std::vector<int> v;
+    for (std::size_t k = 0; k < n.size(); ++k)
+        v.push_back(int(r.integer(n[k], path + "[" + std::to_string(k) + "]", 0, 1000000)));
+    r.marks[path] = markOf(n);
+    return v;
+}
+
+SnapshotOutputs readSnapshots(const Reader& r, const YAML::Node& node) {
+    const std::string path = "outputs.snapshots";
+    r.expectMap(node, path, {"times", "every", "samples", "points", "size", "speed_max"});
+    SnapshotOutputs s;
+    if (bool(node["times"]) == bool(node["every"]))
+        r.fail(node, path, "give either 'times: [...]' or 'every: seconds'");
+    if (node["times"]) {
+        const YAML::Node& t = node["times"];
+        if (!t.IsSequence() || t.size() == 0) r.fail(t, path + ".times", "expected a non-empty list of times in s");
+        for (std::size_t k = 0; k < t.size(); ++k)
+            s.times.push_back(r.checked(t[k], path + ".times[" + std::to_string(k) + "]", ValueRule::NonNegative));
+        r.marks[path + ".times"] = markOf(t);
+    } else {
+        s.every = r.checked(node["every"], path + ".every", ValueRule::Positive);
+        r.marks[path + ".times"] = markOf(node["every"]);
+    }
+    if (node["samples"]) s.samples = readIndices(r, node["samples"], path + ".samples");
+    if (node["points"]) s.points = readIndices(r, node["points"], path + ".points");
+    if (node["size"]) s.size = readSize(r, node["size"], path + ".size");
+    if (node["speed_max"]) s.speedMax = r.checked(node["speed_max"], path + ".speed_max", ValueRule::Positive);
+    return s;
+}
+
+PanelOutputs readPanel(const Reader& r, const YAML::Node& node, const std::string& path) {
+    r.expectMap(node, path, {"time", "sample", "points", "size", "speed_max"});
+    PanelOutputs p;
+    if (node["time"]) p.time = r.checked(node["time"], path + ".time", ValueRule::NonNegative);
+    r.marks[path + ".time"] = markOf(node["time"] ? node["time"] : node);
+    if (node["sample"]) p.sample = int(r.integer(node["sample"], path + ".sample", 0, 1000000));
+    r.marks[path + ".sample"] = markOf(node["sample"] ? node["sample"] : node);
+    if (node["points"]) p.points = readIndices(r, node["points"], path + ".points");
+    if (node["size"]) p.size = readSize(r, node["size"], path + ".size");
+    if (node["speed_max"]) p.speedMax = r.checked(node["speed_max"], path + ".speed_max", ValueRule::Positive);
+    return p;
+}
+
+const std::vector<std::pair<std::string, PlotType>>& plotTypeNames() {
+    static const std::vector<std::pair<std::string, PlotType>> names = {
+        {"flowrate_vs_parameter", PlotType::FlowrateVsParameter},
+        {"flowrate_vs_aperture", PlotType::FlowrateVsAperture},
+        {"band_vs_parameter", PlotType::BandVsParameter},
+        {"velocity_density", PlotType::VelocityDensity},
+    };
+    return names;
+}
+
+}  // namespace
+
+std::string plotTypeName(PlotType type) {
+    for (const auto& [name, t] : plotTypeNames())
+        if (t == type) return name;
+    return "?";
+}
+
+namespace {
+
+PlotOutputs readPlot(const Reader& r, const YAML::Node& node, const std::string& path) {
+    r.expectMap(node, path, {"type", "x", "curves", "file", "size"});
+    PlotOutputs p;
+    if (!node["type"]) r.fail(node, path, "missing 'type'");
+    const std::string type = r.text(node["type"], path + ".type");
+    bool known = false;
+    std::string all;
+    for (const auto& [name, t] : plotTypeNames()) {
+        all += (all.empty() ? "" : ", ") + name;
+        if (name == type) p.type = t, known = true;
+    }
+    if (!known) r.fail(node["type"], path + ".type", "unknown plot type '" + type + "'; expected one of " + all);
+    if (node["x"]) p.x = r.text(node["x"], path + ".x");
+    if (node["curves"]) p.curves = r.text(node["curves"], path + ".curves");
+    if (node["file"]) {
+        p.file = r.text(node["file"], path + ".file");
+        if (p.file.find('/') != std::string::npos || p.file.size() < 5 ||
+            p.file.substr(p.file.size() - 4) != ".png")
+            r.fail(node["file"], path + ".file", "expected a plain file name ending in .png");
+    }
+    if (node["size"]) p.size = readSize(r, node["size"], path + ".size");
+    r.marks[path] = markOf(node);
+    return p;
+}
+
 void readOutputs(const Reader& r, const YAML::Node& node, OutputsDef& out) {
-    r.expectMap(node, "outputs", {"results"});
+    r.expectMap(node, "outputs", {"results", "snapshots", "panels", "plots"});
     if (node["results"]) {
         out.resultsFile = r.text(node["results"], "outputs.results");
         if (out.resultsFile.empty() || out.resultsFile.find('/') != std::string::npos)
             r.fail(node["results"], "outputs.results", "expected a plain file name such as results.h5");
+    }
+    if (node["snapshots"]) out.snapshots = readSnapshots(r, node["snapshots"]);
+    auto list = [&](const char* key) {
+        const YAML::Node& n = node[key];
+        if (!n.IsSequence()) r.fail(n, std::string("outputs.") + key, "expected a list");
+        return n;
+    };
+    if (node["panels"]) {
+        const YAML::Node n = list("panels");
+        for (std::size_t k = 0; k < n.size(); ++k)
+            out.panels.push_back(readPanel(r, n[k], "outputs.panels[" + std::to_string(k) + "]"));
+    }
+    if (node["plots"]) {
+        const YAML::Node n = list("plots");
+        for (std::size_t k = 0; k < n.size(); ++k)
+            out.plots.push_back(readPlot(r, n[k], "outputs.plots[" + std::to_string(k) + "]"));
+    }
+}
+
+// Checks of the outputs against the run and the sweep, which the command
+// line may change (--samples, --duration).
+void validateOutputs(const Experiment& e) {
+    Reader r(e.sourcePath);
+    auto at = [&](const std::string& path) {
+        auto it = e.marks.find(path);
+        return it != e.marks.end() ? it->second : SourceMark{};
+    };
+    auto checkIndices = [&](const std::vector<int>& v, int limit, const std::string& path, const char* what) {
+        for (int i : v)
+            if (i >= limit)
+                r.fail(at(path), path, std::string(what) + " " + std::to_string(i) + " does not exist; there are " +
+                                           std::to_string(limit));
+    };
+    auto checkTime = [&](double t, const std::string& path) {
+        if (t > e.run.duration)
+            r.fail(at(path), path, "time " + std::to_string(t) + " s is past run.duration (" +
+                                       std::to_string(e.run.duration) + " s)");
+    };
+    if (const auto& s = e.outputs.snapshots) {
+        for (double t : s->resolvedTimes(e.run.duration)) checkTime(t, "outputs.snapshots.times");
+        if (s->resolvedTimes(e.run.duration).size() > 100000)
+            r.fail(at("outputs.snapshots.times"), "outputs.snapshots.times", "more than 100000 frames per sample");
+        checkIndices(s->samples, e.run.samples, "outputs.snapshots.samples", "sample");
+        checkIndices(s->points, e.pointCount(), "outputs.snapshots.points", "point");
+    }
+    for (std::size_t k = 0; k < e.outputs.panels.size(); ++k) {
+        const PanelOutputs& p = e.outputs.panels[k];
+        const std::string path = "outputs.panels[" + std::to_string(k) + "]";
+        checkTime(p.time, path + ".time");
+        checkIndices({p.sample}, e.run.samples, path + ".sample", "sample");
+        checkIndices(p.points, e.pointCount(), path + ".points", "point");
+    }
+    auto swept = [&](const std::string& parameter) {
+        for (const SweepAxis& a : e.sweep)
+            if (a.parameter == parameter) return true;
+        return false;
+    };
+    for (std::size_t k = 0; k < e.outputs.plots.size(); ++k) {
+        const PlotOutputs& p = e.outputs.plots[k];
+        const std::string path = "outputs.plots[" + std::to_string(k) + "]";
+        const bool needsX = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::BandVsParameter;
+        if (needsX && p.x.empty()) r.fail(at(path), path + ".x", "missing: the swept parameter to plot against");
+        if (!p.x.empty() && !swept(p.x))
+            r.fail(at(path), path + ".x", "'" + p.x + "' is not a sweep parameter of this experiment");
+        if (!p.curves.empty() && (!swept(p.curves) || p.curves == p.x))
+            r.fail(at(path), path + ".curves", "'" + p.curves + "' is not another sweep parameter of this experiment");
     }
 }
 
@@ -326,6 +487,7 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
     if (root["outputs"]) readOutputs(r, root["outputs"], e.outputs);
     e.marks = r.marks;
     validatePoints(e);
+    validateOutputs(e);
     return e;
 }
 
@@ -352,6 +514,7 @@ void applyOverrides(Experiment& e, const RunOverrides& o) {
                              "expected a time longer than run.warmup (" + std::to_string(e.run.warmup) + " s)");
         e.run.duration = *o.duration;
     }
+    validateOutputs(e);
 }
 
 void validatePoints(const Experiment& e) {
@@ -474,8 +637,60 @@ std::string resolvedYaml(const Experiment& e) {
         }
         out << YAML::EndSeq;
     }
-    out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "results"
-        << YAML::Value << e.outputs.resultsFile << YAML::EndMap;
+    out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "results" << YAML::Value << e.outputs.resultsFile;
+    auto size = [&](const ImageSize& s) {
+        out << YAML::Flow << YAML::BeginSeq << s.width << s.height << YAML::EndSeq;
+    };
+    auto indices = [&](const char* key, const std::vector<int>& v) {
+        if (v.empty()) return;
+        out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (int i : v) out << i;
+        out << YAML::EndSeq;
+    };
+    if (const auto& s = e.outputs.snapshots) {
+        out << YAML::Key << "snapshots" << YAML::Value << YAML::BeginMap;
+        if (s->every) {
+            out << YAML::Key << "every" << YAML::Value << *s->every;
+        } else {
+            out << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            for (double t : s->times) out << t;
+            out << YAML::EndSeq;
+        }
+        indices("samples", s->samples);
+        indices("points", s->points);
+        out << YAML::Key << "size" << YAML::Value;
+        size(s->size);
+        if (s->speedMax) out << YAML::Key << "speed_max" << YAML::Value << *s->speedMax;
+        out << YAML::EndMap;
+    }
+    if (!e.outputs.panels.empty()) {
+        out << YAML::Key << "panels" << YAML::Value << YAML::BeginSeq;
+        for (const PanelOutputs& p : e.outputs.panels) {
+            out << YAML::BeginMap << YAML::Key << "time" << YAML::Value << p.time;
+            out << YAML::Key << "sample" << YAML::Value << p.sample;
+            indices("points", p.points);
+            out << YAML::Key << "size" << YAML::Value;
+            size(p.size);
+            if (p.speedMax) out << YAML::Key << "speed_max" << YAML::Value << *p.speedMax;
+            out << YAML::EndMap;
+        }
+        out << YAML::EndSeq;
+    }
+    if (!e.outputs.plots.empty()) {
+        out << YAML::Key << "plots" << YAML::Value << YAML::BeginSeq;
+        for (const PlotOutputs& p : e.outputs.plots) {
+            out << YAML::BeginMap << YAML::Key << "type" << YAML::Value << plotTypeName(p.type);
+            if (!p.x.empty()) out << YAML::Key << "x" << YAML::Value << p.x;
+            if (!p.curves.empty()) out << YAML::Key << "curves" << YAML::Value << p.curves;
+            if (!p.file.empty()) out << YAML::Key << "file" << YAML::Value << p.file;
+            out << YAML::Key << "size" << YAML::Value;
+            size(p.size);
+            out << YAML::EndMap;
+        }
+        out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }

@@ -23,6 +23,9 @@ void applyOverrides(Experiment& experiment, const RunOverrides& overrides);
 // neck, an explicit dt above the stability limit, an overdamped contact.
 void validatePoints(const Experiment& experiment);
 
+// "flowrate_vs_parameter", ... as written in YAML.
+std::string plotTypeName(PlotType type);
+
 // The experiment with every default filled in, as YAML: what actually ran.
 std::string resolvedYaml(const Experiment& experiment);
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -146,7 +147,64 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     strings(file, "/samples/failure", {P, S}, failure, "the guard's message for a failed sample, else empty");
 }
 
+std::vector<double> readDoubles(hid_t file, const std::string& path, const std::string& fileName,
+                                std::size_t expected) {
+    const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    if (set < 0) throw std::runtime_error(fileName + ": missing dataset " + path);
+    Handle closeSet(set, H5Dclose, path.c_str());
+    Handle space(H5Dget_space(set), H5Sclose, path.c_str());
+    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+    if (n < 0 || std::size_t(n) != expected)
+        throw std::runtime_error(fileName + ": " + path + " has " + std::to_string(n) + " values, expected " +
+                                 std::to_string(expected));
+    std::vector<double> v(expected);
+    if (expected) check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path);
+    return v;
+}
+
+std::string readStringAttribute(hid_t object, const char* name, const std::string& fileName) {
+    if (H5Aexists(object, name) <= 0) throw std::runtime_error(fileName + ": missing attribute " + name);
+    Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
+    Handle type(H5Aget_type(attr.id), H5Tclose, name);
+    std::string value(H5Tget_size(type.id), '\0');
+    Handle memType(H5Tcopy(H5T_C_S1), H5Tclose, name);
+    check(H5Tset_size(memType.id, value.size()), name);
+    check(H5Aread(attr.id, memType.id, value.data()), name);
+    value.resize(std::strlen(value.c_str()));
+    return value;
+}
+
 }  // namespace
+
+StoredResults readResults(const std::string& path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) throw std::runtime_error(path + ": cannot open as an HDF5 results file");
+    Handle file(id, H5Fclose, path.c_str());
+    if (H5Aexists(file.id, "complete") <= 0)
+        throw std::runtime_error(path + ": not a complete hopperlab results file (no 'complete' attribute)");
+    StoredResults r;
+    try {
+        r.experiment = parseExperiment(readStringAttribute(file.id, "experiment", path), path + " (experiment)");
+    } catch (const InputError& e) {
+        throw std::runtime_error(std::string("stored experiment does not load: ") + e.what());
+    }
+    const Experiment& e = r.experiment;
+    r.points = e.pointCount();
+    r.samples = e.run.samples;
+    r.snapshots = e.run.band.snapshots;
+    const std::size_t P = r.points, PS = P * r.samples, PSK = PS * r.snapshots;
+    r.flowrateMean = readDoubles(file.id, "/flowrate/mean", path, P);
+    r.flowrateStderr = readDoubles(file.id, "/flowrate/stderr", path, P);
+    r.flowrateSamples = readDoubles(file.id, "/flowrate/samples", path, PS);
+    r.apertureOverD = readDoubles(file.id, "/aperture_over_d", path, P);
+    r.bandDensity = readDoubles(file.id, "/band/density", path, PSK);
+    r.bandVelocity = readDoubles(file.id, "/band/velocity", path, PSK);
+    r.bandDensityMean = readDoubles(file.id, "/band/density_mean", path, P);
+    r.bandVelocityMean = readDoubles(file.id, "/band/velocity_mean", path, P);
+    r.hydrodynamicFlowrate = readDoubles(file.id, "/band/J", path, P);
+    return r;
+}
 
 void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     const std::string partial = path + ".partial";

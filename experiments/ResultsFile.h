@@ -3,6 +3,7 @@
 
 #include "Experiment.h"
 #include "Runner.h"
+#include "StoredResults.h"
 
 namespace hopperlab {
 
@@ -14,5 +15,9 @@ namespace hopperlab {
 // leaving any earlier file at `path` untouched.
 void writeResults(const std::string& path, const Experiment& experiment,
                   const ExperimentResult& result);
+
+// Reads a complete results file back. Throws std::runtime_error naming the
+// file and what is missing (an unfinished file has no `complete` attribute).
+StoredResults readResults(const std::string& path);
 
 }  // namespace hopperlab

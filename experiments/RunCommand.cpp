@@ -1,9 +1,13 @@
 #include <cstdio>
+#include <cstdlib>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include "Commands.h"
+#include "Figures.h"
+#include "FrameCapture.h"
 #include "ExperimentLoader.h"
 #include "Report.h"
 #include "ResultsFile.h"
@@ -32,6 +36,23 @@ static std::string prepareOutDir(const std::string& dir) {
     return dir;
 }
 
+// With HOPPERLAB_REPORT_LIBRARIES set, lists the graphics libraries mapped
+// into this process: the proof (tested) that a run without figures loads none.
+static void reportLoadedLibraries() {
+    if (!std::getenv("HOPPERLAB_REPORT_LIBRARIES")) return;
+    std::ifstream maps("/proc/self/maps");
+    std::set<std::string> seen;
+    for (std::string line; std::getline(maps, line);) {
+        const auto slash = line.find('/');
+        if (slash == std::string::npos) continue;
+        const std::string path = line.substr(slash);
+        for (const char* lib : {"libOSMesa", "libGL", "hopperlab_render", "libfreetype", "libpng", "libLLVM"})
+            if (path.find(lib) != std::string::npos && seen.insert(path).second)
+                std::fprintf(stderr, "loaded: %s\n", path.c_str());
+    }
+    if (seen.empty()) std::fprintf(stderr, "loaded: no graphics library\n");
+}
+
 int runCommand(const RunCommandArgs& args) {
     Experiment experiment;
     std::string outDir;
@@ -43,7 +64,22 @@ int runCommand(const RunCommandArgs& args) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
     }
+    // A figure-less run never loads the renderer (no GL library, no context);
+    // one with figures loads it before hours of simulation, not after.
+    if (experiment.outputs.wantsFigures()) {
+        try {
+            renderer();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "error: %s\n", e.what());
+            return kExitFailure;
+        }
+    }
+    FrameCapture capture(experiment);
     RunOptions options;
+    if (!capture.empty())
+        options.configureHooks = [&](int point, int sample, SampleHooks& hooks) {
+            capture.configure(point, sample, hooks);
+        };
     options.jobs = defaultJobs(args.jobs);
     options.progress = !args.quiet;
     std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d thread(s)\n",
@@ -55,10 +91,15 @@ int runCommand(const RunCommandArgs& args) {
         writeResults(resultsPath, experiment, result);
         printSummaryTable(stdout, experiment, result);
         std::printf("results: %s\n", resultsPath.c_str());
+        std::vector<std::string> figures = writeSnapshotFigures(experiment, capture, outDir);
+        if (!experiment.outputs.plots.empty())
+            for (const std::string& name : writePlots(readResults(resultsPath), outDir)) figures.push_back(name);
+        for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitFailure;
     }
+    reportLoadedLibraries();
     return kExitDone;
 }
 

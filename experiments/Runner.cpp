@@ -117,6 +117,7 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
             const int point = task / samples, sample = task % samples;
             SampleHooks hooks;
             if (options.progress) hooks.onProgress = [&](double s) { progress.addSimulated(s); };
+            if (options.configureHooks) options.configureHooks(point, sample, hooks);
             SampleResult& out = result.points[point].samples[sample];
             try {
                 out = runSample(result.points[point].scene, e.run,

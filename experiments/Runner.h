@@ -24,6 +24,8 @@ struct ExperimentResult {
 struct RunOptions {
     int jobs = 1;
     bool progress = true;  // a progress line on stderr
+    // Lets figures add frame hooks to chosen (point, sample) tasks.
+    std::function<void(int point, int sample, SampleHooks& hooks)> configureHooks;
 };
 
 // Runs every (point, sample) task on `jobs` threads. Each task's seed is

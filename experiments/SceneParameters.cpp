@@ -1,6 +1,7 @@
 #include "SceneParameters.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace hopperlab {
 
@@ -19,52 +20,52 @@ double obstacleValue(const SceneDef& s, double ObstacleDef::*member) {
 
 const std::vector<SceneParameter>& sceneParameters() {
     static const std::vector<SceneParameter> table = {
-        {"box.width", "m", ValueRule::Positive,
+        {"box.width", "box width", "Lx", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { s.hopper.boxWidth = v; },
          [](const SceneDef& s) { return s.hopper.boxWidth; }},
-        {"box.height", "m", ValueRule::Positive,
+        {"box.height", "box height", "Ly", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { s.hopper.boxHeight = v; },
          [](const SceneDef& s) { return s.hopper.boxHeight; }},
-        {"hopper.neck_width", "m", ValueRule::Positive,
+        {"hopper.neck_width", "neck width", "W", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { s.hopper.neckWidth = v; },
          [](const SceneDef& s) { return s.hopper.neckWidth; }},
-        {"hopper.angle", "deg", ValueRule::Angle,
+        {"hopper.angle", "hopper angle θ", "θ", "deg", ValueRule::Angle,
          [](SceneDef& s, double v) { s.hopper.angleDeg = v; },
          [](const SceneDef& s) { return s.hopper.angleDeg; }},
-        {"obstacle.diameter", "m", ValueRule::Positive,
+        {"obstacle.diameter", "obstacle diameter D", "D", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { obstacleOf(s).diameter = v; },
          [](const SceneDef& s) { return obstacleValue(s, &ObstacleDef::diameter); }},
-        {"obstacle.height", "m", ValueRule::Positive,
+        {"obstacle.height", "obstacle height H", "H", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { obstacleOf(s).height = v; },
          [](const SceneDef& s) { return obstacleValue(s, &ObstacleDef::height); }},
-        {"particles.count", "", ValueRule::Count,
+        {"particles.count", "particle count N", "N", "", ValueRule::Count,
          [](SceneDef& s, double v) { s.particles.count = int(v); },
          [](const SceneDef& s) { return double(s.particles.count); }},
-        {"particles.diameter", "m", ValueRule::Positive,
+        {"particles.diameter", "particle diameter d", "d", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { s.particles.diameter = v; },
          [](const SceneDef& s) { return s.particles.diameter; }},
-        {"particles.mass", "kg", ValueRule::Positive,
+        {"particles.mass", "particle mass m", "m", "kg", ValueRule::Positive,
          [](SceneDef& s, double v) { s.particles.mass = v; },
          [](const SceneDef& s) { return s.particles.mass; }},
-        {"particles.polydispersity", "", ValueRule::Fraction,
+        {"particles.polydispersity", "polydispersity", "polydispersity", "", ValueRule::Fraction,
          [](SceneDef& s, double v) { s.particles.polydispersity = v; },
          [](const SceneDef& s) { return s.particles.polydispersity; }},
-        {"contact.kn", "N/m", ValueRule::Positive,
+        {"contact.kn", "normal stiffness kn", "kn", "N/m", ValueRule::Positive,
          [](SceneDef& s, double v) { s.contact.kn = v; },
          [](const SceneDef& s) { return s.contact.kn; }},
-        {"contact.kt_over_kn", "", ValueRule::NonNegative,
+        {"contact.kt_over_kn", "kt / kn", "kt/kn", "", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.contact.ktOverKn = v; },
          [](const SceneDef& s) { return s.contact.ktOverKn; }},
-        {"contact.friction", "", ValueRule::NonNegative,
+        {"contact.friction", "friction coefficient μ", "μ", "", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.contact.friction = v; },
          [](const SceneDef& s) { return s.contact.friction; }},
-        {"contact.gamma_n", "1/s", ValueRule::NonNegative,
+        {"contact.gamma_n", "normal damping γn", "γn", "1/s", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.contact.gammaN = v; },
          [](const SceneDef& s) { return s.contact.gammaN; }},
-        {"contact.gamma_t", "1/s", ValueRule::NonNegative,
+        {"contact.gamma_t", "tangential damping γt", "γt", "1/s", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.contact.gammaT = v; },
          [](const SceneDef& s) { return s.contact.gammaT; }},
-        {"gravity", "m/s^2", ValueRule::NonNegative,
+        {"gravity", "gravity g", "g", "m/s^2", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.gravity = v; },
          [](const SceneDef& s) { return s.gravity; }},
     };
@@ -75,6 +76,27 @@ const SceneParameter* findSceneParameter(const std::string& path) {
     for (const SceneParameter& p : sceneParameters())
         if (path == p.path) return &p;
     return nullptr;
+}
+
+std::string captionFor(const std::string& path, const std::optional<double>& value) {
+    if (!value) return "no obstacle";
+    const SceneParameter* p = findSceneParameter(path);
+    std::ostringstream s;
+    s << (p ? p->symbol : path.c_str()) << " = " << *value;
+    const std::string unit = p ? p->unit : "";
+    if (unit == "deg")
+        s << "°";
+    else if (!unit.empty())
+        s << " " << unit;
+    return s.str();
+}
+
+std::string axisLabelFor(const std::string& path) {
+    const SceneParameter* p = findSceneParameter(path);
+    if (!p) return path;
+    const std::string unit = p->unit;
+    if (unit.empty()) return p->label;
+    return std::string(p->label) + " (" + (unit == "deg" ? "°" : unit) + ")";
 }
 
 std::string checkValue(ValueRule rule, double v) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ enum class ValueRule {
 
 struct SceneParameter {
     const char* path;
+    const char* label;   // for axes: "obstacle diameter D"
+    const char* symbol;  // for captions: "D"
     const char* unit;
     ValueRule rule;
     void (*set)(SceneDef&, double);
@@ -27,6 +30,11 @@ struct SceneParameter {
 
 const std::vector<SceneParameter>& sceneParameters();
 const SceneParameter* findSceneParameter(const std::string& path);
+
+// "D = 2 m", "θ = 30°", "N = 414", or "no obstacle" for a missing value.
+std::string captionFor(const std::string& path, const std::optional<double>& value);
+// "obstacle diameter D (m)".
+std::string axisLabelFor(const std::string& path);
 
 // An empty string when `value` satisfies `rule`, otherwise what was expected.
 std::string checkValue(ValueRule rule, double value);

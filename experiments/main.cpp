@@ -27,6 +27,11 @@ int main(int argc, char** argv) {
     checkCmd->add_option("--duration", check.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(CLI::PositiveNumber);
 
+    PlotCommandArgs plot;
+    auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");
+    plotCmd->add_option("results", plot.resultsFile, "results.h5 written by hopperlab run")->required();
+    plotCmd->add_option("--out", plot.outDir, "Output folder (default: the results file's folder)");
+
     BenchCommandArgs bench;
     auto* benchCmd = app.add_subcommand(
         "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
@@ -41,5 +46,6 @@ int main(int argc, char** argv) {
     }
     if (*runCmd) return runCommand(run);
     if (*checkCmd) return checkCommand(check);
+    if (*plotCmd) return plotCommand(plot);
     return benchCommand(bench);
 }

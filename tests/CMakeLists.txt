@@ -23,16 +23,19 @@ add_executable(experiment_tests
   experiments/SweepTest.cpp
   experiments/RunnerTest.cpp
   experiments/ResultsFileTest.cpp
-  experiments/CommandLineTest.cpp)
+  experiments/CommandLineTest.cpp
+  experiments/FigureTest.cpp
+  render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(experiment_tests PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(experiment_tests PRIVATE
   HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
-  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HOPPERLAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/assets/golden"
+  HOPPERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/experiments/output")
+target_include_directories(experiment_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
 add_dependencies(experiment_tests hopperlab)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND TARGET hopperlab_render)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

@@ -91,3 +91,67 @@ TEST_F(CommandLine, UnwritableOutputFolderIsBadInput) {
 
 }  // namespace
 }  // namespace hopperlab
+
+namespace hopperlab {
+namespace {
+
+const char* kFigureYaml = R"(
+name: tiny-figures
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep: {parameter: obstacle.diameter, values: [none, 2]}
+outputs:
+  snapshots: {every: 1, samples: [0], points: [1], size: [200, 400]}
+  panels: [{time: 2, sample: 1, size: [500, 400]}]
+  plots: [{type: flowrate_vs_parameter, x: obstacle.diameter}, {type: velocity_density}]
+)";
+
+TEST_F(CommandLine, RunWithoutFiguresLoadsNoGraphicsLibrary) {
+    const std::string file = write("tiny.yaml", testing::kTinyExperimentYaml);
+    const Outcome o = hopperlab("run " + file + " --quiet --out " + (dir / "out").string());
+    ASSERT_EQ(o.exitCode, 0) << o.output;
+    const std::string command = "HOPPERLAB_REPORT_LIBRARIES=1 " + std::string(HOPPERLAB_EXE) + " run " + file +
+                                " --quiet --out " + (dir / "out").string() + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    pclose(pipe);
+    EXPECT_NE(out.find("loaded: no graphics library"), std::string::npos) << out;
+    // Nor is any linked: the renderer is a module loaded only for figures.
+    FILE* ldd = popen(("ldd " + std::string(HOPPERLAB_EXE)).c_str(), "r");
+    std::string libs;
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, ldd)) libs.append(buf, n);
+    pclose(ldd);
+    EXPECT_EQ(libs.find("OSMesa"), std::string::npos) << libs;
+    EXPECT_EQ(libs.find("libGL"), std::string::npos) << libs;
+    EXPECT_EQ(libs.find("freetype"), std::string::npos) << libs;
+}
+
+TEST_F(CommandLine, RunWithFiguresWritesThemAndPlotRedrawsThePlotsFromTheFile) {
+    const std::string file = write("fig.yaml", kFigureYaml);
+    const fs::path out = dir / "out";
+    const Outcome o = hopperlab("run " + file + " --quiet --out " + out.string());
+    ASSERT_EQ(o.exitCode, 0) << o.output;
+    for (const char* name : {"snapshots/point001_sample000_t0000.000.png", "snapshots/point001_sample000_t0001.000.png",
+                             "snapshots/point001_sample000_t0002.000.png", "panel_sample001_t0002.000.png",
+                             "flowrate_vs_obstacle_diameter.png", "velocity_density.png"})
+        EXPECT_TRUE(fs::exists(out / name)) << name << "\n" << o.output;
+    EXPECT_FALSE(fs::exists(out / "snapshots/point000_sample000_t0001.000.png"));
+
+    const fs::path again = dir / "again";
+    const Outcome p = hopperlab("plot " + (out / "results.h5").string() + " --out " + again.string());
+    ASSERT_EQ(p.exitCode, 0) << p.output;
+    for (const char* name : {"flowrate_vs_obstacle_diameter.png", "velocity_density.png"}) {
+        std::ifstream a(out / name, std::ios::binary), b(again / name, std::ios::binary);
+        const std::string da((std::istreambuf_iterator<char>(a)), {}), db((std::istreambuf_iterator<char>(b)), {});
+        EXPECT_FALSE(da.empty());
+        EXPECT_EQ(da, db) << name;
+    }
+    EXPECT_EQ(hopperlab("plot " + (dir / "nothing.h5").string()).exitCode, 2);
+}
+
+}  // namespace
+}  // namespace hopperlab

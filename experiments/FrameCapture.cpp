@@ -1,0 +1,109 @@
+#include "FrameCapture.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "SceneParameters.h"
+
+namespace hopperlab {
+
+std::string pointCaption(const Experiment& e, int point) {
+    const std::vector<SweepValue> values = e.pointValues(point);
+    const bool hasObstacle = e.sceneAt(point).hopper.obstacle.has_value();
+    std::string caption;
+    bool saidNoObstacle = false;
+    for (std::size_t a = 0; a < e.sweep.size(); ++a) {
+        const bool obstacleAxis = e.sweep[a].parameter.rfind("obstacle.", 0) == 0;
+        // Without an obstacle its other dimensions mean nothing: say "no obstacle" once.
+        if (obstacleAxis && !hasObstacle) {
+            if (saidNoObstacle) continue;
+            saidNoObstacle = true;
+        }
+        const SweepValue v = obstacleAxis && !hasObstacle ? SweepValue{} : values[a];
+        caption += (caption.empty() ? "" : ", ") + captionFor(e.sweep[a].parameter, v);
+    }
+    return caption;
+}
+
+render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption) {
+    render::SnapshotFrame f;
+    f.boxWidth = hopper.def().boxWidth;
+    f.boxHeight = hopper.def().boxHeight;
+    const double Ly = f.boxHeight;
+    // Walls are stored unwrapped (a side wall may run past y = Ly); draw each
+    // piece and its image one period down so the box shows the whole wall.
+    for (const WallSegment& s : hopper.boundary().segments)
+        for (double shift : {0.0, -Ly}) {
+            const double y0 = s.a.y + shift, y1 = s.b.y + shift;
+            if (std::max(y0, y1) < 0.0 || std::min(y0, y1) > Ly) continue;
+            f.walls.push_back({s.a.x, y0, s.b.x, y1});
+        }
+    if (const auto& o = hopper.boundary().obstacle) f.obstacles.push_back({o->centre.x, o->centre.y, o->radius});
+    const Particles& p = world.particles();
+    f.x = p.x;
+    f.y = p.y;
+    f.radius = p.radius;
+    f.speed.resize(p.size());
+    for (int i = 0; i < p.size(); ++i) f.speed[i] = std::hypot(p.vx[i], p.vy[i]);
+    f.time = world.time();
+    f.caption = caption;
+    return f;
+}
+
+FrameCapture::FrameCapture(const Experiment& e) {
+    auto pointsOf = [&](const std::vector<int>& listed) {
+        std::vector<int> v = listed;
+        if (v.empty())
+            for (int k = 0; k < e.pointCount(); ++k) v.push_back(k);
+        return v;
+    };
+    if (const auto& s = e.outputs.snapshots)
+        for (int point : pointsOf(s->points))
+            for (int sample : s->samples)
+                for (double t : s->resolvedTimes(e.run.duration)) wanted_[{point, sample}].push_back(t);
+    for (const PanelOutputs& panel : e.outputs.panels)
+        for (int point : pointsOf(panel.points)) wanted_[{point, panel.sample}].push_back(panel.time);
+    for (auto& [key, times] : wanted_) {
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+    }
+    for (int k = 0; k < e.pointCount(); ++k) captions_.push_back(pointCaption(e, k));
+}
+
+void FrameCapture::configure(int point, int sample, SampleHooks& hooks) {
+    const auto it = wanted_.find({point, sample});
+    if (it == wanted_.end()) return;
+    hooks.frameTimes = it->second;
+    const std::string caption = captions_[point];
+    hooks.onFrame = [this, point, sample, caption](const World& world, const Hopper& hopper) {
+        render::SnapshotFrame frame = frameOf(world, hopper, caption);
+        std::lock_guard<std::mutex> lock(mutex_);
+        frames_[{point, sample}].push_back(std::move(frame));
+    };
+}
+
+const std::vector<render::SnapshotFrame>* FrameCapture::frames(int point, int sample) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = frames_.find({point, sample});
+    return it == frames_.end() ? nullptr : &it->second;
+}
+
+const render::SnapshotFrame* FrameCapture::frameAt(int point, int sample, double time) const {
+    const auto* list = frames(point, sample);
+    if (!list || list->empty()) return nullptr;
+    const render::SnapshotFrame* best = &list->front();
+    for (const auto& f : *list)
+        if (std::fabs(f.time - time) < std::fabs(best->time - time)) best = &f;
+    return best;
+}
+
+double FrameCapture::fastestSpeed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    double v = 0.0;
+    for (const auto& [key, list] : frames_)
+        for (const auto& f : list)
+            for (double s : f.speed) v = std::max(v, s);
+    return v;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,46 @@
+#pragma once
+#include <map>
+#include <mutex>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "Experiment.h"
+#include "RenderApi.h"
+#include "Sample.h"
+
+namespace hopperlab {
+
+// Copies the discs, walls and obstacle of a running sample into render
+// frames at the times the outputs ask for (snapshot series and panels).
+// Only the (point, sample) pairs that some figure uses get hooks, so a run
+// without figures pays nothing.
+class FrameCapture {
+public:
+    explicit FrameCapture(const Experiment& experiment);
+
+    bool empty() const { return wanted_.empty(); }
+    // Adds frame times and the copying hook for one task; thread-safe.
+    void configure(int point, int sample, SampleHooks& hooks);
+
+    // Frames of one (point, sample) in time order, with their times.
+    const std::vector<render::SnapshotFrame>* frames(int point, int sample) const;
+    // The frame of (point, sample) nearest to `time`, or null.
+    const render::SnapshotFrame* frameAt(int point, int sample, double time) const;
+    // The fastest disc in every frame captured, m/s.
+    double fastestSpeed() const;
+
+private:
+    std::map<std::pair<int, int>, std::vector<double>> wanted_;  // times per (point, sample)
+    std::map<std::pair<int, int>, std::vector<render::SnapshotFrame>> frames_;
+    std::vector<std::string> captions_;
+    mutable std::mutex mutex_;
+};
+
+// One instant of a world as a render frame.
+render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption);
+
+// "D = 2 m, θ = 30°" for a sweep point; "" for an experiment without sweep.
+std::string pointCaption(const Experiment& e, int point);
+
+}  // namespace hopperlab

@@ -1,0 +1,36 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "Commands.h"
+#include "Figures.h"
+#include "ResultsFile.h"
+
+namespace hopperlab {
+
+namespace fs = std::filesystem;
+
+// Redraws every plot of a results file from the file alone.
+int plotCommand(const PlotCommandArgs& args) {
+    StoredResults results;
+    try {
+        results = readResults(args.resultsFile);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    const std::string outDir =
+        args.outDir.empty() ? fs::path(args.resultsFile).parent_path().string() : args.outDir;
+    try {
+        fs::create_directories(outDir.empty() ? "." : outDir);
+        if (results.experiment.outputs.plots.empty())
+            std::printf("%s asks for no plots\n", args.resultsFile.c_str());
+        for (const std::string& name : writePlots(results, outDir.empty() ? "." : outDir))
+            std::printf("wrote %s\n", (fs::path(outDir) / name).string().c_str());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitFailure;
+    }
+    return kExitDone;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,22 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "Experiment.h"
+
+namespace hopperlab {
+
+// What the plots need, as read back from results.h5: the figures are always
+// drawn from the file, so `hopperlab plot` redraws exactly what `run` drew.
+struct StoredResults {
+    Experiment experiment;  // parsed from the file's `experiment` attribute
+    int points = 0, samples = 0, snapshots = 0;
+    std::vector<double> flowrateMean, flowrateStderr;  // [P], 1/s
+    std::vector<double> flowrateSamples;               // [P * S], NaN for failed samples
+    std::vector<double> apertureOverD;                 // [P]
+    std::vector<double> bandDensity, bandVelocity;     // [P * S * K]
+    std::vector<double> bandDensityMean, bandVelocityMean, hydrodynamicFlowrate;  // [P]
+    double neckWidth(int point) const { return experiment.sceneAt(point).hopper.neckWidth; }
+};
+
+}  // namespace hopperlab

@@ -1,0 +1,53 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "Canvas.h"
+
+namespace hopperlab::render {
+
+// How an entry's sample (the swatch left of its label) is drawn. Reference
+// and marker lines both get a horizontal swatch with their dash pattern:
+// dashes for a reference level, dash-dots for a vertical marker.
+enum class SwatchKind { Line, MarkerOnLine, Marker, Dots, Dashes };
+
+struct LegendEntry {
+    SwatchKind swatch = SwatchKind::Line;
+    std::string label;
+    Rgba color;
+    MarkerShape marker = MarkerShape::Circle;
+    bool openMarker = false;
+    std::vector<double> dashPattern;  // empty: solid
+};
+
+// Sizes shared by the plot and its legend, so swatches match the data.
+struct PlotStroke {
+    double lineWidth;
+    double markerRadius;
+    double markerStroke;
+    double dotRadius;
+};
+
+class PlotLegend {
+public:
+    PlotLegend(Canvas& canvas, std::vector<LegendEntry> entries, int fontSize, const PlotStroke& stroke);
+
+    bool empty() const { return entries_.empty(); }
+    double width() const { return width_; }
+    double height() const { return height_; }
+
+    // Where inside `area` the legend covers the fewest of `occupied` (data
+    // marks sampled in pixels), trying corners first; *covered gets that count.
+    Point bestPlacement(const Rect& area, const std::vector<Point>& occupied, int* covered) const;
+
+    void draw(Canvas& canvas, Point topLeft) const;
+
+private:
+    std::vector<LegendEntry> entries_;
+    int fontSize_;
+    PlotStroke stroke_;
+    double padding_, rowHeight_, swatchWidth_, gap_;
+    double width_ = 0.0, height_ = 0.0;
+};
+
+}  // namespace hopperlab::render

@@ -1,0 +1,394 @@
+#include "PlotRenderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "PlotLegend.h"
+#include "RenderError.h"
+#include "Ticks.h"
+
+namespace hopperlab::render {
+
+namespace {
+
+struct ResolvedSeries {
+    const Series* series;
+    Rgba color;
+    MarkerShape marker;
+};
+
+struct Range {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    void include(double v) {
+        if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    }
+};
+
+// Type sizes and strokes, all proportional to the figure so a small plot
+// is a scaled copy of a large one (19 px labels at 1000 x 700).
+struct Typography {
+    int tick, label, title, legend;
+    double margin, frame, tickLength, pad;
+    PlotStroke stroke;
+    std::vector<double> referenceDashes, markerDashes, seriesDashes;
+};
+
+Typography typography(const PlotSpec& spec) {
+    const double base = std::max(11.0, std::round(0.019 * std::min<double>(spec.width, 1.4 * spec.height)));
+    Typography t;
+    t.tick = static_cast<int>(base);
+    t.label = static_cast<int>(std::lround(1.1 * base));
+    t.title = static_cast<int>(std::lround(1.2 * base));
+    t.legend = static_cast<int>(std::lround(0.95 * base));
+    t.margin = std::round(0.8 * base);
+    t.frame = std::max(1.0, std::round(base / 12.0));
+    t.tickLength = std::round(0.4 * base);
+    t.pad = std::round(0.4 * base);
+    t.stroke.lineWidth = std::max(1.5, 0.11 * base);
+    t.stroke.markerRadius = std::round(0.36 * base);
+    t.stroke.markerStroke = std::max(1.5, 0.1 * base);
+    t.stroke.dotRadius = std::max(1.2, 0.1 * base);
+    t.referenceDashes = {0.6 * base, 0.35 * base};
+    t.markerDashes = {0.6 * base, 0.25 * base, 0.12 * base, 0.25 * base};
+    t.seriesDashes = {0.7 * base, 0.35 * base};
+    return t;
+}
+
+void validate(const PlotSpec& spec) {
+    if (spec.width < 200 || spec.height < 150) {
+        throw RenderError("plot: image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                          " is below 200x150");
+    }
+    for (size_t i = 0; i < spec.series.size(); ++i) {
+        const Series& s = spec.series[i];
+        const std::string name = "plot series " + std::to_string(i) + (s.label.empty() ? "" : " ('" + s.label + "')");
+        if (s.x.size() != s.y.size()) {
+            throw RenderError(name + ": x has " + std::to_string(s.x.size()) + " values, y has " +
+                              std::to_string(s.y.size()));
+        }
+        if (!s.yerr.empty() && s.yerr.size() != s.y.size()) {
+            throw RenderError(name + ": yerr has " + std::to_string(s.yerr.size()) + " values, y has " +
+                              std::to_string(s.y.size()));
+        }
+    }
+    const auto checkLimits = [](const std::optional<double>& lo, const std::optional<double>& hi, const char* axis) {
+        if (lo && hi && !(*lo < *hi)) throw RenderError(std::string("plot: ") + axis + " axis minimum must be below its maximum");
+    };
+    checkLimits(spec.xMin, spec.xMax, "x");
+    checkLimits(spec.yMin, spec.yMax, "y");
+}
+
+// Explicit indices are honoured; the others take the lowest indices no
+// explicit series uses, in order, so two curves never share a colour by accident.
+std::vector<ResolvedSeries> resolveStyles(const PlotSpec& spec) {
+    std::vector<int> usedColors, usedMarkers;
+    for (const Series& s : spec.series) {
+        if (s.colorIndex >= 0) usedColors.push_back(s.colorIndex % kPaletteSize);
+        if (s.markerIndex >= 0) usedMarkers.push_back(s.markerIndex % kMarkerShapeCount);
+    }
+    const auto nextFree = [](int& cursor, const std::vector<int>& used, int count) {
+        for (int tries = 0; tries < count; ++tries, ++cursor) {
+            if (std::find(used.begin(), used.end(), cursor % count) == used.end()) return cursor++ % count;
+        }
+        return cursor++ % count;
+    };
+    int colorCursor = 0, markerCursor = 0;
+    std::vector<ResolvedSeries> resolved;
+    for (const Series& s : spec.series) {
+        const int color = s.colorIndex >= 0 ? s.colorIndex : nextFree(colorCursor, usedColors, kPaletteSize);
+        const bool hasMarkers = s.kind == SeriesKind::MarkersWithLine || s.kind == SeriesKind::Markers;
+        const int marker = s.markerIndex >= 0 ? s.markerIndex
+                         : hasMarkers         ? nextFree(markerCursor, usedMarkers, kMarkerShapeCount)
+                                              : 0;
+        resolved.push_back({&s, paletteColor(color), static_cast<MarkerShape>(marker % kMarkerShapeCount)});
+    }
+    return resolved;
+}
+
+std::pair<double, double> axisLimits(Range range, std::optional<double> lo, std::optional<double> hi) {
+    if (!(range.lo <= range.hi)) range = {0.0, 1.0};
+    if (range.hi - range.lo < 1e-12 * std::max(1.0, std::abs(range.lo))) {
+        const double half = range.lo != 0.0 ? 0.1 * std::abs(range.lo) : 1.0;
+        range = {range.lo - half, range.hi + half};
+    }
+    const double pad = 0.05 * (range.hi - range.lo);
+    return {lo ? *lo : range.lo - pad, hi ? *hi : range.hi + pad};
+}
+
+struct Axes {
+    Rect area;                 // the framed plotting rectangle, whole pixels
+    double x0, x1, y0, y1;     // data limits
+    TickSet xTicks, yTicks;
+    Point map(double x, double y) const {
+        return {area.left + (x - x0) / (x1 - x0) * area.width(), area.top + (y1 - y) / (y1 - y0) * area.height()};
+    }
+};
+
+// Lays out the axes inside the image, leaving `reserveRight` pixels for an
+// outside legend. Tick labels decide the left margin, and the x tick count
+// drops until its labels no longer touch.
+Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::pair<double, double> xLimits,
+                std::pair<double, double> yLimits, double reserveRight) {
+    Axes axes;
+    std::tie(axes.x0, axes.x1) = xLimits;
+    std::tie(axes.y0, axes.y1) = yLimits;
+    const double top = t.margin + (spec.title.empty() ? 0.0 : canvas.lineHeight(t.title) + t.pad);
+    const double bottom = spec.height - t.margin - (spec.xLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) -
+                          canvas.lineHeight(t.tick) - t.pad - t.frame;
+    const int maxYTicks = std::max(3, static_cast<int>((bottom - top) / (2.8 * t.tick)));
+    axes.yTicks = niceTicks(axes.y0, axes.y1, maxYTicks);
+    double yLabelWidth = 0.0;
+    for (double v : axes.yTicks.values) {
+        yLabelWidth = std::max<double>(yLabelWidth, canvas.measure(formatTick(v, axes.yTicks), t.tick).width);
+    }
+    const double left = t.margin + (spec.yLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) +
+                        yLabelWidth + t.pad + t.frame;
+    double right = spec.width - t.margin - reserveRight - 0.5 * t.tick;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double plotWidth = right - left;
+        int maxXTicks = std::max(3, static_cast<int>(plotWidth / (4.5 * t.tick)));
+        for (;; --maxXTicks) {
+            axes.xTicks = niceTicks(axes.x0, axes.x1, maxXTicks);
+            double widest = 0.0;
+            for (double v : axes.xTicks.values) {
+                widest = std::max<double>(widest, canvas.measure(formatTick(v, axes.xTicks), t.tick).width);
+            }
+            const double stepPixels = axes.xTicks.step / (axes.x1 - axes.x0) * plotWidth;
+            if (widest + t.tick <= stepPixels || maxXTicks <= 2) break;
+        }
+        // The last label is centred on its tick and may overhang the frame.
+        if (axes.xTicks.values.empty() || reserveRight > 0.0) break;
+        const double last = axes.xTicks.values.back();
+        const double overhang = left + (last - axes.x0) / (axes.x1 - axes.x0) * plotWidth +
+                                0.5 * canvas.measure(formatTick(last, axes.xTicks), t.tick).width -
+                                (spec.width - t.margin);
+        if (overhang <= 0.0) break;
+        right -= overhang;
+    }
+    axes.area = {std::round(left), std::round(top), std::round(right), std::round(bottom)};
+    return axes;
+}
+
+bool finitePoint(const Series& s, size_t i) { return std::isfinite(s.x[i]) && std::isfinite(s.y[i]); }
+
+// Runs of consecutive finite points: a missing value breaks the line.
+std::vector<std::vector<Point>> polylines(const Series& s, const Axes& axes) {
+    std::vector<std::vector<Point>> runs(1);
+    for (size_t i = 0; i < s.x.size(); ++i) {
+        if (finitePoint(s, i)) runs.back().push_back(axes.map(s.x[i], s.y[i]));
+        else if (!runs.back().empty()) runs.emplace_back();
+    }
+    return runs;
+}
+
+// Pixel samples of everything drawn inside the axes, for legend placement.
+std::vector<Point> occupiedPixels(const PlotSpec& spec, const Axes& axes) {
+    std::vector<Point> points;
+    const auto sampleSegment = [&](Point a, Point b) {
+        const int n = std::max(1, static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 3.0));
+        for (int k = 0; k <= n; ++k) points.push_back({a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n});
+    };
+    for (const Series& s : spec.series) {
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!finitePoint(s, i)) continue;
+            points.push_back(axes.map(s.x[i], s.y[i]));
+            if (!s.yerr.empty() && std::isfinite(s.yerr[i])) {
+                sampleSegment(axes.map(s.x[i], s.y[i] - s.yerr[i]), axes.map(s.x[i], s.y[i] + s.yerr[i]));
+            }
+        }
+        if (s.kind == SeriesKind::MarkersWithLine || s.kind == SeriesKind::Line) {
+            for (const auto& run : polylines(s, axes)) {
+                for (size_t i = 1; i < run.size(); ++i) sampleSegment(run[i - 1], run[i]);
+            }
+        }
+    }
+    for (const ReferenceLine& line : spec.referenceLines) {
+        sampleSegment(axes.map(axes.x0, line.y), axes.map(axes.x1, line.y));
+    }
+    for (const VerticalMarker& marker : spec.verticalMarkers) {
+        sampleSegment(axes.map(marker.x, axes.y0), axes.map(marker.x, axes.y1));
+    }
+    return points;
+}
+
+std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<ResolvedSeries>& styles,
+                                       const Typography& t) {
+    std::vector<LegendEntry> entries;
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.label.empty()) continue;
+        LegendEntry entry;
+        entry.label = s.label;
+        entry.color = r.color;
+        entry.marker = r.marker;
+        entry.openMarker = s.fill == MarkerFill::Open;
+        switch (s.kind) {
+        case SeriesKind::MarkersWithLine: entry.swatch = SwatchKind::MarkerOnLine; break;
+        case SeriesKind::Markers: entry.swatch = SwatchKind::Marker; break;
+        case SeriesKind::Dots: entry.swatch = SwatchKind::Dots; break;
+        case SeriesKind::Line:
+            entry.swatch = SwatchKind::Line;
+            if (s.lineStyle == LineStyle::Dashed) entry.dashPattern = t.seriesDashes;
+            break;
+        }
+        entries.push_back(entry);
+    }
+    for (const ReferenceLine& line : spec.referenceLines) {
+        if (line.label.empty()) continue;
+        entries.push_back({SwatchKind::Dashes, line.label,
+                           line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey, MarkerShape::Circle,
+                           false, t.referenceDashes});
+    }
+    for (const VerticalMarker& marker : spec.verticalMarkers) {
+        if (marker.label.empty()) continue;
+        entries.push_back({SwatchKind::Dashes, marker.label,
+                           marker.colorIndex >= 0 ? paletteColor(marker.colorIndex) : kDarkGrey,
+                           MarkerShape::Circle, false, t.markerDashes});
+    }
+    return entries;
+}
+
+void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSeries>& styles, const Axes& axes,
+              const Typography& t) {
+    const PlotStroke& st = t.stroke;
+    for (const ReferenceLine& line : spec.referenceLines) {
+        const Rgba color = line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey;
+        canvas.dashedPolyline({axes.map(axes.x0, line.y), axes.map(axes.x1, line.y)}, st.lineWidth, color,
+                              t.referenceDashes);
+    }
+    for (const VerticalMarker& marker : spec.verticalMarkers) {
+        const Rgba color = marker.colorIndex >= 0 ? paletteColor(marker.colorIndex) : kDarkGrey;
+        canvas.dashedPolyline({axes.map(marker.x, axes.y1), axes.map(marker.x, axes.y0)}, st.lineWidth, color,
+                              t.markerDashes);
+    }
+    // Clouds first so curves and markers stay readable on top of them.
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.kind != SeriesKind::Dots) continue;
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (finitePoint(s, i)) canvas.disc(axes.map(s.x[i], s.y[i]), st.dotRadius, withAlpha(r.color, 0.5));
+        }
+    }
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.kind != SeriesKind::MarkersWithLine && s.kind != SeriesKind::Line) continue;
+        for (const auto& run : polylines(s, axes)) {
+            if (s.lineStyle == LineStyle::Dashed) canvas.dashedPolyline(run, st.lineWidth, r.color, t.seriesDashes);
+            else canvas.polyline(run, st.lineWidth, r.color);
+        }
+    }
+    const double capHalf = 0.7 * st.markerRadius;
+    const double errorWidth = std::max(1.2, 0.75 * st.lineWidth);
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.yerr.empty() || s.kind == SeriesKind::Line) continue;
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!finitePoint(s, i) || !std::isfinite(s.yerr[i]) || s.yerr[i] <= 0.0) continue;
+            const Point low = axes.map(s.x[i], s.y[i] - s.yerr[i]), high = axes.map(s.x[i], s.y[i] + s.yerr[i]);
+            canvas.line(low, high, errorWidth, r.color, Cap::Butt);
+            for (const Point end : {low, high}) {
+                canvas.line({end.x - capHalf, end.y}, {end.x + capHalf, end.y}, errorWidth, r.color, Cap::Butt);
+            }
+        }
+    }
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.kind != SeriesKind::MarkersWithLine && s.kind != SeriesKind::Markers) continue;
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!finitePoint(s, i)) continue;
+            canvas.marker(r.marker, axes.map(s.x[i], s.y[i]), st.markerRadius, s.fill == MarkerFill::Open,
+                          st.markerStroke, r.color);
+        }
+    }
+}
+
+void drawFrameAndTicks(Canvas& canvas, const Axes& axes, const Typography& t) {
+    const Rect& a = axes.area;
+    const double f = t.frame;
+    canvas.fillRect({a.left - f, a.top - f, a.right + f, a.top}, kInk);
+    canvas.fillRect({a.left - f, a.bottom, a.right + f, a.bottom + f}, kInk);
+    canvas.fillRect({a.left - f, a.top, a.left, a.bottom}, kInk);
+    canvas.fillRect({a.right, a.top, a.right + f, a.bottom}, kInk);
+    // Inward ticks on all four sides, snapped to whole pixels so they stay sharp.
+    for (double v : axes.xTicks.values) {
+        const double x = std::round(axes.map(v, axes.y0).x - 0.5 * f);
+        canvas.fillRect({x, a.bottom - t.tickLength, x + f, a.bottom}, kInk);
+        canvas.fillRect({x, a.top, x + f, a.top + t.tickLength}, kInk);
+        canvas.text(formatTick(v, axes.xTicks), t.tick, {x + 0.5 * f, a.bottom + f + t.pad}, HAlign::Center,
+                    VAlign::Top, kInk);
+    }
+    for (double v : axes.yTicks.values) {
+        const double y = std::round(axes.map(axes.x0, v).y - 0.5 * f);
+        canvas.fillRect({a.left, y, a.left + t.tickLength, y + f}, kInk);
+        canvas.fillRect({a.right - t.tickLength, y, a.right, y + f}, kInk);
+        canvas.text(formatTick(v, axes.yTicks), t.tick, {a.left - f - t.pad, y + 0.5 * f}, HAlign::Right,
+                    VAlign::Middle, kInk);
+    }
+}
+
+}  // namespace
+
+Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
+    validate(spec);
+    const Typography t = typography(spec);
+    const std::vector<ResolvedSeries> styles = resolveStyles(spec);
+    Canvas canvas = renderer.beginImage(spec.width, spec.height);
+
+    Range xRange, yRange;
+    for (const Series& s : spec.series) {
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!finitePoint(s, i)) continue;
+            xRange.include(s.x[i]);
+            const double e = !s.yerr.empty() && std::isfinite(s.yerr[i]) ? std::abs(s.yerr[i]) : 0.0;
+            yRange.include(s.y[i] - e);
+            yRange.include(s.y[i] + e);
+        }
+    }
+    for (const ReferenceLine& line : spec.referenceLines) yRange.include(line.y);
+    for (const VerticalMarker& marker : spec.verticalMarkers) xRange.include(marker.x);
+    const auto xLimits = axisLimits(xRange, spec.xMin, spec.xMax);
+    const auto yLimits = axisLimits(yRange, spec.yMin, spec.yMax);
+    // One given limit can land beyond all the data on the other side.
+    for (const auto& [limits, axis] : {std::pair{xLimits, "x"}, std::pair{yLimits, "y"}}) {
+        if (!(limits.first < limits.second) || !std::isfinite(limits.first) || !std::isfinite(limits.second)) {
+            throw RenderError(std::string("plot: the ") + axis + " axis limits leave an empty range");
+        }
+    }
+
+    const PlotLegend legend(canvas, legendEntries(spec, styles, t), t.legend, t.stroke);
+    Axes axes = layoutAxes(canvas, spec, t, xLimits, yLimits, 0.0);
+    Point legendAt{};
+    if (!legend.empty()) {
+        int covered = 0;
+        legendAt = legend.bestPlacement(axes.area, occupiedPixels(spec, axes), &covered);
+        // No free corner: move the legend beside the axes rather than over data.
+        if (covered > 0) {
+            axes = layoutAxes(canvas, spec, t, xLimits, yLimits, legend.width() + t.margin);
+            legendAt = {axes.area.right + t.frame + t.margin, axes.area.top};
+        }
+    }
+
+    canvas.setClip(axes.area);
+    drawData(canvas, spec, styles, axes, t);
+    canvas.clearClip();
+    drawFrameAndTicks(canvas, axes, t);
+
+    const double middleX = 0.5 * (axes.area.left + axes.area.right);
+    if (!spec.title.empty()) canvas.text(spec.title, t.title, {middleX, t.margin}, HAlign::Center, VAlign::Top, kInk);
+    if (!spec.xLabel.empty()) {
+        canvas.text(spec.xLabel, t.label, {middleX, spec.height - t.margin}, HAlign::Center, VAlign::Bottom, kInk);
+    }
+    if (!spec.yLabel.empty()) {
+        canvas.text(spec.yLabel, t.label, {t.margin, 0.5 * (axes.area.top + axes.area.bottom)}, HAlign::Center,
+                    VAlign::Top, kInk, TextDirection::Up);
+    }
+    if (!legend.empty()) legend.draw(canvas, legendAt);
+    return canvas.finish();
+}
+
+}  // namespace hopperlab::render

@@ -1,0 +1,181 @@
+#pragma once
+// The renderer's whole public surface: plain data in, RGBA pixels out.
+//
+// The renderer lives in a separately loaded module (libhopperlab_render.so)
+// so that a run which asks for no figure loads no GL library and creates no
+// GL context (SPEC section 5). Callers get the function table below through
+// loadRenderModule() in RenderModule.h; this header therefore carries no GL,
+// FreeType or libpng type, only standard C++ values.
+//
+// Every function reports failure by returning false and writing a readable
+// message to *error (error may be null). Nothing throws across the module
+// boundary. The functions serialise on one internal lock, so they may be
+// called from any thread, one drawing at a time; the OSMesa context is
+// created on the first drawing call and reused (resized) for later ones.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hopperlab::render {
+
+// Bumped whenever a struct below or the Api table changes layout; the loader
+// refuses a module built against another version.
+inline constexpr std::uint32_t kRenderApiVersion = 1;
+
+// Scenes are in SI units (metres, m/s, seconds) with y pointing up.
+
+struct Segment {
+    double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
+struct Disc {
+    double x = 0.0, y = 0.0, radius = 0.0;
+};
+
+// One instant of one scene. The domain is [0, boxWidth] x [0, boxHeight];
+// particles are drawn where they are and clipped to the box, so a disc that
+// straddles the periodic edge y = 0 / y = boxHeight shows only its inside part.
+// x, y, radius and speed are parallel arrays (one entry per particle).
+struct SnapshotFrame {
+    double boxWidth = 12.0;
+    double boxHeight = 32.0;
+    std::vector<Segment> walls;    // hopper and side walls, drawn as thick dark lines
+    std::vector<Disc> obstacles;   // drawn as grey discs
+    std::vector<double> x, y, radius, speed;
+    double time = 0.0;             // shown as "t = 20.0 s"
+    std::string caption;           // shown above the scene, e.g. "D = 2 m"
+};
+
+struct SnapshotStyle {
+    int width = 1600;              // image size in pixels
+    int height = 1200;
+    // Speed range mapped onto the colour map; speeds outside are clamped.
+    // speedMax <= speedMin picks [0, a round number above the largest speed].
+    double speedMin = 0.0;
+    double speedMax = 0.0;
+    std::string colorMap = "viridis";  // assets/colormaps/<name>.csv
+};
+
+// Where a scene landed in the image, so callers (and tests) can map a point
+// of the world to pixels: column = left + x * pixelsPerMetre,
+// row = top + (boxHeight - y) * pixelsPerMetre, in continuous pixel
+// coordinates (pixel (i, j) covers [i, i+1) x [j, j+1)).
+struct SceneRect {
+    double left = 0.0;
+    double top = 0.0;
+    double pixelsPerMetre = 0.0;
+};
+
+struct SnapshotLayout {
+    std::vector<SceneRect> scenes;  // one per frame, in input order
+};
+
+// 8-bit RGBA, rows top to bottom, rgba.size() == 4 * width * height.
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+
+enum class SeriesKind {
+    MarkersWithLine,  // markers joined by a line, with error bars if yerr is given
+    Markers,          // markers only (with error bars if given), e.g. time averages
+    Dots,             // small translucent dots, e.g. one per band snapshot
+    Line,             // a line only, e.g. a fit
+};
+
+enum class MarkerFill { Filled, Open };
+enum class LineStyle { Solid, Dashed };
+
+struct Series {
+    SeriesKind kind = SeriesKind::MarkersWithLine;
+    std::string label;          // legend text; empty keeps the series out of the legend
+    std::vector<double> x, y;
+    std::vector<double> yerr;   // empty, or one half-width per point (e.g. standard error)
+    int colorIndex = -1;        // into the colour-blind-safe palette; -1: next free colour
+    int markerIndex = -1;       // circle, square, triangle, diamond, inverted triangle; -1: next
+    MarkerFill fill = MarkerFill::Filled;
+    LineStyle lineStyle = LineStyle::Solid;
+};
+
+// A horizontal dashed line across the plot, e.g. the no-obstacle flowrate.
+struct ReferenceLine {
+    double y = 0.0;
+    std::string label;
+    int colorIndex = -1;        // -1: dark grey
+};
+
+// A vertical dash-dotted line, e.g. a fitted breakpoint (critical density).
+struct VerticalMarker {
+    double x = 0.0;
+    std::string label;
+    int colorIndex = -1;        // -1: dark grey
+};
+
+// Axis limits default to the data (error bars and reference lines included)
+// plus a small margin; ticks sit at round numbers (1, 2, 2.5, 5 x 10^k).
+// Text is UTF-8 and may use Greek letters, superscripts, ± etc.
+struct PlotSpec {
+    int width = 1000;
+    int height = 700;
+    std::string title;
+    std::string xLabel;         // with unit, e.g. "obstacle diameter D (m)"
+    std::string yLabel;         // e.g. "flowrate Q (s⁻¹)"
+    std::vector<Series> series;
+    std::vector<ReferenceLine> referenceLines;
+    std::vector<VerticalMarker> verticalMarkers;
+    std::optional<double> xMin, xMax, yMin, yMax;
+};
+
+// Lines of text on a white image; the figures' text path on its own (used to
+// check glyph rendering, and handy for title cards).
+struct TextSpec {
+    int width = 800;
+    int height = 200;
+    int pixelSize = 24;         // font size (em height) in pixels
+    std::vector<std::string> lines;
+};
+
+// The table the module hands out.
+struct Api {
+    std::uint32_t version;      // == kRenderApiVersion
+    std::uint32_t structSize;   // == sizeof(Api)
+
+    // One scene: discs coloured by speed, walls, obstacles, caption, time and
+    // a colour bar "speed (m/s)" beside the box. layout may be null.
+    bool (*snapshot)(const SnapshotFrame& frame, const SnapshotStyle& style, Image* image,
+                     SnapshotLayout* layout, std::string* error);
+
+    // Several scenes side by side at one size and one speed scale, each
+    // captioned, sharing one colour bar. layout may be null.
+    bool (*panel)(const std::vector<SnapshotFrame>& frames, const SnapshotStyle& style,
+                  Image* image, SnapshotLayout* layout, std::string* error);
+
+    bool (*plot)(const PlotSpec& spec, Image* image, std::string* error);
+
+    bool (*text)(const TextSpec& spec, Image* image, std::string* error);
+
+    // Writes to a temporary file in the same folder and rename()s it into
+    // place, so `path` is either the old file or the complete new one. On
+    // failure returns false with the path and the errno text.
+    bool (*writePng)(const std::string& path, const Image& image, std::string* error);
+
+    // Reads any PNG as 8-bit RGBA.
+    bool (*readPng)(const std::string& path, Image* image, std::string* error);
+
+    // The colour a scalar t in [0, 1] gets from a named colour map (clamped),
+    // exactly as the snapshot draws it.
+    bool (*colorMapLookup)(const std::string& name, double t, std::array<std::uint8_t, 3>* rgb,
+                           std::string* error);
+
+    // GL_RENDERER / GL_VERSION of the offscreen context (creates it).
+    bool (*rendererInfo)(std::string* info, std::string* error);
+};
+
+}  // namespace hopperlab::render
+
+// The module's single exported symbol.
+extern "C" const hopperlab::render::Api* hopperlab_render_api();

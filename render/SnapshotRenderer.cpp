@@ -1,0 +1,162 @@
+#include "SnapshotRenderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ColorBar.h"
+#include "RenderError.h"
+#include "Ticks.h"
+
+namespace hopperlab::render {
+
+namespace {
+
+void validate(const std::vector<SnapshotFrame>& frames, const SnapshotStyle& style) {
+    if (frames.empty()) throw RenderError("snapshot: no scene to draw");
+    if (style.width < 64 || style.height < 64) {
+        throw RenderError("snapshot: image size " + std::to_string(style.width) + "x" +
+                          std::to_string(style.height) + " is below 64x64");
+    }
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const SnapshotFrame& frame = frames[i];
+        const std::string which = frames.size() > 1 ? "snapshot scene " + std::to_string(i) + ": " : "snapshot: ";
+        if (!(frame.boxWidth > 0.0 && frame.boxHeight > 0.0 && std::isfinite(frame.boxWidth) &&
+              std::isfinite(frame.boxHeight))) {
+            throw RenderError(which + "box must have a positive, finite width and height");
+        }
+        const size_t n = frame.x.size();
+        if (frame.y.size() != n || frame.radius.size() != n || frame.speed.size() != n) {
+            throw RenderError(which + "x, y, radius and speed must have one entry per particle (sizes " +
+                              std::to_string(frame.x.size()) + ", " + std::to_string(frame.y.size()) + ", " +
+                              std::to_string(frame.radius.size()) + ", " + std::to_string(frame.speed.size()) +
+                              ")");
+        }
+    }
+}
+
+// The colour scale: the style's, or 0 to a round number above the fastest particle.
+std::pair<double, double> speedRange(const std::vector<SnapshotFrame>& frames, const SnapshotStyle& style) {
+    if (style.speedMax > style.speedMin && std::isfinite(style.speedMin) && std::isfinite(style.speedMax)) {
+        return {style.speedMin, style.speedMax};
+    }
+    double fastest = 0.0;
+    for (const SnapshotFrame& frame : frames) {
+        for (double speed : frame.speed) {
+            if (std::isfinite(speed)) fastest = std::max(fastest, speed);
+        }
+    }
+    return {0.0, fastest > 0.0 ? niceCeil(fastest) : 1.0};
+}
+
+std::string timeLabel(double time) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "t = %.1f s", time);
+    return buffer;
+}
+
+Rgba rgba(const std::array<std::uint8_t, 3>& rgb) { return {rgb[0], rgb[1], rgb[2], 255}; }
+
+void drawScene(Canvas& canvas, const SnapshotFrame& frame, const SceneRect& scene, const ColorMap& map,
+               double speedMin, double speedMax) {
+    const double s = scene.pixelsPerMetre;
+    const auto toPixels = [&](double x, double y) {
+        return Point{scene.left + x * s, scene.top + (frame.boxHeight - y) * s};
+    };
+    const Rect box{scene.left, scene.top, scene.left + frame.boxWidth * s, scene.top + frame.boxHeight * s};
+
+    // The periodic top and bottom edges are not walls; a thin grey frame
+    // marks the domain without suggesting one.
+    canvas.fillRect({box.left - 1, box.top - 1, box.right + 1, box.top}, kLightGrey);
+    canvas.fillRect({box.left - 1, box.bottom, box.right + 1, box.bottom + 1}, kLightGrey);
+    canvas.fillRect({box.left - 1, box.top, box.left, box.bottom}, kLightGrey);
+    canvas.fillRect({box.right, box.top, box.right + 1, box.bottom}, kLightGrey);
+
+    canvas.setClip(box);
+    for (size_t i = 0; i < frame.x.size(); ++i) {
+        if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i]) || !(frame.radius[i] > 0.0)) continue;
+        const double t = (frame.speed[i] - speedMin) / (speedMax - speedMin);
+        canvas.disc(toPixels(frame.x[i], frame.y[i]), frame.radius[i] * s, rgba(map.at(t)));
+    }
+    for (const Disc& obstacle : frame.obstacles) {
+        const Point centre = toPixels(obstacle.x, obstacle.y);
+        canvas.disc(centre, obstacle.radius * s, kDarkGrey);
+        canvas.disc(centre, obstacle.radius * s - 1.5, kMidGrey);
+    }
+    // Walls keep their full thickness where they run along the side edges
+    // but stop at the periodic edges, where the box continues.
+    const double wallWidth = std::max(3.0, 0.1 * s);
+    canvas.setClip({box.left - wallWidth, box.top, box.right + wallWidth, box.bottom});
+    for (const Segment& wall : frame.walls) {
+        canvas.line(toPixels(wall.x0, wall.y0), toPixels(wall.x1, wall.y1), wallWidth, kInk, Cap::Round);
+    }
+    canvas.clearClip();
+}
+
+}  // namespace
+
+Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames, const SnapshotStyle& style,
+                   SnapshotLayout* layout) {
+    validate(frames, style);
+    const ColorMap& map = renderer.colorMap(style.colorMap);
+    const auto [speedMin, speedMax] = speedRange(frames, style);
+    Canvas canvas = renderer.beginImage(style.width, style.height);
+
+    // Type scales with the image height: 24 px at 1200 rows.
+    const int fontSize = std::max(11, static_cast<int>(std::lround(0.02 * style.height)));
+    const int captionSize = static_cast<int>(std::lround(1.1 * fontSize));
+    const double margin = std::round(0.025 * std::min(style.width, style.height));
+    const bool anyCaption = std::any_of(frames.begin(), frames.end(), [](const auto& f) { return !f.caption.empty(); });
+    const bool sameTime = std::all_of(frames.begin(), frames.end(), [&](const auto& f) { return f.time == frames[0].time; });
+    const double captionBand = anyCaption ? canvas.lineHeight(captionSize) + 0.4 * fontSize : 0.0;
+    const double timeBand = canvas.lineHeight(fontSize) + 0.4 * fontSize;
+    const double sceneGap = std::round(1.5 * fontSize);
+    const double barGap = std::round(1.5 * fontSize);
+
+    const double availableHeight = style.height - 2 * margin - captionBand - timeBand;
+    double totalBoxWidth = 0.0, tallest = 0.0;
+    for (const SnapshotFrame& frame : frames) {
+        totalBoxWidth += frame.boxWidth;
+        tallest = std::max(tallest, frame.boxHeight);
+    }
+    // The bar's width depends on its labels, which depend on its height:
+    // size the bar for the height-limited scale, then check the width.
+    double scale = availableHeight / tallest;
+    const ColorBar probe(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale);
+    const double fixedWidth = 2 * margin + (frames.size() - 1) * sceneGap + barGap + probe.width();
+    scale = std::min(scale, (style.width - fixedWidth) / totalBoxWidth);
+    if (!(scale > 0.0)) throw RenderError("snapshot: image too narrow for the scenes and the colour bar");
+    const ColorBar colorBar(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale);
+
+    const double groupWidth = totalBoxWidth * scale + (frames.size() - 1) * sceneGap + barGap + colorBar.width();
+    const double sceneTop = std::round(margin + captionBand + 0.5 * (availableHeight - tallest * scale));
+    double left = std::round(0.5 * (style.width - groupWidth));
+    SnapshotLayout placed;
+    for (const SnapshotFrame& frame : frames) {
+        // Shorter boxes share the tallest one's bottom edge.
+        const SceneRect scene{left, sceneTop + (tallest - frame.boxHeight) * scale, scale};
+        drawScene(canvas, frame, scene, map, speedMin, speedMax);
+        const double centreX = left + 0.5 * frame.boxWidth * scale;
+        if (!frame.caption.empty()) {
+            canvas.text(frame.caption, captionSize, {centreX, scene.top - 0.4 * fontSize}, HAlign::Center,
+                        VAlign::Bottom, kInk);
+        }
+        if (!sameTime) {
+            canvas.text(timeLabel(frame.time), fontSize, {centreX, sceneTop + tallest * scale + 0.4 * fontSize},
+                        HAlign::Center, VAlign::Top, kInk);
+        }
+        placed.scenes.push_back(scene);
+        left += frame.boxWidth * scale + sceneGap;
+    }
+    const double scenesRight = left - sceneGap;
+    if (sameTime) {
+        const double centreX = 0.5 * (std::round(0.5 * (style.width - groupWidth)) + scenesRight);
+        canvas.text(timeLabel(frames[0].time), fontSize, {centreX, sceneTop + tallest * scale + 0.4 * fontSize},
+                    HAlign::Center, VAlign::Top, kInk);
+    }
+    colorBar.draw(canvas, map, {scenesRight + barGap, sceneTop + 0.2 * tallest * scale});
+    if (layout != nullptr) *layout = std::move(placed);
+    return canvas.finish();
+}
+
+}  // namespace hopperlab::render

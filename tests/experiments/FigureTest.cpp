@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "ExperimentLoader.h"
+#include "Figures.h"
+#include "GoldenImage.h"
+
+namespace hopperlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A D x theta sweep with made-up but smooth results: a flowrate peak over D
+// above the no-obstacle level, and a band whose velocity falls with density.
+StoredResults syntheticResults() {
+    StoredResults r;
+    r.experiment = parseExperiment(R"(
+name: figures
+scene: {obstacle: {diameter: 2, height: 3}}
+run: {samples: 4, band: {snapshots: 30}}
+sweep:
+  - {parameter: hopper.angle, values: [30, 45]}
+  - {parameter: obstacle.diameter, values: [none, 1.0, 1.5, 2.0, 2.5]}
+outputs:
+  plots:
+    - {type: flowrate_vs_parameter, x: obstacle.diameter, curves: hopper.angle}
+    - {type: flowrate_vs_aperture, curves: hopper.angle}
+    - {type: band_vs_parameter, x: obstacle.diameter}
+    - {type: velocity_density}
+)",
+                                   "figures.yaml");
+    const Experiment& e = r.experiment;
+    r.points = e.pointCount();
+    r.samples = 4;
+    r.snapshots = 30;
+    for (int k = 0; k < r.points; ++k) {
+        const SceneDef s = e.sceneAt(k);
+        const double base = s.hopper.angleDeg == 30 ? 110.0 : 95.0;
+        const double D = s.hopper.obstacle ? s.hopper.obstacle->diameter : 0.0;
+        const double q = s.hopper.obstacle ? base + 8.0 * std::exp(-std::pow(D - 1.6, 2) / 0.3) - 3.0 : base;
+        r.flowrateMean.push_back(q);
+        r.flowrateStderr.push_back(0.8 + 0.2 * D);
+        r.apertureOverD.push_back(Hopper(s.hopper).aperture() / 0.317);
+        double rhoSum = 0, vSum = 0;
+        for (int j = 0; j < r.samples; ++j) {
+            r.flowrateSamples.push_back(q + (j - 1.5));
+            for (int b = 0; b < r.snapshots; ++b) {
+                const double rho = 5.0 * ((b * 7 + j * 3 + k) % 6);
+                const double v = 9.0 - 0.15 * rho + 0.3 * std::sin(b + j + k);
+                r.bandDensity.push_back(rho);
+                r.bandVelocity.push_back(rho > 0 ? v : NAN);
+                rhoSum += rho;
+                if (rho > 0) vSum += v;
+            }
+        }
+        r.bandDensityMean.push_back(rhoSum / (r.samples * r.snapshots));
+        r.bandVelocityMean.push_back(vSum / (r.samples * r.snapshots * 5.0 / 6.0));
+        r.hydrodynamicFlowrate.push_back(q - 1.0 - 0.5 * D);
+    }
+    return r;
+}
+
+TEST(Figures, EveryPlotTypeMatchesItsGolden) {
+    const fs::path dir = fs::temp_directory_path() / ("hopperlab-figures-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::vector<std::string> written = writePlots(syntheticResults(), dir.string());
+    const std::vector<std::string> expected = {
+        "flowrate_vs_obstacle_diameter.png", "flowrate_vs_aperture.png",
+        "band_vs_obstacle_diameter_velocity.png", "band_vs_obstacle_diameter_density.png",
+        "band_vs_obstacle_diameter_flowrate.png", "velocity_density.png"};
+    EXPECT_EQ(written, expected);
+    const render::Api& api = renderer();
+    for (const std::string& name : written) {
+        render::Image image;
+        std::string error;
+        ASSERT_TRUE(api.readPng((dir / name).string(), &image, &error)) << error;
+        EXPECT_TRUE(render::testing::matchesGolden(api, "experiment_" + name.substr(0, name.size() - 4), image));
+    }
+    fs::remove_all(dir);
+}
+
+TEST(Figures, RoundUpGivesOneTwoTwoAndAHalfOrFive) {
+    EXPECT_DOUBLE_EQ(roundUp(21.3), 25.0);
+    EXPECT_DOUBLE_EQ(roundUp(3.1), 5.0);
+    EXPECT_DOUBLE_EQ(roundUp(0.18), 0.2);
+    EXPECT_DOUBLE_EQ(roundUp(10.0), 10.0);
+    EXPECT_DOUBLE_EQ(roundUp(0.0), 1.0);
+}
+
+}  // namespace
+}  // namespace hopperlab
