@@ -16,6 +16,24 @@ if(HOPPERLAB_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=native)
 endif()
 
+# Hardening builds (.ci/sanitizers, .ci/fuzz). Undefined behaviour is made
+# fatal so that a report fails the test that caused it, not just its log.
+option(HOPPERLAB_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOPPERLAB_FUZZ "Build the libFuzzer target loader_fuzzer (clang only)" OFF)
+set(HOPPERLAB_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow
+    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+if(HOPPERLAB_SANITIZE)
+  add_compile_options(${HOPPERLAB_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(HOPPERLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HOPPERLAB_FUZZ needs clang's libFuzzer: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link ${HOPPERLAB_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+
 set(HOPPERLAB_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(sim)
@@ -25,4 +43,7 @@ add_subdirectory(experiments)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(HOPPERLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

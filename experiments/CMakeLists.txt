@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 # Experiment files in, results out: the YAML loader, the runner and the HDF5
 # writer, as a library the tests link too.
 add_library(hopperlab_experiments STATIC
+  Accuracy.cpp
   Experiment.cpp
   ExperimentLoader.cpp
   FrameCapture.cpp
@@ -21,7 +22,7 @@ target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
 
-add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp)
+add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)

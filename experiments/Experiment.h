@@ -77,6 +77,16 @@ struct OutputsDef {
     bool wantsFigures() const { return snapshots || !panels.empty() || !plots.empty(); }
 };
 
+// The error-against-cost study (SPEC section 5): the same scene and seeds at
+// several dt and integrators, against the finest velocity-Verlet run; and
+// the sampling error against the number of samples and the duration.
+struct AccuracyDef {
+    std::vector<double> dtFractions = {0.1, 0.05, 0.02, 0.01, 0.005};
+    std::vector<Integrator> integrators = {Integrator::VelocityVerlet, Integrator::Gear5};
+    std::vector<int> sampleCounts = {2, 4, 8};
+    std::vector<double> durations = {10, 20};
+};
+
 // A validated experiment: a base scene, how each sample runs, the sweep
 // (outer axis first; two or more axes nest) and what to write.
 struct Experiment {
@@ -88,6 +98,7 @@ struct Experiment {
     bool dtAuto = true;
     std::vector<SweepAxis> sweep;
     OutputsDef outputs;
+    std::optional<AccuracyDef> accuracy;
     // Where each field was written ("scene.particles.count" -> line, column),
     // for errors found after parsing, at a sweep point.
     std::map<std::string, SourceMark> marks;

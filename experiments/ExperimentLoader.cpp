@@ -1,5 +1,6 @@
 #include "ExperimentLoader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -24,10 +25,134 @@ namespace hopperlab {
 namespace {
 
 constexpr int kMaxSweepPoints = 100000;
+// Limits that keep hostile or mistaken input from costing more than a
+// moment to reject: yaml-cpp parses nesting recursively, placementCapacity
+// lays out every lattice site of the box, and a step count must fit a
+// long long.
+constexpr std::size_t kMaxFileBytes = 1 << 20;
+constexpr int kMaxNesting = 64;
+constexpr double kMaxLatticeSitesPerPoint = 4e6;
+constexpr double kMaxLatticeSitesPerExperiment = 1.6e7;
+constexpr double kMaxStepsPerSample = 1e12;
+constexpr std::size_t kMaxNameBytes = 100;
 
 SourceMark markOf(const YAML::Node& n) {
     const YAML::Mark m = n.Mark();
     return {m.line + 1, m.column + 1};
+}
+
+// What yaml-cpp would accept but an experiment file must not hold, found
+// before parsing with the place of the first offending character: bytes that
+// are not UTF-8, control characters, and nesting deeper than kMaxNesting
+// (flow brackets, or block indentation levels). The scan knows just enough
+// YAML to skip comments and quoted scalars; a bracket counts only where a
+// flow collection can start or end, so `name: a[b` is not nesting.
+void checkText(const std::string& text, const std::string& file) {
+    if (text.size() > kMaxFileBytes)
+        throw InputError(file, {}, "", "the file has " + std::to_string(text.size()) +
+                                           " bytes; an experiment file may have at most 1 MiB");
+    auto fail = [&](int line, int column, const std::string& message) {
+        throw InputError(file, {line, column}, "", message);
+    };
+    std::vector<int> indents;  // block indentation levels open at this line
+    int line = 1, column = 0, flowDepth = 0;
+    bool lineStart = true, inComment = false, tokenStart = true;
+    char quote = 0;  // ' or " while inside a quoted scalar
+    std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte-order mark
+    while (i < text.size()) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        ++column;
+        if (c >= 0x80) {
+            const int extra = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : -1;
+            bool valid = extra > 0 && i + std::size_t(extra) < text.size();
+            unsigned code = valid ? c & (0x3F >> extra) : 0;
+            for (int k = 1; valid && k <= extra; ++k) {
+                const unsigned char next = static_cast<unsigned char>(text[i + k]);
+                valid = (next & 0xC0) == 0x80;
+                code = (code << 6) | (next & 0x3F);
+            }
+            // Overlong forms, UTF-16 surrogates and code points past U+10FFFF.
+            if (valid && ((extra == 2 && code < 0x800) || (extra == 3 && code < 0x10000) ||
+                          (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF))
+                valid = false;
+            if (!valid) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02X", c);
+                fail(line, column, std::string("byte ") + hex + " is not UTF-8; experiment files must be UTF-8 text");
+            }
+            i += std::size_t(extra) + 1;
+            lineStart = tokenStart = false;
+            continue;
+        }
+        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+            char code[16];
+            std::snprintf(code, sizeof code, "U+%04X", c);
+            fail(line, column, std::string("control character ") + code + " is not allowed in an experiment file");
+        }
+        ++i;
+        if (c == '\n') {
+            ++line;
+            column = 0;
+            lineStart = tokenStart = true;
+            inComment = false;
+            continue;
+        }
+        if (inComment || c == '\r') continue;
+        if (quote) {
+            lineStart = false;
+            if (c == '\\' && quote == '"' && i < text.size() && text[i] != '\n') {
+                ++i, ++column;
+            } else if (c == static_cast<unsigned char>(quote)) {
+                if (quote == '\'' && i < text.size() && text[i] == '\'') ++i, ++column;  // '' inside '...'
+                else quote = 0;
+            }
+            continue;
+        }
+        if (lineStart && c == '\t' && flowDepth == 0)
+            fail(line, column, "a tab in the indentation; YAML indents with spaces only");
+        if (lineStart && c != ' ') {
+            lineStart = false;
+            // Block nesting: one level per deeper indentation (a '-' entry too).
+            if (c != '#' && flowDepth == 0) {
+                while (!indents.empty() && indents.back() >= column) indents.pop_back();
+                indents.push_back(column);
+                if (int(indents.size()) > kMaxNesting)
+                    fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+            }
+        }
+        if (c == ' ' || c == '\t') {
+            tokenStart = true;
+            continue;
+        }
+        if (c == '#' && tokenStart) {
+            inComment = true;
+            continue;
+        }
+        if ((c == '"' || c == '\'') && tokenStart) {
+            quote = char(c);
+            continue;
+        }
+        if ((c == '[' || c == '{') && tokenStart) {
+            if (++flowDepth > kMaxNesting)
+                fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+            continue;  // the next character starts a token too
+        }
+        if ((c == ']' || c == '}') && flowDepth > 0) {
+            --flowDepth;
+            tokenStart = false;
+            continue;
+        }
+        if (c == '-' && tokenStart && (i >= text.size() || text[i] == ' ')) {
+            // "- - - x": compact sequences nest on one line.
+            if (flowDepth == 0) {
+                indents.push_back(column + 1);
+                if (int(indents.size()) > kMaxNesting)
+                    fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+            }
+            continue;
+        }
+        tokenStart = c == ',' || c == ':' || c == '?';
+    }
 }
 
 // Carries the file name and the mark of each field read, so checks made
@@ -165,6 +290,13 @@ void readScene(const Reader& r, const YAML::Node& node, SceneDef& scene) {
     }
 }
 
+Integrator readIntegrator(const Reader& r, const YAML::Node& v, const std::string& path) {
+    const std::string name = r.text(v, path);
+    for (const auto& [known, integrator] : integratorNames())
+        if (name == known) return integrator;
+    r.fail(v, path, "expected 'velocity_verlet' or 'gear5', got '" + name + "'");
+}
+
 void readRun(const Reader& r, const YAML::Node& node, Experiment& e) {
     r.expectMap(node, "run", {"duration", "warmup", "dt", "dt_fraction", "samples", "seed", "band",
                               "integrator"});
@@ -194,10 +326,7 @@ void readRun(const Reader& r, const YAML::Node& node, Experiment& e) {
         } else if (key == "seed") {
             run.seed = std::uint64_t(r.integer(v, path, 0, (1LL << 53)));
         } else if (key == "integrator") {
-            const std::string name = r.text(v, path);
-            if (name != "velocity_verlet")
-                r.fail(v, path, "expected 'velocity_verlet', got '" + name + "'");
-            run.integrator = Integrator::VelocityVerlet;
+            run.integrator = readIntegrator(r, v, path);
         } else if (key == "band") {
             r.expectMap(v, path, {"half_height", "snapshots"});
             for (const auto& b : v) {
@@ -255,9 +384,16 @@ SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& p
             r.fail(node["step"], path + ".step", "has the wrong sign to go from " +
                                                      node["from"].Scalar() + " to " + node["to"].Scalar());
         const double count = std::floor((to - from) / step + 1e-9) + 1.0;
-        if (count > kMaxSweepPoints)
-            r.fail(node, path, "the range has " + std::to_string((long long)count) +
-                                   " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
+        if (!(count <= kMaxSweepPoints)) {
+            // An astronomic count (1e300 / 1e-300 is infinite) is not a long long.
+            std::ostringstream points;
+            if (count < 1e18)
+                points << (long long)count;
+            else
+                points << "more than 10^18";
+            r.fail(node, path, "the range has " + points.str() + " points; at most " +
+                                   std::to_string(kMaxSweepPoints) + " are allowed");
+        }
         for (int k = 0; k < int(count); ++k) {
             // Round to 12 significant digits so 0.1-steps give 1.3, not 1.2999999999999998.
             char rounded[32];
@@ -270,6 +406,45 @@ SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& p
         }
     }
     return axis;
+}
+
+AccuracyDef readAccuracy(const Reader& r, const YAML::Node& node) {
+    const std::string path = "accuracy";
+    r.expectMap(node, path, {"dt_fractions", "integrators", "sample_counts", "durations"});
+    AccuracyDef a;
+    auto list = [&](const char* key) -> YAML::Node {
+        const YAML::Node n = node[key];
+        if (!n.IsSequence() || n.size() == 0) r.fail(n, path + "." + key, "expected a non-empty list");
+        return n;
+    };
+    auto item = [&](const char* key, std::size_t k) { return path + "." + key + "[" + std::to_string(k) + "]"; };
+    if (node["dt_fractions"]) {
+        const YAML::Node n = list("dt_fractions");
+        a.dtFractions.clear();
+        for (std::size_t k = 0; k < n.size(); ++k) {
+            a.dtFractions.push_back(r.checked(n[k], item("dt_fractions", k), ValueRule::Positive));
+            if (a.dtFractions.back() > 0.2)
+                r.fail(n[k], item("dt_fractions", k), "expected at most 0.2 (t_c / 5, the stability limit)");
+        }
+    }
+    if (node["integrators"]) {
+        const YAML::Node n = list("integrators");
+        a.integrators.clear();
+        for (std::size_t k = 0; k < n.size(); ++k) a.integrators.push_back(readIntegrator(r, n[k], item("integrators", k)));
+    }
+    if (node["sample_counts"]) {
+        const YAML::Node n = list("sample_counts");
+        a.sampleCounts.clear();
+        for (std::size_t k = 0; k < n.size(); ++k)
+            a.sampleCounts.push_back(int(r.integer(n[k], item("sample_counts", k), 1, 100000)));
+    }
+    if (node["durations"]) {
+        const YAML::Node n = list("durations");
+        a.durations.clear();
+        for (std::size_t k = 0; k < n.size(); ++k)
+            a.durations.push_back(r.checked(n[k], item("durations", k), ValueRule::Positive));
+    }
+    return a;
 }
 
 ImageSize readSize(const Reader& r, const YAML::Node& n, const std::string& path) {
@@ -333,6 +508,18 @@ const std::vector<std::pair<std::string, PlotType>>& plotTypeNames() {
 }
 
 }  // namespace
+
+const std::vector<std::pair<std::string, Integrator>>& integratorNames() {
+    static const std::vector<std::pair<std::string, Integrator>> names = {
+        {"velocity_verlet", Integrator::VelocityVerlet}, {"gear5", Integrator::Gear5}};
+    return names;
+}
+
+std::string integratorName(Integrator integrator) {
+    for (const auto& [name, i] : integratorNames())
+        if (i == integrator) return name;
+    return "?";
+}
 
 std::string plotTypeName(PlotType type) {
     for (const auto& [name, t] : plotTypeNames())
@@ -412,9 +599,10 @@ void validateOutputs(const Experiment& e) {
                                        std::to_string(e.run.duration) + " s)");
     };
     if (const auto& s = e.outputs.snapshots) {
-        for (double t : s->resolvedTimes(e.run.duration)) checkTime(t, "outputs.snapshots.times");
-        if (s->resolvedTimes(e.run.duration).size() > 100000)
+        // Before resolving `every`, which would list every frame time.
+        if ((s->every && e.run.duration / *s->every >= 100000) || s->times.size() > 100000)
             r.fail(at("outputs.snapshots.times"), "outputs.snapshots.times", "more than 100000 frames per sample");
+        for (double t : s->resolvedTimes(e.run.duration)) checkTime(t, "outputs.snapshots.times");
         checkIndices(s->samples, e.run.samples, "outputs.snapshots.samples", "sample");
         checkIndices(s->points, e.pointCount(), "outputs.snapshots.points", "point");
     }
@@ -446,38 +634,59 @@ void validateOutputs(const Experiment& e) {
 
 Experiment parseExperiment(const std::string& text, const std::string& sourceName) {
     Reader r(sourceName);
-    YAML::Node root;
+    checkText(text, sourceName);
+    std::vector<YAML::Node> documents;
     try {
-        root = YAML::Load(text);
+        documents = YAML::LoadAll(text);
+    } catch (const YAML::DeepRecursion& ex) {
+        throw InputError(sourceName, {ex.mark.line + 1, ex.mark.column + 1}, "",
+                         "nesting deeper than the YAML parser allows");
     } catch (const YAML::Exception& ex) {
         throw InputError(sourceName, {ex.mark.line + 1, ex.mark.column + 1}, "",
                          "YAML syntax error: " + ex.msg);
     }
+    if (documents.size() > 1)
+        r.fail(documents[1], "", "a second YAML document ('---'); an experiment file holds one");
+    if (documents.empty() || documents[0].IsNull())
+        r.fail(SourceMark{1, 1}, "", "the file is empty; expected a map with keys name, scene, run, sweep, outputs");
+    const YAML::Node root = documents[0];
     if (!root.IsMap()) r.fail(root, "", "expected a map with keys name, scene, run, sweep, outputs");
-    r.expectMap(root, "", {"name", "description", "scene", "run", "sweep", "outputs"});
+    r.expectMap(root, "", {"name", "description", "scene", "run", "sweep", "outputs", "accuracy"});
     Experiment e;
     e.sourcePath = sourceName;
     e.sourceText = text;
     e.scene.hopper.obstacle.reset();
-    if (root["name"]) e.name = r.text(root["name"], "name");
+    if (root["name"]) {
+        e.name = r.text(root["name"], "name");
+        // The name is the default output folder, out/<name>.
+        if (e.name.empty() || e.name.size() > kMaxNameBytes || e.name.find_first_of("/\\") != std::string::npos ||
+            e.name[0] == '.')
+            r.fail(root["name"], "name",
+                   "expected a plain folder name (no '/', not starting with '.', at most 100 bytes), got '" +
+                       e.name + "'");
+    }
     if (root["description"]) r.text(root["description"], "description");
     if (root["scene"]) readScene(r, root["scene"], e.scene);
     if (root["run"]) readRun(r, root["run"], e);
     if (root["sweep"]) {
         const YAML::Node& s = root["sweep"];
+        // Checked after each axis, so many long axes are refused before
+        // their values are all read.
+        double points = 1.0;
+        auto add = [&](SweepAxis axis) {
+            points *= double(axis.values.size());
+            if (points > kMaxSweepPoints)
+                r.fail(s, "sweep", "the axes nest to " + std::to_string((long long)points) +
+                                       " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
+            e.sweep.push_back(std::move(axis));
+        };
         if (s.IsMap()) {
-            e.sweep.push_back(readAxis(r, s, "sweep"));
+            add(readAxis(r, s, "sweep"));
         } else if (s.IsSequence()) {
-            for (std::size_t k = 0; k < s.size(); ++k)
-                e.sweep.push_back(readAxis(r, s[k], "sweep[" + std::to_string(k) + "]"));
+            for (std::size_t k = 0; k < s.size(); ++k) add(readAxis(r, s[k], "sweep[" + std::to_string(k) + "]"));
         } else {
             r.fail(s, "sweep", "expected an axis {parameter, values | from, to, step} or a list of them");
         }
-        double points = 1.0;
-        for (const SweepAxis& a : e.sweep) points *= double(a.values.size());
-        if (points > kMaxSweepPoints)
-            r.fail(s, "sweep", "the axes nest to " + std::to_string((long long)points) +
-                                   " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
         std::set<std::string> seen;
         for (std::size_t k = 0; k < e.sweep.size(); ++k)
             if (!seen.insert(e.sweep[k].parameter).second)
@@ -485,6 +694,7 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
                        "'" + e.sweep[k].parameter + "' is swept twice");
     }
     if (root["outputs"]) readOutputs(r, root["outputs"], e.outputs);
+    if (root["accuracy"]) e.accuracy = readAccuracy(r, root["accuracy"]);
     e.marks = r.marks;
     validatePoints(e);
     validateOutputs(e);
@@ -513,6 +723,7 @@ void applyOverrides(Experiment& e, const RunOverrides& o) {
             throw InputError("command line", {}, "--duration",
                              "expected a time longer than run.warmup (" + std::to_string(e.run.warmup) + " s)");
         e.run.duration = *o.duration;
+        validatePoints(e);  // the steps per sample
     }
     validateOutputs(e);
 }
@@ -532,6 +743,10 @@ void validatePoints(const Experiment& e) {
         }
         return {SourceMark{}, "scene." + fields.front()};
     };
+    // Points that differ only in what placement ignores (count, mass,
+    // contact, ...) share one capacity; the lattice work is capped.
+    std::map<std::vector<double>, int> capacities;
+    double latticeSites = 0.0;
     for (int k = 0; k < e.pointCount(); ++k) {
         const SceneDef s = e.sceneAt(k);
         const HopperDef& h = s.hopper;
@@ -558,7 +773,32 @@ void validatePoints(const Experiment& e) {
                 r.fail(m, path, msg.str());
             }
         }
-        const int capacity = placementCapacity(hopper, s.particles);
+        const double spacing = 1.1 * s.particles.diameter * (1.0 + s.particles.polydispersity);
+        const double sites = (h.boxWidth / spacing + 1.0) * (h.boxHeight / (0.866 * spacing) + 1.0);
+        if (!(sites <= kMaxLatticeSitesPerPoint)) {
+            auto [m, path] = blame({"box.width", "box.height", "particles.diameter"}, k);
+            std::ostringstream msg;
+            msg << "the box (" << h.boxWidth << " m x " << h.boxHeight << " m) holds about " << sites
+                << " lattice sites for discs of " << s.particles.diameter << " m; at most "
+                << kMaxLatticeSitesPerPoint << " are allowed";
+            r.fail(m, path, msg.str());
+        }
+        const std::vector<double> geometry = {h.boxWidth, h.boxHeight, h.neckWidth, h.angleDeg,
+                                              h.obstacle ? h.obstacle->diameter : -1.0,
+                                              h.obstacle ? h.obstacle->height : -1.0, s.particles.diameter,
+                                              s.particles.polydispersity};
+        auto known = capacities.find(geometry);
+        if (known == capacities.end()) {
+            latticeSites += sites;
+            if (latticeSites > kMaxLatticeSitesPerExperiment) {
+                std::ostringstream msg;
+                msg << "checking where the discs of every point fit would lay out more than "
+                    << kMaxLatticeSitesPerExperiment << " lattice sites; sweep fewer or smaller boxes";
+                r.fail(e.sweep.empty() ? SourceMark{} : e.sweep.front().mark, "sweep", msg.str());
+            }
+            known = capacities.emplace(geometry, placementCapacity(hopper, s.particles)).first;
+        }
+        const int capacity = known->second;
         if (s.particles.count > capacity) {
             auto [m, path] = blame({"particles.count"}, k);
             r.fail(m, path, std::to_string(s.particles.count) + " particles cannot be placed in this hopper; at most " +
@@ -575,6 +815,14 @@ void validatePoints(const Experiment& e) {
                 << largestStableTimeStep(s) << " s (t_c = " << tc << " s)";
             auto it = marks.find("run.dt");
             r.fail(it != marks.end() ? it->second : SourceMark{}, "run.dt", msg.str());
+        }
+        const double dt = resolveTimeStep(s, e.run);
+        if (!(e.run.duration / dt <= kMaxStepsPerSample)) {
+            std::ostringstream msg;
+            msg << e.run.duration << " s at dt = " << dt << " s is " << e.run.duration / dt
+                << " steps per sample; at most " << kMaxStepsPerSample << " are allowed";
+            auto it = marks.find("run.duration");
+            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.duration", msg.str());
         }
     }
 }
@@ -617,7 +865,7 @@ std::string resolvedYaml(const Experiment& e) {
     out << YAML::Key << "dt_fraction" << YAML::Value << e.run.dtFraction;
     out << YAML::Key << "samples" << YAML::Value << e.run.samples;
     out << YAML::Key << "seed" << YAML::Value << e.run.seed;
-    out << YAML::Key << "integrator" << YAML::Value << "velocity_verlet";
+    out << YAML::Key << "integrator" << YAML::Value << integratorName(e.run.integrator);
     out << YAML::Key << "band" << YAML::Value << YAML::BeginMap << YAML::Key << "half_height"
         << YAML::Value << e.run.band.halfHeight << YAML::Key << "snapshots" << YAML::Value
         << e.run.band.snapshots << YAML::EndMap;
@@ -691,6 +939,16 @@ std::string resolvedYaml(const Experiment& e) {
         out << YAML::EndSeq;
     }
     out << YAML::EndMap;
+    if (const auto& a = e.accuracy) {
+        out << YAML::Key << "accuracy" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "dt_fractions" << YAML::Value << YAML::Flow << a->dtFractions;
+        out << YAML::Key << "integrators" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (Integrator i : a->integrators) out << integratorName(i);
+        out << YAML::EndSeq;
+        out << YAML::Key << "sample_counts" << YAML::Value << YAML::Flow << a->sampleCounts;
+        out << YAML::Key << "durations" << YAML::Value << YAML::Flow << a->durations;
+        out << YAML::EndMap;
+    }
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }

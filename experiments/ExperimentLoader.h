@@ -1,6 +1,8 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "Experiment.h"
 
@@ -22,6 +24,10 @@ void applyOverrides(Experiment& experiment, const RunOverrides& overrides);
 // overlaps a wall, more particles than can be placed, a disc wider than the
 // neck, an explicit dt above the stability limit, an overdamped contact.
 void validatePoints(const Experiment& experiment);
+
+// "velocity_verlet", "gear5": the names experiment files use.
+const std::vector<std::pair<std::string, Integrator>>& integratorNames();
+std::string integratorName(Integrator integrator);
 
 // "flowrate_vs_parameter", ... as written in YAML.
 std::string plotTypeName(PlotType type);

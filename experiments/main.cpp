@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 
+#include "AccuracyCommand.h"
 #include "Commands.h"
 
 // The command line (CLI11: subcommands, --help on each, typed options and
@@ -32,6 +33,17 @@ int main(int argc, char** argv) {
     plotCmd->add_option("results", plot.resultsFile, "results.h5 written by hopperlab run")->required();
     plotCmd->add_option("--out", plot.outDir, "Output folder (default: the results file's folder)");
 
+    AccuracyCommandArgs accuracy;
+    auto* accuracyCmd = app.add_subcommand(
+        "accuracy", "Flowrate and collision error against dt, integrator and cost (the file's accuracy: section)");
+    accuracyCmd->add_option("file", accuracy.experimentFile, "Experiment YAML file with an accuracy: section")
+        ->required();
+    accuracyCmd->add_option("--out", accuracy.outDir, "Output folder (default: out/<experiment name>)");
+    accuracyCmd->add_option("--jobs,-j", accuracy.jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+    accuracyCmd->add_option("--samples", accuracy.samples, "Override run.samples")->check(CLI::PositiveNumber);
+    accuracyCmd->add_option("--duration", accuracy.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
+    accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "No progress line");
+
     BenchCommandArgs bench;
     auto* benchCmd = app.add_subcommand(
         "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
@@ -47,5 +59,6 @@ int main(int argc, char** argv) {
     if (*runCmd) return runCommand(run);
     if (*checkCmd) return checkCommand(check);
     if (*plotCmd) return plotCommand(plot);
+    if (*accuracyCmd) return accuracyCommand(accuracy);
     return benchCommand(bench);
 }

@@ -81,6 +81,16 @@ void validate(const PlotSpec& spec) {
     };
     checkLimits(spec.xMin, spec.xMax, "x");
     checkLimits(spec.yMin, spec.yMax, "y");
+    const auto checkLogLimit = [](bool log, const std::optional<double>& limit, const char* name) {
+        if (log && limit && !(*limit > 0.0)) {
+            throw RenderError(std::string("plot: the ") + name[0] + " axis is logarithmic, so " + name +
+                              " must be positive (got " + std::to_string(*limit) + ")");
+        }
+    };
+    checkLogLimit(spec.xLog, spec.xMin, "xMin");
+    checkLogLimit(spec.xLog, spec.xMax, "xMax");
+    checkLogLimit(spec.yLog, spec.yMin, "yMin");
+    checkLogLimit(spec.yLog, spec.yMax, "yMax");
 }
 
 // Explicit indices are honoured; the others take the lowest indices no
@@ -120,14 +130,51 @@ std::pair<double, double> axisLimits(Range range, std::optional<double> lo, std:
     return {lo ? *lo : range.lo - pad, hi ? *hi : range.hi + pad};
 }
 
+// The same in log space: `range` holds only positive values; a single value
+// gets half a decade either side, a range 5 % of its decades either side.
+std::pair<double, double> logAxisLimits(Range range, std::optional<double> lo, std::optional<double> hi) {
+    if (!(range.lo <= range.hi)) range = {1.0, 10.0};
+    double a = std::log10(range.lo), b = std::log10(range.hi);
+    if (b - a < 1e-9) {
+        a -= 0.5;
+        b += 0.5;
+    }
+    const double pad = 0.05 * (b - a);
+    return {lo ? *lo : std::pow(10.0, a - pad), hi ? *hi : std::pow(10.0, b + pad)};
+}
+
+// Whether v can be drawn on an axis: finite, and positive on a log axis.
+bool onAxis(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
+
 struct Axes {
     Rect area;                 // the framed plotting rectangle, whole pixels
     double x0, x1, y0, y1;     // data limits
-    TickSet xTicks, yTicks;
+    bool xLog = false, yLog = false;
+    AxisTicks xTicks, yTicks;
+    // Positions along the axes in [0, 1] (x from the left, y from the top);
+    // log axes map log10 of the value linearly.
+    double fractionX(double x) const {
+        return xLog ? (std::log10(x) - std::log10(x0)) / (std::log10(x1) - std::log10(x0)) : (x - x0) / (x1 - x0);
+    }
+    double fractionY(double y) const {
+        return yLog ? (std::log10(y1) - std::log10(y)) / (std::log10(y1) - std::log10(y0)) : (y1 - y) / (y1 - y0);
+    }
     Point map(double x, double y) const {
-        return {area.left + (x - x0) / (x1 - x0) * area.width(), area.top + (y1 - y) / (y1 - y0) * area.height()};
+        return {area.left + fractionX(x) * area.width(), area.top + fractionY(y) * area.height()};
     }
 };
+
+// Whether neighbouring labels of `ticks`, centred on their ticks along an
+// axis `length` pixels long, keep `gap` pixels apart. size(label) is the
+// label's extent along the axis.
+template <typename Fraction, typename Size>
+bool labelsKeepApart(const AxisTicks& ticks, double length, double gap, Fraction fraction, Size size) {
+    for (size_t i = 1; i < ticks.values.size(); ++i) {
+        const double distance = std::abs(fraction(ticks.values[i]) - fraction(ticks.values[i - 1])) * length;
+        if (distance < 0.5 * (size(ticks.labels[i]) + size(ticks.labels[i - 1])) + gap) return false;
+    }
+    return true;
+}
 
 // Lays out the axes inside the image, leaving `reserveRight` pixels for an
 // outside legend. Tick labels decide the left margin, and the x tick count
@@ -137,14 +184,29 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
     Axes axes;
     std::tie(axes.x0, axes.x1) = xLimits;
     std::tie(axes.y0, axes.y1) = yLimits;
+    axes.xLog = spec.xLog;
+    axes.yLog = spec.yLog;
     const double top = t.margin + (spec.title.empty() ? 0.0 : canvas.lineHeight(t.title) + t.pad);
     const double bottom = spec.height - t.margin - (spec.xLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) -
                           canvas.lineHeight(t.tick) - t.pad - t.frame;
     const int maxYTicks = std::max(3, static_cast<int>((bottom - top) / (2.8 * t.tick)));
-    axes.yTicks = niceTicks(axes.y0, axes.y1, maxYTicks);
+    if (spec.yLog) {
+        // Log ticks at 1, 2, 5 x 10^k are unevenly spaced: keep a line and a half between labels.
+        for (int maxTicks = maxYTicks;; --maxTicks) {
+            axes.yTicks = logTicks(axes.y0, axes.y1, maxTicks);
+            const auto fraction = [&](double v) { return axes.fractionY(v); };
+            if (labelsKeepApart(axes.yTicks, bottom - top, 0.6 * t.tick, fraction,
+                                [&](const std::string&) { return static_cast<double>(t.tick); }) ||
+                maxTicks <= 2) {
+                break;
+            }
+        }
+    } else {
+        axes.yTicks = linearTicks(axes.y0, axes.y1, maxYTicks);
+    }
     double yLabelWidth = 0.0;
-    for (double v : axes.yTicks.values) {
-        yLabelWidth = std::max<double>(yLabelWidth, canvas.measure(formatTick(v, axes.yTicks), t.tick).width);
+    for (const std::string& label : axes.yTicks.labels) {
+        yLabelWidth = std::max<double>(yLabelWidth, canvas.measure(label, t.tick).width);
     }
     const double left = t.margin + (spec.yLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) +
                         yLabelWidth + t.pad + t.frame;
@@ -153,19 +215,29 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
         const double plotWidth = right - left;
         int maxXTicks = std::max(3, static_cast<int>(plotWidth / (4.5 * t.tick)));
         for (;; --maxXTicks) {
-            axes.xTicks = niceTicks(axes.x0, axes.x1, maxXTicks);
-            double widest = 0.0;
-            for (double v : axes.xTicks.values) {
-                widest = std::max<double>(widest, canvas.measure(formatTick(v, axes.xTicks), t.tick).width);
+            if (spec.xLog) {
+                axes.xTicks = logTicks(axes.x0, axes.x1, maxXTicks);
+                const auto fraction = [&](double v) { return axes.fractionX(v); };
+                const auto width = [&](const std::string& label) {
+                    return static_cast<double>(canvas.measure(label, t.tick).width);
+                };
+                if (labelsKeepApart(axes.xTicks, plotWidth, t.tick, fraction, width) || maxXTicks <= 2) break;
+                continue;
             }
-            const double stepPixels = axes.xTicks.step / (axes.x1 - axes.x0) * plotWidth;
+            const TickSet ticks = niceTicks(axes.x0, axes.x1, maxXTicks);
+            axes.xTicks = linearTicks(axes.x0, axes.x1, maxXTicks);
+            double widest = 0.0;
+            for (const std::string& label : axes.xTicks.labels) {
+                widest = std::max<double>(widest, canvas.measure(label, t.tick).width);
+            }
+            const double stepPixels = ticks.step / (axes.x1 - axes.x0) * plotWidth;
             if (widest + t.tick <= stepPixels || maxXTicks <= 2) break;
         }
         // The last label is centred on its tick and may overhang the frame.
         if (axes.xTicks.values.empty() || reserveRight > 0.0) break;
         const double last = axes.xTicks.values.back();
-        const double overhang = left + (last - axes.x0) / (axes.x1 - axes.x0) * plotWidth +
-                                0.5 * canvas.measure(formatTick(last, axes.xTicks), t.tick).width -
+        const double overhang = left + axes.fractionX(last) * plotWidth +
+                                0.5 * canvas.measure(axes.xTicks.labels.back(), t.tick).width -
                                 (spec.width - t.margin);
         if (overhang <= 0.0) break;
         right -= overhang;
@@ -174,13 +246,29 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
     return axes;
 }
 
-bool finitePoint(const Series& s, size_t i) { return std::isfinite(s.x[i]) && std::isfinite(s.y[i]); }
+// A point is drawn when both coordinates are finite and, on a log axis, positive.
+bool drawable(const Series& s, size_t i, bool xLog, bool yLog) { return onAxis(s.x[i], xLog) && onAxis(s.y[i], yLog); }
+bool drawable(const Series& s, size_t i, const Axes& axes) { return drawable(s, i, axes.xLog, axes.yLog); }
 
-// Runs of consecutive finite points: a missing value breaks the line.
+// The ends of point i's error bar, or false when it has none. On a log y
+// axis a lower end at or below zero runs out through the bottom of the axes
+// (*lowClipped is then set, and the end gets no cap).
+bool errorBar(const Series& s, size_t i, const Axes& axes, double overshoot, Point* low, Point* high,
+              bool* lowClipped) {
+    if (s.yerr.empty() || !std::isfinite(s.yerr[i]) || s.yerr[i] <= 0.0) return false;
+    *high = axes.map(s.x[i], s.y[i] + s.yerr[i]);
+    *lowClipped = !onAxis(s.y[i] - s.yerr[i], axes.yLog);
+    *low = *lowClipped ? Point{high->x, axes.area.bottom + overshoot} : axes.map(s.x[i], s.y[i] - s.yerr[i]);
+    return true;
+}
+
+// Runs of consecutive drawable points: a missing value (or, on a log axis, a
+// value at or below zero) breaks the line. Segments are straight in the
+// axes' (possibly logarithmic) coordinates.
 std::vector<std::vector<Point>> polylines(const Series& s, const Axes& axes) {
     std::vector<std::vector<Point>> runs(1);
     for (size_t i = 0; i < s.x.size(); ++i) {
-        if (finitePoint(s, i)) runs.back().push_back(axes.map(s.x[i], s.y[i]));
+        if (drawable(s, i, axes)) runs.back().push_back(axes.map(s.x[i], s.y[i]));
         else if (!runs.back().empty()) runs.emplace_back();
     }
     return runs;
@@ -195,10 +283,16 @@ std::vector<Point> occupiedPixels(const PlotSpec& spec, const Axes& axes) {
     };
     for (const Series& s : spec.series) {
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (!finitePoint(s, i)) continue;
+            if (!drawable(s, i, axes)) continue;
             points.push_back(axes.map(s.x[i], s.y[i]));
-            if (!s.yerr.empty() && std::isfinite(s.yerr[i])) {
-                sampleSegment(axes.map(s.x[i], s.y[i] - s.yerr[i]), axes.map(s.x[i], s.y[i] + s.yerr[i]));
+            if (!axes.yLog) {
+                if (!s.yerr.empty() && std::isfinite(s.yerr[i])) {
+                    sampleSegment(axes.map(s.x[i], s.y[i] - s.yerr[i]), axes.map(s.x[i], s.y[i] + s.yerr[i]));
+                }
+            } else {
+                Point low, high;
+                bool lowClipped = false;
+                if (errorBar(s, i, axes, 0.0, &low, &high, &lowClipped)) sampleSegment(low, high);
             }
         }
         if (s.kind == SeriesKind::MarkersWithLine || s.kind == SeriesKind::Line) {
@@ -208,10 +302,10 @@ std::vector<Point> occupiedPixels(const PlotSpec& spec, const Axes& axes) {
         }
     }
     for (const ReferenceLine& line : spec.referenceLines) {
-        sampleSegment(axes.map(axes.x0, line.y), axes.map(axes.x1, line.y));
+        if (onAxis(line.y, axes.yLog)) sampleSegment(axes.map(axes.x0, line.y), axes.map(axes.x1, line.y));
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
-        sampleSegment(axes.map(marker.x, axes.y0), axes.map(marker.x, axes.y1));
+        if (onAxis(marker.x, axes.xLog)) sampleSegment(axes.map(marker.x, axes.y0), axes.map(marker.x, axes.y1));
     }
     return points;
 }
@@ -239,13 +333,13 @@ std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<R
         entries.push_back(entry);
     }
     for (const ReferenceLine& line : spec.referenceLines) {
-        if (line.label.empty()) continue;
+        if (line.label.empty() || !(spec.yLog ? line.y > 0.0 : true)) continue;
         entries.push_back({SwatchKind::Dashes, line.label,
                            line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey, MarkerShape::Circle,
                            false, t.referenceDashes});
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
-        if (marker.label.empty()) continue;
+        if (marker.label.empty() || !(spec.xLog ? marker.x > 0.0 : true)) continue;
         entries.push_back({SwatchKind::Dashes, marker.label,
                            marker.colorIndex >= 0 ? paletteColor(marker.colorIndex) : kDarkGrey,
                            MarkerShape::Circle, false, t.markerDashes});
@@ -257,11 +351,13 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
               const Typography& t) {
     const PlotStroke& st = t.stroke;
     for (const ReferenceLine& line : spec.referenceLines) {
+        if (!onAxis(line.y, axes.yLog)) continue;
         const Rgba color = line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey;
         canvas.dashedPolyline({axes.map(axes.x0, line.y), axes.map(axes.x1, line.y)}, st.lineWidth, color,
                               t.referenceDashes);
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
+        if (!onAxis(marker.x, axes.xLog)) continue;
         const Rgba color = marker.colorIndex >= 0 ? paletteColor(marker.colorIndex) : kDarkGrey;
         canvas.dashedPolyline({axes.map(marker.x, axes.y1), axes.map(marker.x, axes.y0)}, st.lineWidth, color,
                               t.markerDashes);
@@ -271,7 +367,7 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
         const Series& s = *r.series;
         if (s.kind != SeriesKind::Dots) continue;
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (finitePoint(s, i)) canvas.disc(axes.map(s.x[i], s.y[i]), st.dotRadius, withAlpha(r.color, 0.5));
+            if (drawable(s, i, axes)) canvas.disc(axes.map(s.x[i], s.y[i]), st.dotRadius, withAlpha(r.color, 0.5));
         }
     }
     for (const ResolvedSeries& r : styles) {
@@ -288,19 +384,19 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
         const Series& s = *r.series;
         if (s.yerr.empty() || s.kind == SeriesKind::Line) continue;
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (!finitePoint(s, i) || !std::isfinite(s.yerr[i]) || s.yerr[i] <= 0.0) continue;
-            const Point low = axes.map(s.x[i], s.y[i] - s.yerr[i]), high = axes.map(s.x[i], s.y[i] + s.yerr[i]);
+            Point low, high;
+            bool lowClipped = false;
+            if (!drawable(s, i, axes) || !errorBar(s, i, axes, 2.0 * capHalf, &low, &high, &lowClipped)) continue;
             canvas.line(low, high, errorWidth, r.color, Cap::Butt);
-            for (const Point end : {low, high}) {
-                canvas.line({end.x - capHalf, end.y}, {end.x + capHalf, end.y}, errorWidth, r.color, Cap::Butt);
-            }
+            if (!lowClipped) canvas.line({low.x - capHalf, low.y}, {low.x + capHalf, low.y}, errorWidth, r.color, Cap::Butt);
+            canvas.line({high.x - capHalf, high.y}, {high.x + capHalf, high.y}, errorWidth, r.color, Cap::Butt);
         }
     }
     for (const ResolvedSeries& r : styles) {
         const Series& s = *r.series;
         if (s.kind != SeriesKind::MarkersWithLine && s.kind != SeriesKind::Markers) continue;
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (!finitePoint(s, i)) continue;
+            if (!drawable(s, i, axes)) continue;
             canvas.marker(r.marker, axes.map(s.x[i], s.y[i]), st.markerRadius, s.fill == MarkerFill::Open,
                           st.markerStroke, r.color);
         }
@@ -314,20 +410,32 @@ void drawFrameAndTicks(Canvas& canvas, const Axes& axes, const Typography& t) {
     canvas.fillRect({a.left - f, a.bottom, a.right + f, a.bottom + f}, kInk);
     canvas.fillRect({a.left - f, a.top, a.left, a.bottom}, kInk);
     canvas.fillRect({a.right, a.top, a.right + f, a.bottom}, kInk);
-    // Inward ticks on all four sides, snapped to whole pixels so they stay sharp.
-    for (double v : axes.xTicks.values) {
-        const double x = std::round(axes.map(v, axes.y0).x - 0.5 * f);
+    // Inward ticks on all four sides, snapped to whole pixels so they stay
+    // sharp; minor ticks (log axes) are a little over half as long.
+    const double minorLength = std::round(0.55 * t.tickLength);
+    for (size_t i = 0; i < axes.xTicks.values.size(); ++i) {
+        const double x = std::round(axes.map(axes.xTicks.values[i], axes.y0).x - 0.5 * f);
         canvas.fillRect({x, a.bottom - t.tickLength, x + f, a.bottom}, kInk);
         canvas.fillRect({x, a.top, x + f, a.top + t.tickLength}, kInk);
-        canvas.text(formatTick(v, axes.xTicks), t.tick, {x + 0.5 * f, a.bottom + f + t.pad}, HAlign::Center,
-                    VAlign::Top, kInk);
+        canvas.text(axes.xTicks.labels[i], t.tick, {x + 0.5 * f, a.bottom + f + t.pad}, HAlign::Center, VAlign::Top,
+                    kInk);
     }
-    for (double v : axes.yTicks.values) {
-        const double y = std::round(axes.map(axes.x0, v).y - 0.5 * f);
+    for (double v : axes.xTicks.minor) {
+        const double x = std::round(axes.map(v, axes.y0).x - 0.5 * f);
+        canvas.fillRect({x, a.bottom - minorLength, x + f, a.bottom}, kInk);
+        canvas.fillRect({x, a.top, x + f, a.top + minorLength}, kInk);
+    }
+    for (size_t i = 0; i < axes.yTicks.values.size(); ++i) {
+        const double y = std::round(axes.map(axes.x0, axes.yTicks.values[i]).y - 0.5 * f);
         canvas.fillRect({a.left, y, a.left + t.tickLength, y + f}, kInk);
         canvas.fillRect({a.right - t.tickLength, y, a.right, y + f}, kInk);
-        canvas.text(formatTick(v, axes.yTicks), t.tick, {a.left - f - t.pad, y + 0.5 * f}, HAlign::Right,
-                    VAlign::Middle, kInk);
+        canvas.text(axes.yTicks.labels[i], t.tick, {a.left - f - t.pad, y + 0.5 * f}, HAlign::Right, VAlign::Middle,
+                    kInk);
+    }
+    for (double v : axes.yTicks.minor) {
+        const double y = std::round(axes.map(axes.x0, v).y - 0.5 * f);
+        canvas.fillRect({a.left, y, a.left + minorLength, y + f}, kInk);
+        canvas.fillRect({a.right - minorLength, y, a.right, y + f}, kInk);
     }
 }
 
@@ -339,20 +447,24 @@ Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
     const std::vector<ResolvedSeries> styles = resolveStyles(spec);
     Canvas canvas = renderer.beginImage(spec.width, spec.height);
 
+    // Only what can be drawn counts: on a log axis values at or below zero
+    // (and the lower ends of error bars that reach them) are left out.
     Range xRange, yRange;
+    const auto includeX = [&](double v) { if (onAxis(v, spec.xLog)) xRange.include(v); };
+    const auto includeY = [&](double v) { if (onAxis(v, spec.yLog)) yRange.include(v); };
     for (const Series& s : spec.series) {
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (!finitePoint(s, i)) continue;
-            xRange.include(s.x[i]);
+            if (!drawable(s, i, spec.xLog, spec.yLog)) continue;
+            includeX(s.x[i]);
             const double e = !s.yerr.empty() && std::isfinite(s.yerr[i]) ? std::abs(s.yerr[i]) : 0.0;
-            yRange.include(s.y[i] - e);
-            yRange.include(s.y[i] + e);
+            includeY(s.y[i] - e);
+            includeY(s.y[i] + e);
         }
     }
-    for (const ReferenceLine& line : spec.referenceLines) yRange.include(line.y);
-    for (const VerticalMarker& marker : spec.verticalMarkers) xRange.include(marker.x);
-    const auto xLimits = axisLimits(xRange, spec.xMin, spec.xMax);
-    const auto yLimits = axisLimits(yRange, spec.yMin, spec.yMax);
+    for (const ReferenceLine& line : spec.referenceLines) includeY(line.y);
+    for (const VerticalMarker& marker : spec.verticalMarkers) includeX(marker.x);
+    const auto xLimits = spec.xLog ? logAxisLimits(xRange, spec.xMin, spec.xMax) : axisLimits(xRange, spec.xMin, spec.xMax);
+    const auto yLimits = spec.yLog ? logAxisLimits(yRange, spec.yMin, spec.yMax) : axisLimits(yRange, spec.yMin, spec.yMax);
     // One given limit can land beyond all the data on the other side.
     for (const auto& [limits, axis] : {std::pair{xLimits, "x"}, std::pair{yLimits, "y"}}) {
         if (!(limits.first < limits.second) || !std::isfinite(limits.first) || !std::isfinite(limits.second)) {

@@ -23,7 +23,7 @@ namespace hopperlab::render {
 
 // Bumped whenever a struct below or the Api table changes layout; the loader
 // refuses a module built against another version.
-inline constexpr std::uint32_t kRenderApiVersion = 1;
+inline constexpr std::uint32_t kRenderApiVersion = 2;
 
 // Scenes are in SI units (metres, m/s, seconds) with y pointing up.
 
@@ -118,6 +118,22 @@ struct VerticalMarker {
 // Axis limits default to the data (error bars and reference lines included)
 // plus a small margin; ticks sit at round numbers (1, 2, 2.5, 5 x 10^k).
 // Text is UTF-8 and may use Greek letters, superscripts, ± etc.
+//
+// xLog / yLog make an axis logarithmic (base 10):
+//  - a point whose value on that axis is not finite or not positive is
+//    skipped (and breaks its series' line, like a NaN); the rest of the
+//    series is drawn. An error bar whose lower end is at or below zero runs
+//    out through the bottom of the axes, without a cap at that end.
+//    Reference lines (yLog) and vertical markers (xLog) at or below zero are
+//    left out, legend entry included.
+//  - default limits: the positive data range widened by 5 % of its decades
+//    at each end; xMin/xMax/yMin/yMax still override and must be positive.
+//  - lines between points are straight in log coordinates.
+//  - ticks: powers of ten with minor ticks at 2..9 x 10^k; 1, 2, 5 x 10^k
+//    when fewer than three powers of ten fall inside. Labels are plain
+//    decimals (0.001, 0.01, 1, 10, 1000) when every label lies in
+//    [10^-3, 10^4], otherwise powers of ten (10⁻⁴, 10⁰, 10², 2×10⁻⁵) for the
+//    whole axis. See logTicks() in Ticks.h.
 struct PlotSpec {
     int width = 1000;
     int height = 700;
@@ -128,6 +144,8 @@ struct PlotSpec {
     std::vector<ReferenceLine> referenceLines;
     std::vector<VerticalMarker> verticalMarkers;
     std::optional<double> xMin, xMax, yMin, yMax;
+    bool xLog = false;          // logarithmic x axis (see above)
+    bool yLog = false;          // logarithmic y axis
 };
 
 // Lines of text on a white image; the figures' text path on its own (used to

@@ -1,7 +1,9 @@
 # The DEM engine: no YAML, HDF5 or GL in here.
 add_library(hopperlab_sim STATIC
+  BinaryCollision.cpp
   Boundary.cpp
   ContactForces.cpp
+  GearIntegrator.cpp
   Guards.cpp
   Hopper.cpp
   NeighborList.cpp

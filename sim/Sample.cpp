@@ -17,7 +17,8 @@ constexpr long long kGuardInterval = 100;
 constexpr long long kProgressInterval = 4096;
 }  // namespace
 
-World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed) {
+World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed,
+                Integrator integrator) {
     WorldDef def;
     def.boxWidth = scene.hopper.boxWidth;
     def.periodY = scene.hopper.boxHeight;
@@ -25,6 +26,7 @@ World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uin
     def.contact = scene.contact;
     def.dt = dt;
     def.refill = scene.refill;
+    def.integrator = integrator;
     return World(def, hopper.boundary(), placeParticles(hopper, scene.particles, seed));
 }
 
@@ -34,7 +36,7 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
     const Hopper hopper(scene.hopper);
     SampleResult result;
     result.dt = resolveTimeStep(scene, run);
-    World world = makeWorld(scene, hopper, result.dt, seed);
+    World world = makeWorld(scene, hopper, result.dt, seed, run.integrator);
 
     const long long totalSteps = stepsFor(run.duration, result.dt);
     const long long warmupSteps = stepsFor(run.warmup, result.dt);
@@ -44,9 +46,14 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
     std::sort(frameSteps.begin(), frameSteps.end());
 
     std::size_t nextBand = 0, nextFrame = 0;
+    long long nextSecond = 1;
     long long refillsAtWarmup = 0, lastProgress = 0;
     auto observe = [&](long long step) {
         if (step == warmupSteps) refillsAtWarmup = world.refills();
+        if (step == stepsFor(double(nextSecond), result.dt)) {
+            result.refillsAtSecond.push_back(world.refills());
+            ++nextSecond;
+        }
         while (nextBand < bandSteps.size() && bandSteps[nextBand] == step) {
             const BandSnapshot b = observeBand(world.particles(), hopper, run.band);
             result.bandDensity.push_back(b.density);
@@ -58,17 +65,26 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
             ++nextFrame;
         }
     };
+    const EnergyGuard energyGuard(world);
+    auto guardsTrip = [&] {
+        std::optional<GuardFailure> f = checkGuards(world, hopper);
+        if (!f) f = energyGuard.check(world);
+        if (f) {
+            result.failed = true;
+            result.failure = f->message;
+        }
+        return result.failed;
+    };
+    // Discs placed (or given) overlapping too deeply stop the sample at t = 0.
+    if (guardsTrip()) {
+        result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return result;
+    }
     observe(0);
     for (long long step = 1; step <= totalSteps; ++step) {
         world.step();
         observe(step);
-        if (step % kGuardInterval == 0 || step == totalSteps) {
-            if (auto f = checkGuards(world, hopper)) {
-                result.failed = true;
-                result.failure = f->message;
-                break;
-            }
-        }
+        if ((step % kGuardInterval == 0 || step == totalSteps) && guardsTrip()) break;
         if (hooks.onProgress && step % kProgressInterval == 0) {
             hooks.onProgress(double(step - lastProgress) * result.dt);
             lastProgress = step;

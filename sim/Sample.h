@@ -18,6 +18,9 @@ struct SampleResult {
     double flowrate = 0.0;        // refills per second over [warmup, duration]
     long long refills = 0;        // over the measured window
     std::vector<double> bandDensity, bandVelocity;  // one value per band snapshot
+    // Net refills since t = 0 at t = 1, 2, ... s: the flowrate over any
+    // window of whole seconds, for the sampling-error study.
+    std::vector<long long> refillsAtSecond;
     double wallSeconds = 0.0;
     long long steps = 0;
     double dt = 0.0;
@@ -40,6 +43,7 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
                        const SampleHooks& hooks = {});
 
 // The World a sample starts from, for tests and benchmarks.
-World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed);
+World makeWorld(const SceneDef& scene, const Hopper& hopper, double dt, std::uint64_t seed,
+                Integrator integrator = Integrator::VelocityVerlet);
 
 }  // namespace hopperlab

@@ -54,7 +54,8 @@ struct SceneDef {
 };
 
 enum class Integrator {
-    VelocityVerlet,
+    VelocityVerlet,  // second order, symplectic without damping; one force call per step
+    Gear5,           // Gear's fifth-order predictor-corrector (Allen & Tildesley 1987, app. E)
 };
 
 struct BandDef {

@@ -26,9 +26,12 @@ World::World(const WorldDef& def, Boundary boundary, Particles particles)
     resetForces();
 }
 
+World::~World() = default;
+
 void World::resetForces() {
     neighbors_.rebuild(particles_, boundary_, law_.friction);
     computeForces();
+    if (def_.integrator == Integrator::Gear5) gear_ = std::make_unique<GearIntegrator>(particles_, def_.dt);
 }
 
 void World::computeForces() {
@@ -61,11 +64,20 @@ void World::halfKick() {
 void World::drift() {
     Particles& p = particles_;
     const int n = p.size();
-    const double dt = def_.dt, Ly = def_.periodY;
+    const double dt = def_.dt;
     for (int i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];
-        // Refilling (SPEC section 1): leaving through y = 0 re-enters at y + Ly.
+    }
+}
+
+// Refilling (SPEC section 1): a centre leaving through y = 0 re-enters at
+// y + Ly, with its velocity or at rest; each crossing is one refill.
+void World::refill() {
+    Particles& p = particles_;
+    const int n = p.size();
+    const double Ly = def_.periodY;
+    for (int i = 0; i < n; ++i) {
         if (p.y[i] < 0.0) {
             p.y[i] += Ly;
             // -1e-17 + Ly rounds to Ly, which would wrap straight back.
@@ -74,6 +86,7 @@ void World::drift() {
             wraps_[i] -= 1.0;
             if (def_.refill == RefillMode::Rest) {
                 p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+                if (gear_) gear_->restart(p, i);
             }
         } else if (p.y[i] >= Ly) {
             p.y[i] -= Ly;
@@ -84,11 +97,19 @@ void World::drift() {
 }
 
 void World::step() {
-    halfKick();
-    drift();
+    if (gear_) {
+        gear_->predict(particles_);
+    } else {
+        halfKick();
+        drift();
+    }
+    refill();
     if (neighbors_.needsRebuild(particles_)) neighbors_.rebuild(particles_, boundary_, law_.friction);
     computeForces();
-    halfKick();
+    if (gear_)
+        gear_->correct(particles_);
+    else
+        halfKick();
     ++steps_;
 }
 

@@ -1,5 +1,8 @@
 #pragma once
+#include <memory>
+
 #include "Boundary.h"
+#include "GearIntegrator.h"
 #include "ContactLaw.h"
 #include "NeighborList.h"
 #include "Particles.h"
@@ -18,20 +21,27 @@ struct WorldDef {
     ContactDef contact;
     double dt = 1e-5;
     RefillMode refill = RefillMode::Keep;
+    Integrator integrator = Integrator::VelocityVerlet;
     // Verlet skin as a fraction of the largest radius: wider means fewer
     // rebuilds but more candidates per step (measured in the benchmark).
     double skinOverRadius = 0.4;
 };
 
-// The particle state, the fixed boundary and the step loop. Velocity Verlet
-// in the half-kick form of LAMMPS's fix nve/sphere, so the damping and the
-// tangential spring see the half-step velocity, as in LAMMPS:
+// The particle state, the fixed boundary and the step loop. The default
+// integrator is velocity Verlet in the half-kick form of LAMMPS's fix
+// nve/sphere, so the damping and the tangential spring see the half-step
+// velocity, as in LAMMPS:
 //
-//   v += F dt / 2m ; w += T dt / 2I ; x += v dt ; wrap y ; F, T = forces(x, v, w) ;
+//   v += F dt / 2m ; w += T dt / 2I ; x += v dt ; refill ; F, T = forces(x, v, w) ;
 //   v += F dt / 2m ; w += T dt / 2I
+//
+// With Integrator::Gear5 the first line is Gear's predictor and the last
+// its corrector (GearIntegrator.h); refilling, neighbours and forces are the same.
 class World {
 public:
     World(const WorldDef& def, Boundary boundary, Particles particles);
+    ~World();
+    World(World&&) = default;
 
     void step();
     void run(long long steps) {
@@ -66,12 +76,14 @@ private:
     void computeForces();
     void halfKick();
     void drift();
+    void refill();
 
     WorldDef def_;
     Boundary boundary_;
     Particles particles_;
     HookeHistoryLaw law_;
     NeighborList neighbors_;
+    std::unique_ptr<GearIntegrator> gear_;
     long long steps_ = 0;
     long long refills_ = 0;
     std::vector<double> wraps_;  // per-particle net periods crossed, for potential energy

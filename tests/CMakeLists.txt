@@ -13,7 +13,8 @@ add_executable(sim_tests
   physics/ForceSymmetryTest.cpp
   physics/HopperGeometryTest.cpp
   physics/PlacementTest.cpp
-  physics/DefaultSampleTest.cpp)
+  physics/DefaultSampleTest.cpp
+  physics/ExtremeScenesTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -4,8 +4,8 @@
 //
 // Builds point 0, sample 0 of FILE (default experiments/compare/default_scene.yaml),
 // runs it SECONDS of simulated time (default 10, past the warm-up, so the heap has
-// formed), then times on copies of that state:
-//   step            World::step(), the whole thing (advances the copy)
+// formed) plus one second that measures the rebuild rate, then times on copies of that state:
+//   step            World::step(), the whole thing (advances the settled world)
 //   pair_forces     addPairForces over the Verlet candidates
 //   segment/corner/obstacle_forces   the wall loops
 //   needs_rebuild   the per-step skin check
@@ -45,8 +45,10 @@ struct State {
 
 State g;
 
+// Advances the settled world itself (World is move-only); the other stages
+// work on copies of its particles and lists.
 void BM_Step(benchmark::State& st) {
-    World w = *g.world;
+    World& w = *g.world;
     for (auto _ : st) w.step();
     st.counters["particle_steps/s"] =
         benchmark::Counter(double(st.iterations()) * w.particles().size(), benchmark::Counter::kIsRate);
@@ -173,8 +175,8 @@ int main(int argc, char** argv) {
     g.world = std::make_unique<World>(makeWorld(g.scene, *g.hopper, g.dt, sampleSeed(e.run.seed, 0, 0)));
     g.world->run(stepsFor(settle, g.dt));
     {
-        // Rebuild frequency in steady flow: one more simulated second on a copy.
-        World w = *g.world;
+        // Rebuild frequency in steady flow: one more simulated second.
+        World& w = *g.world;
         const long long r0 = w.neighbors().rebuilds(), steps = stepsFor(1.0, g.dt);
         const auto t0 = std::chrono::steady_clock::now();
         w.run(steps);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "BinaryCollision.h"
 #include "ContactLaw.h"
 #include "TestWorlds.h"
 #include "TimeStep.h"
@@ -9,55 +10,19 @@
 namespace hopperlab {
 namespace {
 
-using testing::quietWorldDef;
-
 constexpr double kRadius = 0.1585, kMass = 7.89;
 
-struct CollisionOutcome {
-    double restitution;   // |relative normal velocity| after / before
-    double contactTime;   // s, gap crossings interpolated linearly
-    double energyBefore, energyAfter;
-    double worstEnergyDrift;  // max |kinetic + spring - initial| during contact
-};
-
-// Two equal discs approach head-on along x (or at an offset `impact` in y)
-// with relative speed 2 m/s, until they have separated again.
-CollisionOutcome collide(const ContactDef& contact, double dtFraction, double impact = 0.0) {
-    const double tc = collisionTime(contact, 0.5 * kMass);
-    WorldDef def = quietWorldDef(dtFraction * tc);
-    def.contact = contact;
-    Particles p;
-    p.add(5.0 - kRadius - 0.01, 50.0, kRadius, kMass);
-    p.add(5.0 + kRadius + 0.01, 50.0 + impact, kRadius, kMass);
-    p.vx = {1.0, -1.0};
-    World w(def, Boundary{}, p);
-    const double e0 = w.kineticEnergy();
-    auto gap = [&] {
-        const Particles& q = w.particles();
-        return std::hypot(q.x[1] - q.x[0], q.y[1] - q.y[0]) - 2 * kRadius;
-    };
-    double previousGap = gap(), enter = -1, leave = -1, drift = 0;
-    for (int s = 0; s < 100000 && leave < 0; ++s) {
-        const double t0 = w.time();
-        w.step();
-        const double g = gap();
-        const double crossing = t0 + def.dt * previousGap / (previousGap - g);
-        if (previousGap > 0 && g <= 0) enter = crossing;
-        if (previousGap <= 0 && g > 0) leave = crossing;
-        previousGap = g;
-        if (g < 0) drift = std::max(drift, std::fabs(w.kineticEnergy() + w.contactEnergy() - e0));
-    }
-    w.run(100);  // well apart now
-    const Particles& q = w.particles();
-    // Head-on only: the relative velocity stays along x.
-    const double vRel = std::fabs(q.vx[1] - q.vx[0]);
-    return {vRel / 2.0, leave - enter, e0, w.kineticEnergy(), drift};
+// Two default discs meeting at 2 m/s, at a fraction of the pair's t_c.
+BinaryCollisionResult collide(const ContactDef& contact, double dtFraction, double impact = 0.0,
+                              Integrator integrator = Integrator::VelocityVerlet) {
+    const double dt = dtFraction * collisionTime(contact, 0.5 * kMass);
+    return simulateBinaryCollision(contact, kRadius, kMass, dt, integrator, impact);
 }
 
 TEST(BinaryCollision, HeadOnRestitutionMatchesAnalyticWithinOnePercent) {
     const ContactDef c;
     const double expected = restitution(c, 0.5 * kMass);
-    const CollisionOutcome o = collide(c, RunDef{}.dtFraction);
+    const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
     EXPECT_NEAR(o.restitution, expected, 0.01 * expected);
     EXPECT_NEAR(expected, 0.78, 0.01);  // SPEC: "restitution about 0.78"
 }
@@ -65,7 +30,7 @@ TEST(BinaryCollision, HeadOnRestitutionMatchesAnalyticWithinOnePercent) {
 TEST(BinaryCollision, HeadOnContactTimeMatchesAnalyticWithinOnePercent) {
     const ContactDef c;
     const double expected = collisionTime(c, 0.5 * kMass);
-    const CollisionOutcome o = collide(c, RunDef{}.dtFraction);
+    const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
     EXPECT_NEAR(o.contactTime, expected, 0.01 * expected);
     EXPECT_NEAR(expected, 6.3e-4, 0.1e-4);  // SPEC: "about 6.3e-4 s"
 }
@@ -78,9 +43,9 @@ TEST(BinaryCollision, UndampedHeadOnConservesEnergy) {
     ContactDef c;
     c.gammaN = 0.0;
     c.gammaT = 0.0;
-    const CollisionOutcome o = collide(c, RunDef{}.dtFraction);
+    const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
     EXPECT_NEAR(o.energyAfter, o.energyBefore, 5e-5 * o.energyBefore);
-    const CollisionOutcome fine = collide(c, RunDef{}.dtFraction / 4);
+    const BinaryCollisionResult fine = collide(c, RunDef{}.dtFraction / 4);
     EXPECT_LT(std::fabs(fine.energyAfter - fine.energyBefore),
               std::fabs(o.energyAfter - o.energyBefore));
 }
@@ -97,11 +62,21 @@ TEST(BinaryCollision, UndampedObliqueStickingContactConservesEnergyWhileInContac
     c.gammaN = 0.0;
     c.gammaT = 0.0;
     c.friction = 10.0;
-    const CollisionOutcome o = collide(c, RunDef{}.dtFraction, 0.5 * kRadius);
+    const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction, 0.5 * kRadius);
     EXPECT_LT(o.worstEnergyDrift, 1.5e-3 * o.energyBefore);
     EXPECT_LT(collide(c, RunDef{}.dtFraction / 4, 0.5 * kRadius).worstEnergyDrift, o.worstEnergyDrift / 10);
     EXPECT_LE(o.energyAfter, o.energyBefore);
     EXPECT_GT(o.energyAfter, 0.9 * o.energyBefore);
+}
+
+// Gear's predictor-corrector resolves the same collision as well (its
+// higher order buys nothing across the force's switch-on, see README).
+TEST(BinaryCollision, GearPredictorCorrectorGivesTheAnalyticCollisionToo) {
+    const ContactDef c;
+    const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction, 0.0, Integrator::Gear5);
+    const double e = restitution(c, 0.5 * kMass), tc = collisionTime(c, 0.5 * kMass);
+    EXPECT_NEAR(o.restitution, e, 0.01 * e);
+    EXPECT_NEAR(o.contactTime, tc, 0.01 * tc);
 }
 
 TEST(BinaryCollision, ResolvedTimeStepIsTheDefaultFractionOfCollisionTime) {

@@ -38,6 +38,28 @@ Image diffImage(const Image& golden, const Image& actual) {
     return diff;
 }
 
+struct Difference {
+    size_t differing = 0;  // pixels with a channel off by more than kChannelTolerance
+    int worst = 0;         // largest channel difference
+    double fraction = 0.0;
+};
+
+Difference compare(const Image& golden, const Image& actual) {
+    Difference d;
+    for (size_t i = 0; i < golden.rgba.size(); i += 4) {
+        int pixelWorst = 0;
+        for (int c = 0; c < 3; ++c) pixelWorst = std::max(pixelWorst, std::abs(golden.rgba[i + c] - actual.rgba[i + c]));
+        d.worst = std::max(d.worst, pixelWorst);
+        if (pixelWorst > kChannelTolerance) ++d.differing;
+    }
+    d.fraction = static_cast<double>(d.differing) / (static_cast<double>(golden.width) * golden.height);
+    return d;
+}
+
+bool matchesWithinTolerance(const Image& golden, const Image& actual) {
+    return compare(golden, actual).fraction <= kMaxDifferingFraction;
+}
+
 }  // namespace
 
 ::testing::AssertionResult matchesGolden(const Api& api, const std::string& name, const Image& actual) {
@@ -45,13 +67,17 @@ Image diffImage(const Image& golden, const Image& actual) {
     const std::string actualPath = outputFolder() + "/" + name + ".actual.png";
     const std::string diffPath = outputFolder() + "/" + name + ".diff.png";
     std::string error;
-    if (updateRequested()) {
+    Image golden;
+    const bool haveGolden = api.readPng(goldenPath, &golden, &error);
+    // Rewrites only a golden that is missing or no longer matches, so an
+    // update run leaves the files of passing images byte for byte alone.
+    if (updateRequested() && (!haveGolden || golden.width != actual.width || golden.height != actual.height ||
+                              !matchesWithinTolerance(golden, actual))) {
         if (!api.writePng(goldenPath, actual, &error)) return ::testing::AssertionFailure() << error;
         std::cout << "[golden] rewrote " << goldenPath << "\n";
         return ::testing::AssertionSuccess();
     }
-    Image golden;
-    if (!api.readPng(goldenPath, &golden, &error)) {
+    if (!haveGolden) {
         api.writePng(actualPath, actual, nullptr);
         return ::testing::AssertionFailure() << "no usable golden image (" << error << "); candidate written to "
                                              << actualPath << "; if it looks right, copy it to " << goldenPath
@@ -63,15 +89,7 @@ Image diffImage(const Image& golden, const Image& actual) {
                                              << ", golden " << golden.width << "x" << golden.height
                                              << "; actual written to " << actualPath;
     }
-    size_t differing = 0;
-    int worst = 0;
-    for (size_t i = 0; i < golden.rgba.size(); i += 4) {
-        int pixelWorst = 0;
-        for (int c = 0; c < 3; ++c) pixelWorst = std::max(pixelWorst, std::abs(golden.rgba[i + c] - actual.rgba[i + c]));
-        worst = std::max(worst, pixelWorst);
-        if (pixelWorst > kChannelTolerance) ++differing;
-    }
-    const double fraction = static_cast<double>(differing) / (static_cast<double>(golden.width) * golden.height);
+    const auto [differing, worst, fraction] = compare(golden, actual);
     if (fraction <= kMaxDifferingFraction) return ::testing::AssertionSuccess();
     api.writePng(actualPath, actual, nullptr);
     api.writePng(diffPath, diffImage(golden, actual), nullptr);

@@ -11,8 +11,9 @@
 // On failure <name>.actual.png and <name>.diff.png (differing pixels red on
 // a faded copy of the golden) are written to the test output folder and
 // both paths are named in the message. A missing golden fails and writes
-// <name>.actual.png as a candidate. HOPPERLAB_UPDATE_GOLDEN=1 rewrites the
-// golden instead of comparing:
+// <name>.actual.png as a candidate. HOPPERLAB_UPDATE_GOLDEN=1 writes the
+// golden of every image that is missing one or fails to match it, and leaves
+// matching goldens untouched:
 //     HOPPERLAB_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
 
 #include <gtest/gtest.h>

@@ -70,6 +70,22 @@ TEST(Golden, VelocityDensityScatterPlot) {
     EXPECT_TRUE(matchesGolden(api, "plot_velocity_density", image));
 }
 
+TEST(Golden, LogLogErrorAgainstCostPlot) {
+    const Api& api = renderApi();
+    Image image;
+    std::string error;
+    ASSERT_TRUE(api.plot(errorVersusCostLogLogPlot(), &image, &error)) << error;
+    EXPECT_TRUE(matchesGolden(api, "plot_log_log", image));
+}
+
+TEST(Golden, SemiLogSurvivalPlot) {
+    const Api& api = renderApi();
+    Image image;
+    std::string error;
+    ASSERT_TRUE(api.plot(survivalSemiLogPlot(), &image, &error)) << error;
+    EXPECT_TRUE(matchesGolden(api, "plot_semi_log", image));
+}
+
 TEST(Golden, TextWithGreekAndSuperscripts) {
     const Api& api = renderApi();
     TextSpec spec;

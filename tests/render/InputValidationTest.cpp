@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "RenderTestApi.h"
 
 namespace hopperlab::render::testing {
@@ -72,6 +75,74 @@ TEST(InputValidation, PlotRejectsALimitBeyondAllTheData) {
     std::string error;
     EXPECT_FALSE(renderApi().plot(spec, &image, &error));
     EXPECT_NE(error.find("x axis limits"), std::string::npos) << error;
+}
+
+TEST(InputValidation, LogAxisRejectsANonPositiveLimit) {
+    PlotSpec spec;
+    spec.yLog = true;
+    spec.yMin = 0.0;
+    Image image;
+    std::string error;
+    EXPECT_FALSE(renderApi().plot(spec, &image, &error));
+    EXPECT_NE(error.find("y axis is logarithmic"), std::string::npos) << error;
+    EXPECT_NE(error.find("yMin"), std::string::npos) << error;
+}
+
+// A log plot of a short series, optionally with extra points that a log axis
+// cannot show appended at the end (so they cannot break the line either).
+PlotSpec logPlot(bool withUnshowable) {
+    PlotSpec spec;
+    spec.width = 500;
+    spec.height = 350;
+    spec.xLog = true;
+    spec.yLog = true;
+    Series series;
+    series.label = "Q";
+    series.x = {1, 10, 100};
+    series.y = {0.5, 0.05, 0.005};
+    series.yerr = {0.1, 0.01, 0.001};
+    if (withUnshowable) {
+        for (const auto& [x, y] : {std::pair{1000.0, 0.0}, std::pair{1000.0, -1.0}, std::pair{0.0, 0.01},
+                                   std::pair{-5.0, 0.01}, std::pair{std::nan(""), 0.01}}) {
+            series.x.push_back(x);
+            series.y.push_back(y);
+            series.yerr.push_back(0.001);
+        }
+    }
+    spec.series.push_back(series);
+    return spec;
+}
+
+TEST(InputValidation, LogAxesSkipOnlyThePointsTheyCannotShow) {
+    Image plain, withUnshowable;
+    std::string error;
+    ASSERT_TRUE(renderApi().plot(logPlot(false), &plain, &error)) << error;
+    ASSERT_TRUE(renderApi().plot(logPlot(true), &withUnshowable, &error)) << error;
+    // Same limits, same marks: the skipped points leave no trace.
+    EXPECT_EQ(plain.rgba, withUnshowable.rgba);
+}
+
+TEST(InputValidation, LogAxisLeavesOutAReferenceLineAtZero) {
+    PlotSpec with = logPlot(false), without = logPlot(false);
+    with.referenceLines.push_back({0.0, "zero", 2});
+    with.verticalMarkers.push_back({-1.0, "negative", 3});
+    Image a, b;
+    std::string error;
+    ASSERT_TRUE(renderApi().plot(with, &a, &error)) << error;
+    ASSERT_TRUE(renderApi().plot(without, &b, &error)) << error;
+    EXPECT_EQ(a.rgba, b.rgba);
+}
+
+TEST(InputValidation, LogPlotWithNoShowableDataStillDraws) {
+    PlotSpec spec;
+    spec.yLog = true;
+    Series series;
+    series.x = {1, 2, 3};
+    series.y = {0, -1, 0};
+    spec.series.push_back(series);
+    Image image;
+    std::string error;
+    EXPECT_TRUE(renderApi().plot(spec, &image, &error)) << error;
 }
 
 TEST(InputValidation, ImageSizeBeyondTheContextLimitIsRefused) {

@@ -199,4 +199,92 @@ PlotSpec velocityDensityScatterPlot() {
     return spec;
 }
 
+PlotSpec errorVersusCostLogLogPlot() {
+    PlotSpec spec;
+    spec.width = 1000;
+    spec.height = 700;
+    spec.xLog = true;
+    spec.yLog = true;
+    spec.title = "Flowrate error against cost (D = 2 m, H = 3 m)";
+    spec.xLabel = "wall time per sample (s)";
+    spec.yLabel = "|Q − Q_ref| (s⁻¹)";
+    const double floor = 2.8e-4;  // standard error of the reference run
+    struct Integrator {
+        const char* name;
+        std::vector<double> cost;
+        double error0, cost0, order;
+        std::vector<double> scatter;  // fixed "noise", so the golden is fixed
+    };
+    const Integrator integrators[] = {
+        {"velocity Verlet", {0.5, 1, 2, 5, 10, 20, 50, 100}, 0.25, 0.5, 1.0,
+         {1.00, 1.07, 0.94, 1.05, 0.96, 1.08, 0.93, 1.04}},
+        {"Gear 5th order", {1, 2, 5, 10, 20, 50, 100, 200}, 0.3, 1.0, 1.6,
+         {1.00, 0.95, 1.06, 0.97, 1.09, 0.92, 1.05, 0.72}},
+    };
+    int index = 0;
+    for (const Integrator& integrator : integrators) {
+        Series series;
+        series.kind = SeriesKind::MarkersWithLine;
+        series.label = integrator.name;
+        series.colorIndex = index;
+        series.markerIndex = index;
+        for (size_t i = 0; i < integrator.cost.size(); ++i) {
+            const double truncation = integrator.error0 * std::pow(integrator.cost[i] / integrator.cost0, -integrator.order);
+            const double error = std::hypot(truncation, floor) * integrator.scatter[i];
+            series.x.push_back(integrator.cost[i]);
+            series.y.push_back(error);
+            series.yerr.push_back(0.1 * error + 0.75 * floor);  // the last Gear bar reaches below zero
+        }
+        spec.series.push_back(series);
+        ++index;
+    }
+    spec.referenceLines.push_back({floor, "standard error of the reference", -1});
+    spec.verticalMarkers.push_back({20.0, "cost of the production runs", 6});
+    return spec;
+}
+
+PlotSpec survivalSemiLogPlot() {
+    PlotSpec spec;
+    spec.width = 1000;
+    spec.height = 700;
+    spec.yLog = true;
+    spec.title = "Runs still flowing (H = 3 m, 10⁴ runs each)";
+    spec.xLabel = "time t (s)";
+    spec.yLabel = "fraction still flowing P(t)";
+    const double runs = 1e4;
+    struct Aperture {
+        const char* label;
+        double tau;
+    };
+    Lcg random(2021);
+    int index = 0;
+    for (const Aperture& aperture : {Aperture{"aperture 3.0 d", 45.0}, Aperture{"aperture 3.5 d", 130.0}}) {
+        Series counts;
+        counts.kind = SeriesKind::Markers;
+        counts.label = aperture.label;
+        counts.colorIndex = index;
+        counts.markerIndex = index;
+        for (double t = 0.0; t <= 900.0; t += 50.0) {
+            const double expected = runs * std::exp(-t / aperture.tau);
+            const double k = std::max(0.0, std::round(expected + std::sqrt(expected) * random.normal()));
+            counts.x.push_back(t);
+            counts.y.push_back(k / runs);  // 0 once every run has clogged: skipped on the log axis
+            counts.yerr.push_back(std::max(1.0, std::sqrt(k)) / runs);
+        }
+        Series fit;
+        fit.kind = SeriesKind::Line;
+        fit.lineStyle = LineStyle::Dashed;
+        fit.label = "exp(−t/τ), τ = " + std::to_string(static_cast<int>(aperture.tau)) + " s";
+        fit.colorIndex = index;
+        const double tEnd = std::min(900.0, aperture.tau * std::log(runs));  // down to one run
+        fit.x = {0.0, tEnd};
+        fit.y = {1.0, std::exp(-tEnd / aperture.tau)};
+        spec.series.push_back(counts);
+        spec.series.push_back(fit);
+        ++index;
+    }
+    spec.referenceLines.push_back({1.0 / runs, "one run of 10⁴", -1});
+    return spec;
+}
+
 }  // namespace hopperlab::render::testing

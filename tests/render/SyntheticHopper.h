@@ -29,4 +29,16 @@ PlotSpec flowrateVersusDiameterPlot();
 // a bilinear fit and its breakpoint.
 PlotSpec velocityDensityScatterPlot();
 
+// Log-log: flowrate error |Q - Q_ref| against wall time per sample for two
+// integrators, with error bars (the smallest reach below zero), the
+// reference's standard error as a reference line and the production cost as
+// a vertical marker.
+PlotSpec errorVersusCostLogLogPlot();
+
+// Semi-log (y): fraction of runs still flowing against time for two
+// apertures, counts out of 10^4 runs with Poisson error bars (single counts
+// reach zero, empty bins are zero and skipped), exponential fits (straight
+// lines) and the one-run resolution as a reference line.
+PlotSpec survivalSemiLogPlot();
+
 }  // namespace hopperlab::render::testing
