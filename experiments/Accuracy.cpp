@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "BinaryCollision.h"
 #include "ContactLaw.h"
@@ -54,7 +55,6 @@ AccuracyReport runAccuracyStudy(const Experiment& e, int jobs, bool progress) {
     const double referenceFraction = *std::min_element(a.dtFractions.begin(), a.dtFractions.end());
     const ParticleDef& particles = e.scene.particles;
     const double pairMass = 0.5 * particles.mass;
-    const double analyticE = restitution(e.scene.contact, pairMass);
     const double analyticT = collisionTime(e.scene.contact, pairMass);
 
     std::vector<std::pair<Integrator, double>> runs;
@@ -82,11 +82,10 @@ AccuracyReport runAccuracyStudy(const Experiment& e, int jobs, bool progress) {
         }
         row.flowrate = meanAndError(q);
         row.wallPerSample = wall / double(q.size());
-        const BinaryCollisionResult c =
-            simulateBinaryCollision(e.scene.contact, 0.5 * particles.diameter, particles.mass, fraction * analyticT,
-                                    integrator);
-        row.restitutionError = std::fabs(c.restitution - analyticE) / analyticE;
-        row.contactTimeError = std::fabs(c.contactTime - analyticT) / analyticT;
+        const CollisionErrors c = binaryCollisionErrors(e.scene.contact, 0.5 * particles.diameter, particles.mass,
+                                                        fraction * analyticT, integrator);
+        row.restitutionError = c.restitution;
+        row.contactTimeError = c.contactTime;
         row.reference = report.rows.empty();
         report.rows.push_back(row);
         samplesOf.push_back(r.points[0].samples);
@@ -135,16 +134,16 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
         md << "Reference: velocity Verlet at dt = t_c * " << ref.dtFraction << " (t_c = " << report.collisionTime
            << " s), Q_ref = " << ref.flowrate.mean << " +- " << ref.flowrate.stderror << " 1/s over "
            << ref.flowrate.count << " samples of " << e.run.duration << " s (same seeds in every row).\n\n";
+        md << "Collision errors: relative, RMS over 8 impact phases within a step.\n\n";
         md << "| integrator | dt / t_c | dt (s) | Q (1/s) | Q - Q_ref (1/s) | wall per sample (s) | "
               "restitution error | contact-time error |\n|---|---|---|---|---|---|---|---|\n";
         char line[512];
         for (const AccuracyRow& r : report.rows) {
+            char difference[64] = "reference";
+            if (!r.reference) std::snprintf(difference, sizeof difference, "%+.2f +- %.2f", r.difference, r.differenceError);
             std::snprintf(line, sizeof line, "| %s | %g | %.3g | %.2f +- %.2f | %s | %.2f | %.2e | %.2e |\n",
                           integratorTitle(r.integrator).c_str(), r.dtFraction, r.dt, r.flowrate.mean,
-                          r.flowrate.stderror,
-                          r.reference ? "reference" : (std::to_string(r.difference).substr(0, 6) + " +- " +
-                                                       std::to_string(r.differenceError).substr(0, 5)).c_str(),
-                          r.wallPerSample, r.restitutionError, r.contactTimeError);
+                          r.flowrate.stderror, difference, r.wallPerSample, r.restitutionError, r.contactTimeError);
             md << line;
         }
         md << "\nSampling error (" << report.samplingFrom << "):\n\n| samples | duration (s) | standard error (1/s) | "
@@ -183,17 +182,22 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
     cost.title = "Flowrate error against cost";
     cost.xLabel = "wall time per sample (s)";
     cost.yLabel = "|Q − Q_ref| (s⁻¹)";
-    //LOG cost.xLog = cost.yLog = true;
+    cost.xLog = cost.yLog = true;
     for (std::size_t k = 0; k < integrators.size(); ++k) {
         render::Series s;
         s.label = integratorTitle(integrators[k]);
         s.colorIndex = int(k);
+        std::vector<std::tuple<double, double, double>> points;  // in order of cost
         for (const AccuracyRow& r : report.rows)
-            if (r.integrator == integrators[k] && !r.reference && std::isfinite(r.difference)) {
-                s.x.push_back(r.wallPerSample);
-                s.y.push_back(std::fabs(r.difference));
-                s.yerr.push_back(std::isfinite(r.differenceError) ? r.differenceError : 0.0);
-            }
+            if (r.integrator == integrators[k] && !r.reference && std::isfinite(r.difference))
+                points.emplace_back(r.wallPerSample, std::fabs(r.difference),
+                                    std::isfinite(r.differenceError) ? r.differenceError : 0.0);
+        std::sort(points.begin(), points.end());
+        for (const auto& [x, y, err] : points) {
+            s.x.push_back(x);
+            s.y.push_back(y);
+            s.yerr.push_back(err);
+        }
         if (!s.x.empty()) cost.series.push_back(s);
     }
     cost.referenceLines.push_back({ref.flowrate.stderror, "standard error of Q_ref", -1});
@@ -203,7 +207,7 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
     collision.title = "Single binary collision against the analytic solution";
     collision.xLabel = "dt / t_c";
     collision.yLabel = "relative error";
-    //LOG collision.xLog = collision.yLog = true;
+    collision.xLog = collision.yLog = true;
     for (std::size_t k = 0; k < integrators.size(); ++k)
         for (int quantity = 0; quantity < 2; ++quantity) {
             render::Series s;
@@ -228,7 +232,7 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
     sampling.title = "Sampling error of the flowrate (" + report.samplingFrom + ")";
     sampling.xLabel = "samples";
     sampling.yLabel = "standard error of Q (s⁻¹)";
-    //LOG sampling.xLog = sampling.yLog = true;
+    sampling.xLog = sampling.yLog = true;
     std::vector<double> durations;
     for (const SamplingRow& s : report.sampling)
         if (std::find(durations.begin(), durations.end(), s.duration) == durations.end()) durations.push_back(s.duration);

@@ -1,5 +1,7 @@
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "Commands.h"
 #include "Hopper.h"
@@ -17,34 +19,47 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-// One default sample on one thread: the throughput in steady flow (after the
-// 5 s warm-up, when the heap has formed) and the wall time of the sample.
+struct BenchScene {
+    const char* name;
+    SceneDef scene;
+};
+
+std::vector<BenchScene> benchScenes() {
+    SceneDef noObstacle, frictionless;
+    noObstacle.hopper.obstacle.reset();
+    frictionless.contact.friction = 0.0;
+    return {{"default", SceneDef{}}, {"no obstacle", noObstacle}, {"frictionless", frictionless}};
+}
+
+// One sample of each scene on one thread: the throughput in steady flow
+// (after the 5 s warm-up, when the heap has formed) and the sample's wall
+// time. The obstacle-free and frictionless scenes skip the obstacle loop and
+// the tangential history, so they must come out cheaper.
 int benchCommand(const BenchCommandArgs& args) {
-    const SceneDef scene;  // the published defaults: theta 30, D 2, H 3, N 414
     RunDef run;
     run.duration = args.duration;
-    const Hopper hopper(scene.hopper);
-    const double dt = resolveTimeStep(scene, run);
-    World world = makeWorld(scene, hopper, dt, sampleSeed(run.seed, 0, 0));
-    const long long warmupSteps = stepsFor(std::min(run.warmup, run.duration), dt);
-    const long long totalSteps = stepsFor(run.duration, dt);
-    const int n = scene.particles.count;
-
-    const auto start = std::chrono::steady_clock::now();
-    world.run(warmupSteps);
-    const double warmupWall = secondsSince(start);
-    const auto flowStart = std::chrono::steady_clock::now();
-    world.run(totalSteps - warmupSteps);
-    const double flowWall = secondsSince(flowStart);
-    const double total = secondsSince(start);
-
-    std::printf("default scene (theta 30 deg, D 2 m, H 3 m, N %d), dt = %.4g s, one thread\n", n, dt);
-    std::printf("warm-up  %6.1f s simulated: %8.2f s wall, %.3g particle-steps/s\n", run.warmup, warmupWall,
-                double(warmupSteps) * n / warmupWall);
-    std::printf("flow     %6.1f s simulated: %8.2f s wall, %.3g particle-steps/s\n",
-                run.duration - run.warmup, flowWall, double(totalSteps - warmupSteps) * n / flowWall);
-    std::printf("sample   %6.1f s simulated: %8.2f s wall, %.3g particle-steps/s, %lld steps, %lld neighbour rebuilds\n",
-                run.duration, total, double(totalSteps) * n / total, totalSteps, world.neighbors().rebuilds());
+    std::printf("one sample of %g s per scene, one thread (theta 30 deg, N 414, D 2 m, H 3 m unless said)\n",
+                run.duration);
+    std::printf("%-14s %10s %14s %14s %14s %10s\n", "scene", "dt (s)", "warm-up (1/s)", "flow (1/s)",
+                "sample (1/s)", "wall (s)");
+    for (const BenchScene& b : benchScenes()) {
+        const Hopper hopper(b.scene.hopper);
+        const double dt = resolveTimeStep(b.scene, run);
+        World world = makeWorld(b.scene, hopper, dt, sampleSeed(run.seed, 0, 0));
+        const long long warmupSteps = stepsFor(std::min(run.warmup, run.duration), dt);
+        const long long totalSteps = stepsFor(run.duration, dt);
+        const double n = b.scene.particles.count;
+        const auto start = std::chrono::steady_clock::now();
+        world.run(warmupSteps);
+        const double warmupWall = secondsSince(start);
+        const auto flowStart = std::chrono::steady_clock::now();
+        world.run(totalSteps - warmupSteps);
+        const double flowWall = secondsSince(flowStart), total = secondsSince(start);
+        std::printf("%-14s %10.4g %14.3g %14.3g %14.3g %10.2f\n", b.name, dt, warmupSteps * n / warmupWall,
+                    (totalSteps - warmupSteps) * n / flowWall, totalSteps * n / total, total);
+        std::fflush(stdout);
+    }
+    std::printf("(columns: particle-steps per second in the warm-up, in steady flow and over the whole sample)\n");
     return kExitDone;
 }
 

@@ -41,12 +41,14 @@ SourceMark markOf(const YAML::Node& n) {
     return {m.line + 1, m.column + 1};
 }
 
-// What yaml-cpp would accept but an experiment file must not hold, found
-// before parsing with the place of the first offending character: bytes that
-// are not UTF-8, control characters, and nesting deeper than kMaxNesting
-// (flow brackets, or block indentation levels). The scan knows just enough
-// YAML to skip comments and quoted scalars; a bracket counts only where a
-// flow collection can start or end, so `name: a[b` is not nesting.
+// What yaml-cpp would accept, or choke on, but an experiment file must not
+// hold, found before parsing with the place of the first offending
+// character: bytes that are not UTF-8, control characters, tabs in the
+// indentation, nesting deeper than kMaxNesting (flow brackets or block
+// levels; yaml-cpp parses recursively), and a ',' token outside any [...]
+// or {...} (yaml-cpp 0.7 loops forever on one at the top level, and it is
+// never valid there). The scan knows just enough YAML to skip comments,
+// quoted, plain and block scalars, so `name: a[b` or `x: a, b` is text.
 void checkText(const std::string& text, const std::string& file) {
     if (text.size() > kMaxFileBytes)
         throw InputError(file, {}, "", "the file has " + std::to_string(text.size()) +
@@ -54,13 +56,18 @@ void checkText(const std::string& text, const std::string& file) {
     auto fail = [&](int line, int column, const std::string& message) {
         throw InputError(file, {line, column}, "", message);
     };
+    const std::string tooDeep = "nesting deeper than " + std::to_string(kMaxNesting) + " levels";
+    auto at = [&](std::size_t k) { return k < text.size() ? text[k] : '\n'; };
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    auto flowIndicator = [](char c) { return c == ',' || c == '[' || c == ']' || c == '{' || c == '}'; };
     std::vector<int> indents;  // block indentation levels open at this line
-    int line = 1, column = 0, flowDepth = 0;
-    bool lineStart = true, inComment = false, tokenStart = true;
-    char quote = 0;  // ' or " while inside a quoted scalar
-    std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte-order mark
+    int line = 1, column = 0, flowDepth = 0, lineIndent = 0;
+    int blockScalarParent = -1;  // indentation of the line that opened a | or > scalar
+    bool lineStart = true, skipLine = false, afterBlank = true, plain = false;
+    char quote = 0;  // ' or " inside a quoted scalar
+    std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a byte-order mark
     while (i < text.size()) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
+        unsigned char c = static_cast<unsigned char>(text[i]);
         ++column;
         if (c >= 0x80) {
             const int extra = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : -1;
@@ -80,11 +87,9 @@ void checkText(const std::string& text, const std::string& file) {
                 std::snprintf(hex, sizeof hex, "0x%02X", c);
                 fail(line, column, std::string("byte ") + hex + " is not UTF-8; experiment files must be UTF-8 text");
             }
-            i += std::size_t(extra) + 1;
-            lineStart = tokenStart = false;
-            continue;
-        }
-        if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+            i += std::size_t(extra);
+            c = 'a';  // a letter as far as YAML is concerned
+        } else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
             char code[16];
             std::snprintf(code, sizeof code, "U+%04X", c);
             fail(line, column, std::string("control character ") + code + " is not allowed in an experiment file");
@@ -93,65 +98,85 @@ void checkText(const std::string& text, const std::string& file) {
         if (c == '\n') {
             ++line;
             column = 0;
-            lineStart = tokenStart = true;
-            inComment = false;
+            lineStart = afterBlank = true;
+            skipLine = plain = false;
             continue;
         }
-        if (inComment || c == '\r') continue;
         if (quote) {
-            lineStart = false;
-            if (c == '\\' && quote == '"' && i < text.size() && text[i] != '\n') {
+            if (c == '\\' && quote == '"' && at(i) != '\n' && static_cast<unsigned char>(at(i)) < 0x80) {
                 ++i, ++column;
             } else if (c == static_cast<unsigned char>(quote)) {
-                if (quote == '\'' && i < text.size() && text[i] == '\'') ++i, ++column;  // '' inside '...'
-                else quote = 0;
+                if (quote == '\'' && at(i) == '\'')
+                    ++i, ++column;  // '' inside '...'
+                else
+                    quote = 0;
             }
             continue;
         }
-        if (lineStart && c == '\t' && flowDepth == 0)
-            fail(line, column, "a tab in the indentation; YAML indents with spaces only");
         if (lineStart && c != ' ') {
             lineStart = false;
-            // Block nesting: one level per deeper indentation (a '-' entry too).
-            if (c != '#' && flowDepth == 0) {
+            lineIndent = column;
+            // The content lines of a | or > scalar are more indented than its parent.
+            if (blockScalarParent >= 0 && (column > blockScalarParent || c == '\r'))
+                skipLine = true;
+            else if (c != '\r')
+                blockScalarParent = -1;
+            if (!skipLine && c == '\t' && flowDepth == 0)
+                fail(line, column, "a tab in the indentation; YAML indents with spaces only");
+            if (!skipLine && c != '#' && c != '\r' && flowDepth == 0) {
                 while (!indents.empty() && indents.back() >= column) indents.pop_back();
                 indents.push_back(column);
-                if (int(indents.size()) > kMaxNesting)
-                    fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+                if (int(indents.size()) > kMaxNesting) fail(line, column, tooDeep);
+            }
+            // "---" and "..." mark documents; a node may follow.
+            if (!skipLine && column == 1 &&
+                (text.compare(i - 1, 3, "---") == 0 || text.compare(i - 1, 3, "...") == 0) && blank(at(i + 2))) {
+                i += 2, column += 2;
+                continue;
             }
         }
+        if (skipLine || c == '\r') continue;
         if (c == ' ' || c == '\t') {
-            tokenStart = true;
+            afterBlank = true;
             continue;
         }
-        if (c == '#' && tokenStart) {
-            inComment = true;
+        const bool separated = afterBlank;
+        afterBlank = false;
+        if (c == '#' && separated) {
+            skipLine = true;  // a comment, to the end of the line
             continue;
         }
-        if ((c == '"' || c == '\'') && tokenStart) {
-            quote = char(c);
-            continue;
-        }
-        if ((c == '[' || c == '{') && tokenStart) {
-            if (++flowDepth > kMaxNesting)
-                fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
-            continue;  // the next character starts a token too
-        }
-        if ((c == ']' || c == '}') && flowDepth > 0) {
-            --flowDepth;
-            tokenStart = false;
-            continue;
-        }
-        if (c == '-' && tokenStart && (i >= text.size() || text[i] == ' ')) {
-            // "- - - x": compact sequences nest on one line.
-            if (flowDepth == 0) {
-                indents.push_back(column + 1);
-                if (int(indents.size()) > kMaxNesting)
-                    fail(line, column, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+        if (plain) {
+            // A plain scalar ends at ": ", and in [...] or {...} at , [ ] { }.
+            if (c == ':' && (blank(at(i)) || (flowDepth > 0 && flowIndicator(at(i))))) {
+                plain = false;
+                continue;
             }
-            continue;
+            if (flowDepth == 0 || !flowIndicator(char(c))) continue;
+            plain = false;
         }
-        tokenStart = c == ',' || c == ':' || c == '?';
+        if (c == ',' && flowDepth == 0) fail(line, column, "',' outside a [...] or {...} list");
+        if (c == '"' || c == '\'') {
+            quote = char(c);
+        } else if (c == '[' || c == '{') {
+            if (++flowDepth > kMaxNesting) fail(line, column, tooDeep);
+        } else if (c == ']' || c == '}') {
+            if (flowDepth > 0) --flowDepth;
+        } else if ((c == '-' || c == '?' || c == ':') && (blank(at(i)) || (flowDepth > 0 && flowIndicator(at(i))))) {
+            // "- - - x": compact block sequences nest on one line.
+            if (c == '-' && flowDepth == 0) {
+                indents.push_back(column + 1);
+                if (int(indents.size()) > kMaxNesting) fail(line, column, tooDeep);
+            }
+        } else if (c == '&' || c == '!' || c == '*') {
+            // An anchor, tag or alias name.
+            while (!blank(at(i)) && !(flowDepth > 0 && flowIndicator(at(i)))) ++i, ++column;
+        } else if ((c == '|' || c == '>') && flowDepth == 0) {
+            blockScalarParent = lineIndent;
+            skipLine = true;  // the header's indicators and comment
+        } else if (c != ',') {
+            plain = true;
+        }
     }
 }
 

@@ -225,7 +225,7 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
                 continue;
             }
             const TickSet ticks = niceTicks(axes.x0, axes.x1, maxXTicks);
-            axes.xTicks = linearTicks(axes.x0, axes.x1, maxXTicks);
+            axes.xTicks = linearTicks(ticks);
             double widest = 0.0;
             for (const std::string& label : axes.xTicks.labels) {
                 widest = std::max<double>(widest, canvas.measure(label, t.tick).width);
@@ -457,6 +457,7 @@ Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
             if (!drawable(s, i, spec.xLog, spec.yLog)) continue;
             includeX(s.x[i]);
             const double e = !s.yerr.empty() && std::isfinite(s.yerr[i]) ? std::abs(s.yerr[i]) : 0.0;
+            includeY(s.y[i]);  // the point itself, even where its error bar reaches zero
             includeY(s.y[i] - e);
             includeY(s.y[i] + e);
         }

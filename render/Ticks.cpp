@@ -141,8 +141,9 @@ std::string formatTick(double value, const TickSet& ticks) {
     return withTypographicMinus(text);
 }
 
-AxisTicks linearTicks(double lo, double hi, int maxTicks) {
-    const TickSet ticks = niceTicks(lo, hi, maxTicks);
+AxisTicks linearTicks(double lo, double hi, int maxTicks) { return linearTicks(niceTicks(lo, hi, maxTicks)); }
+
+AxisTicks linearTicks(const TickSet& ticks) {
     AxisTicks axis;
     axis.values = ticks.values;
     for (double v : ticks.values) axis.labels.push_back(formatTick(v, ticks));

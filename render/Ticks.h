@@ -38,6 +38,7 @@ struct AxisTicks {
 };
 
 // Linear axis: niceTicks() labelled with formatTick(), no minor ticks.
+AxisTicks linearTicks(const TickSet& ticks);
 AxisTicks linearTicks(double lo, double hi, int maxTicks);
 
 // Logarithmic axis over [lo, hi] (0 < lo < hi), at most maxTicks labelled ticks:

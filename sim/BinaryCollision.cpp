@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "ContactLaw.h"
 #include "World.h"
 
 namespace hopperlab {
 
 BinaryCollisionResult simulateBinaryCollision(const ContactDef& contact, double radius, double mass, double dt,
-                                              Integrator integrator, double impact) {
+                                              Integrator integrator, double impact, double phase) {
     WorldDef def;
     def.boxWidth = 10.0;
     def.periodY = 100.0;
@@ -16,8 +17,9 @@ BinaryCollisionResult simulateBinaryCollision(const ContactDef& contact, double 
     def.contact = contact;
     def.integrator = integrator;
     Particles p;
-    p.add(5.0 - radius - 0.01, 50.0, radius, mass);
-    p.add(5.0 + radius + 0.01, 50.0 + impact, radius, mass);
+    const double halfGap = 0.01 + phase * dt;  // closing at 2 m/s: phase * dt later
+    p.add(5.0 - radius - halfGap, 50.0, radius, mass);
+    p.add(5.0 + radius + halfGap, 50.0 + impact, radius, mass);
     p.vx = {1.0, -1.0};
     World w(def, Boundary{}, p);
     BinaryCollisionResult r;
@@ -45,6 +47,19 @@ BinaryCollisionResult simulateBinaryCollision(const ContactDef& contact, double 
     r.contactTime = leave - enter;
     r.energyAfter = w.kineticEnergy();
     return r;
+}
+
+CollisionErrors binaryCollisionErrors(const ContactDef& contact, double radius, double mass, double dt,
+                                      Integrator integrator, int phases) {
+    const double e = restitution(contact, 0.5 * mass), tc = collisionTime(contact, 0.5 * mass);
+    double se = 0.0, st = 0.0;
+    for (int k = 0; k < phases; ++k) {
+        const BinaryCollisionResult r =
+            simulateBinaryCollision(contact, radius, mass, dt, integrator, 0.0, double(k) / phases);
+        se += std::pow((r.restitution - e) / e, 2);
+        st += std::pow((r.contactTime - tc) / tc, 2);
+    }
+    return {std::sqrt(se / phases), std::sqrt(st / phases)};
 }
 
 }  // namespace hopperlab
