@@ -1,4 +1,5 @@
 find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 CONFIG QUIET)
 find_package(Threads REQUIRED)
@@ -9,6 +10,7 @@ add_library(hopperlab_experiments STATIC
   Accuracy.cpp
   Experiment.cpp
   ExperimentLoader.cpp
+  Fits.cpp
   FrameCapture.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp
@@ -20,9 +22,10 @@ add_library(hopperlab_experiments STATIC
 target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads
-  PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
+  PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
-add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp)
+add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
+  CostEstimate.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 
 #include "ExperimentLoader.h"
+#include "Fits.h"
 #include "Figures.h"
 #include "SceneParameters.h"
 #include "Statistics.h"
@@ -118,6 +120,38 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<Group>&
     }
 }
 
+// A fitted continuous piecewise-linear curve through each group's series
+// (weights 1/stderr^2), drawn as a line, with its breakpoints as vertical
+// markers for the first group. Zones: the study's three.
+constexpr int kBandBreakpoints = 2;
+
+void addZoneFits(PlotSpec& spec, const std::string& unit) {
+    const std::size_t count = spec.series.size();
+    for (std::size_t k = 0; k < count; ++k) {
+        const Series& s = spec.series[k];
+        std::vector<double> w;
+        for (double e : s.yerr) w.push_back(e > 0 ? 1.0 / (e * e) : 1.0);
+        const PiecewiseLinearFit fit = fitPiecewiseLinear(s.x, s.y, w, kBandBreakpoints);
+        if (!fit.ok) continue;
+        Series line;
+        line.kind = SeriesKind::Line;
+        line.colorIndex = s.colorIndex;
+        line.lineStyle = render::LineStyle::Dashed;
+        char label[128];
+        std::snprintf(label, sizeof label, "zone fit, breaks at %.2f and %.2f %s", fit.breakpoints[0],
+                      fit.breakpoints[1], unit.c_str());
+        line.label = count == 1 ? label : "";
+        const double lo = s.x.front(), hi = s.x.back();
+        for (int i = 0; i <= 200; ++i) {
+            line.x.push_back(lo + (hi - lo) * i / 200.0);
+            line.y.push_back(fit.at(line.x.back()));
+        }
+        spec.series.push_back(std::move(line));
+        if (k == 0)
+            for (double b : fit.breakpoints) spec.verticalMarkers.push_back({b, "", s.colorIndex});
+    }
+}
+
 std::string defaultName(const PlotOutputs& p) {
     std::string x = p.x;
     std::replace(x.begin(), x.end(), '.', '_');
@@ -150,6 +184,12 @@ PlotSpec specOf(const PlotOutputs& p) {
     spec.width = p.size.width;
     spec.height = p.size.height;
     return spec;
+}
+
+std::string unitOf(const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    if (!p) return "";
+    return std::string(p->unit) == "deg" ? "°" : p->unit;
 }
 
 std::string lowerFirst(std::string s) {
@@ -212,13 +252,15 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                 v.title = "Mean velocity in the neck band";
                 v.xLabel = xLabel;
                 v.yLabel = "band velocity V (m/s, downward)";
-                addCurves(v, r, groups, sweptX, velocity, SeriesKind::MarkersWithLine, render::MarkerFill::Filled, 0, "");
+                addCurves(v, r, groups, sweptX, velocity, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
+                addZoneFits(v, unitOf(p.x));
                 save(v, outDir, withSuffix(file, "_velocity"), written);
                 PlotSpec rho = specOf(p);
                 rho.title = "Density in the neck band";
                 rho.xLabel = xLabel;
                 rho.yLabel = "band density ρ (m⁻²)";
-                addCurves(rho, r, groups, sweptX, density, SeriesKind::MarkersWithLine, render::MarkerFill::Filled, 0, "");
+                addCurves(rho, r, groups, sweptX, density, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
+                addZoneFits(rho, unitOf(p.x));
                 save(rho, outDir, withSuffix(file, "_density"), written);
                 PlotSpec q = specOf(p);
                 q.title = "Counted flowrate Q and hydrodynamic J = ρVW";
@@ -268,8 +310,31 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                         averages.y.push_back(r.bandVelocityMean[k]);
                     }
                 }
+                // Bilinear V(rho) over every snapshot; its breakpoint is the critical density.
+                std::vector<double> rhoAll, vAll;
+                for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
+                    if (std::isfinite(r.bandVelocity[at])) {
+                        rhoAll.push_back(r.bandDensity[at]);
+                        vAll.push_back(r.bandVelocity[at]);
+                    }
+                const PiecewiseLinearFit fit = fitPiecewiseLinear(rhoAll, vAll, {}, 1);
                 if (!colourByPoint && !all.x.empty()) spec.series.push_back(std::move(all));
                 if (!averages.x.empty()) spec.series.push_back(std::move(averages));
+                if (fit.ok) {
+                    Series line;
+                    line.kind = SeriesKind::Line;
+                    line.colorIndex = kBlack;
+                    line.label = "bilinear fit";
+                    const auto [lo, hi] = std::minmax_element(rhoAll.begin(), rhoAll.end());
+                    for (int i = 0; i <= 200; ++i) {
+                        line.x.push_back(*lo + (*hi - *lo) * i / 200.0);
+                        line.y.push_back(fit.at(line.x.back()));
+                    }
+                    spec.series.push_back(std::move(line));
+                    char label[96];
+                    std::snprintf(label, sizeof label, "critical density ρc = %.1f m⁻²", fit.breakpoints[0]);
+                    spec.verticalMarkers.push_back({fit.breakpoints[0], label, kBlack});
+                }
                 save(spec, outDir, file, written);
                 break;
             }

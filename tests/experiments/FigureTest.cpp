@@ -22,7 +22,7 @@ scene: {obstacle: {diameter: 2, height: 3}}
 run: {samples: 4, band: {snapshots: 30}}
 sweep:
   - {parameter: hopper.angle, values: [30, 45]}
-  - {parameter: obstacle.diameter, values: [none, 1.0, 1.5, 2.0, 2.5]}
+  - {parameter: obstacle.diameter, values: [none, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6]}
 outputs:
   plots:
     - {type: flowrate_vs_parameter, x: obstacle.diameter, curves: hopper.angle}
@@ -47,8 +47,11 @@ outputs:
         for (int j = 0; j < r.samples; ++j) {
             r.flowrateSamples.push_back(q + (j - 1.5));
             for (int b = 0; b < r.snapshots; ++b) {
-                const double rho = 5.0 * ((b * 7 + j * 3 + k) % 6);
-                const double v = 9.0 - 0.15 * rho + 0.3 * std::sin(b + j + k);
+                // Zones in D: the band empties and speeds up past D = 1.5, then recovers past 2.2.
+                const double zone = D == 0.0 ? 0.0 : D < 1.5 ? 0.0 : D < 2.2 ? (D - 1.5) : 0.7 - 0.5 * (D - 2.2);
+                const double rho = 5.0 * ((b * 7 + j * 3) % 6) + 5.0 * ((b + j) % 2) * (1.0 - zone);
+                const double v = (rho < 14.0 ? 9.5 - 0.05 * rho : 8.8 - 0.3 * (rho - 14.0)) + 1.5 * zone +
+                                 0.3 * std::sin(b + j + k);
                 r.bandDensity.push_back(rho);
                 r.bandVelocity.push_back(rho > 0 ? v : NAN);
                 rhoSum += rho;
