@@ -16,6 +16,7 @@ add_library(hopperlab_experiments STATIC
   SnapshotFigures.cpp
   Report.cpp
   ResultsFile.cpp
+  RunReport.cpp
   Runner.cpp
   SceneParameters.cpp
   Statistics.cpp)

@@ -4,12 +4,13 @@
 #include "Commands.h"
 #include "Figures.h"
 #include "ResultsFile.h"
+#include "RunReport.h"
 
 namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-// Redraws every plot of a results file from the file alone.
+// Redraws every plot of a results file, and its report.md, from the file alone.
 int plotCommand(const PlotCommandArgs& args) {
     StoredResults results;
     try {
@@ -24,8 +25,10 @@ int plotCommand(const PlotCommandArgs& args) {
         fs::create_directories(outDir.empty() ? "." : outDir);
         if (results.experiment.outputs.plots.empty())
             std::printf("%s asks for no plots\n", args.resultsFile.c_str());
-        for (const std::string& name : writePlots(results, outDir.empty() ? "." : outDir))
-            std::printf("wrote %s\n", (fs::path(outDir) / name).string().c_str());
+        const std::string dir = outDir.empty() ? "." : outDir;
+        const std::vector<std::string> plots = writePlots(results, dir);
+        for (const std::string& name : plots) std::printf("wrote %s\n", (fs::path(dir) / name).string().c_str());
+        std::printf("wrote %s\n", (fs::path(dir) / writeRunReport(results, plots, dir)).string().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitFailure;
