@@ -17,6 +17,7 @@ add_library(hopperlab_experiments STATIC
   Report.cpp
   ResultsFile.cpp
   RunReport.cpp
+  SampleJournal.cpp
   Runner.cpp
   SceneParameters.cpp
   Statistics.cpp)

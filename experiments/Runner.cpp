@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
+#include <exception>
 #include <thread>
 #include <unistd.h>
 
@@ -47,6 +48,14 @@ public:
         ++samplesDone_;
         if (++perPoint_[point] == samplesPerPoint_) ++pointsDone_;
     }
+    // A sample read back instead of run: done, and no longer in the ETA.
+    void restored(int point, double simulated) {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            total_ -= simulated;
+        }
+        sampleDone(point);
+    }
     void start() {
         perPoint_.assign(points_, 0);
         thread_ = std::thread([this] {
@@ -69,7 +78,7 @@ private:
     void print(bool last) {
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        const double sim = simulated_.load();
+        const double sim = simulated_.load();  // total_ is read under mutex_, held by the caller
         const double rate = wall > 0 ? sim / wall : 0.0;
         const double eta = rate > 0 ? (total_ - sim) / rate : INFINITY;
         std::fprintf(stderr, "%spoints %d/%d, samples %d/%d, %.1f sim s per wall s, %s %s%s",
@@ -112,6 +121,8 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
     ProgressLine progress(points, samples, double(points) * samples * e.run.duration);
     if (options.progress) progress.start();
     std::atomic<int> nextTask{0};
+    std::mutex errorMutex;
+    std::exception_ptr firstError;
     auto worker = [&] {
         for (int task; (task = nextTask.fetch_add(1)) < points * samples;) {
             const int point = task / samples, sample = task % samples;
@@ -119,6 +130,10 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
             if (options.progress) hooks.onProgress = [&](double s) { progress.addSimulated(s); };
             if (options.configureHooks) options.configureHooks(point, sample, hooks);
             SampleResult& out = result.points[point].samples[sample];
+            if (hooks.frameTimes.empty() && options.restore && options.restore(point, sample, out)) {
+                if (options.progress) progress.restored(point, e.run.duration);
+                continue;
+            }
             try {
                 out = runSample(result.points[point].scene, e.run,
                                 sampleSeed(e.run.seed, point, sample), hooks);
@@ -126,6 +141,15 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
                 out = SampleResult{};
                 out.failed = true;
                 out.failure = ex.what();
+            }
+            if (options.onSampleDone) {
+                try {
+                    options.onSampleDone(point, sample, out);
+                } catch (...) {
+                    std::lock_guard<std::mutex> lock(errorMutex);
+                    if (!firstError) firstError = std::current_exception();
+                    nextTask = points * samples;  // stop handing out work
+                }
             }
             if (options.progress) progress.sampleDone(point);
         }
@@ -135,6 +159,7 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
     worker();
     for (auto& t : threads) t.join();
     if (options.progress) progress.finish();
+    if (firstError) std::rethrow_exception(firstError);
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

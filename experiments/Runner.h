@@ -26,6 +26,12 @@ struct RunOptions {
     bool progress = true;  // a progress line on stderr
     // Lets figures add frame hooks to chosen (point, sample) tasks.
     std::function<void(int point, int sample, SampleHooks& hooks)> configureHooks;
+    // A sample finished earlier (e.g. read back from a journal): true and
+    // filled in, and the task is not run again. Tasks with frame hooks are
+    // always run, since their frames are not stored.
+    std::function<bool(int point, int sample, SampleResult& out)> restore;
+    // Called once per computed sample, from the thread that ran it.
+    std::function<void(int point, int sample, const SampleResult& result)> onSampleDone;
 };
 
 // Runs every (point, sample) task on `jobs` threads. Each task's seed is
