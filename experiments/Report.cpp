@@ -16,7 +16,10 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
     for (const PointResult& p : r.points) {
         const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
         char q[64];
-        std::snprintf(q, sizeof q, "%.2f +- %.2f", s.flowrate.mean, s.flowrate.stderror);
+        if (std::isfinite(s.flowrate.stderror))
+            std::snprintf(q, sizeof q, "%.2f +- %.2f", s.flowrate.mean, s.flowrate.stderror);
+        else  // one valid sample: no error bar to give
+            std::snprintf(q, sizeof q, "%.2f", s.flowrate.mean);
         char used[32];
         std::snprintf(used, sizeof used, "%d%s", s.flowrate.count,
                       s.failed ? (" (" + std::to_string(s.failed) + " failed)").c_str() : "");
