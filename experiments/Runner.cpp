@@ -120,43 +120,88 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
 
     ProgressLine progress(points, samples, double(points) * samples * e.run.duration);
     if (options.progress) progress.start();
-    std::atomic<int> nextTask{0};
+
+    // Tasks that draw frames run here (their frames stay in this process);
+    // the rest may also go to other processes through options.remote.
+    std::vector<int> localOnly, shared;
+    for (int task = 0; task < points * samples; ++task) {
+        SampleHooks probe;
+        if (options.configureHooks) options.configureHooks(task / samples, task % samples, probe);
+        (probe.frameTimes.empty() ? shared : localOnly).push_back(task);
+    }
+    std::atomic<std::size_t> nextLocal{0}, nextShared{0};
+    std::atomic<bool> stop{false};
     std::mutex errorMutex;
     std::exception_ptr firstError;
+    auto fail = [&] {
+        std::lock_guard<std::mutex> lock(errorMutex);
+        if (!firstError) firstError = std::current_exception();
+        stop = true;  // stop handing out work
+    };
+    auto finish = [&](int task, SampleResult&& r) {
+        const int point = task / samples, sample = task % samples;
+        result.points[point].samples[sample] = std::move(r);
+        if (options.onSampleDone) {
+            try {
+                options.onSampleDone(point, sample, result.points[point].samples[sample]);
+            } catch (...) {
+                fail();
+            }
+        }
+        if (options.progress) progress.sampleDone(point);
+    };
+    // The next shared task that is not already restored, or -1.
+    auto takeShared = [&]() -> int {
+        while (!stop) {
+            const std::size_t k = nextShared.fetch_add(1);
+            if (k >= shared.size()) return -1;
+            const int task = shared[k], point = task / samples, sample = task % samples;
+            if (options.restore && options.restore(point, sample, result.points[point].samples[sample])) {
+                if (options.progress) progress.restored(point, e.run.duration);
+                continue;
+            }
+            return task;
+        }
+        return -1;
+    };
     auto worker = [&] {
-        for (int task; (task = nextTask.fetch_add(1)) < points * samples;) {
+        while (!stop) {
+            int task = -1;
+            const std::size_t k = nextLocal.fetch_add(1);
+            if (k < localOnly.size())
+                task = localOnly[k];
+            else if ((task = takeShared()) < 0)
+                break;
             const int point = task / samples, sample = task % samples;
             SampleHooks hooks;
             if (options.progress) hooks.onProgress = [&](double s) { progress.addSimulated(s); };
             if (options.configureHooks) options.configureHooks(point, sample, hooks);
-            SampleResult& out = result.points[point].samples[sample];
-            if (hooks.frameTimes.empty() && options.restore && options.restore(point, sample, out)) {
-                if (options.progress) progress.restored(point, e.run.duration);
-                continue;
-            }
+            SampleResult out;
             try {
-                out = runSample(result.points[point].scene, e.run,
-                                sampleSeed(e.run.seed, point, sample), hooks);
+                out = runSample(result.points[point].scene, e.run, sampleSeed(e.run.seed, point, sample), hooks);
             } catch (const std::exception& ex) {
                 out = SampleResult{};
                 out.failed = true;
                 out.failure = ex.what();
             }
-            if (options.onSampleDone) {
-                try {
-                    options.onSampleDone(point, sample, out);
-                } catch (...) {
-                    std::lock_guard<std::mutex> lock(errorMutex);
-                    if (!firstError) firstError = std::current_exception();
-                    nextTask = points * samples;  // stop handing out work
-                }
-            }
-            if (options.progress) progress.sampleDone(point);
+            finish(task, std::move(out));
         }
     };
     std::vector<std::thread> threads;
-    for (int t = 1; t < result.jobs; ++t) threads.emplace_back(worker);
-    worker();
+    if (options.remote) {
+        for (int t = 0; t < result.jobs; ++t) threads.emplace_back(worker);
+        try {
+            options.remote->serve(takeShared, [&](int task, SampleResult&& r) {
+                if (options.progress) progress.addSimulated(e.run.duration);
+                finish(task, std::move(r));
+            });
+        } catch (...) {
+            fail();
+        }
+    } else {
+        for (int t = 1; t < result.jobs; ++t) threads.emplace_back(worker);
+        worker();
+    }
     for (auto& t : threads) t.join();
     if (options.progress) progress.finish();
     if (firstError) std::rethrow_exception(firstError);

@@ -21,6 +21,16 @@ struct ExperimentResult {
     int jobs = 1;
 };
 
+// Other processes (MPI ranks) that take tasks while this one's threads
+// work: serve() runs on the calling thread, asks `take` for the next task
+// that may run elsewhere (-1: none left) and hands each result to `finish`.
+class RemoteWorkers {
+public:
+    virtual ~RemoteWorkers() = default;
+    virtual void serve(const std::function<int()>& take,
+                       const std::function<void(int task, SampleResult&& result)>& finish) = 0;
+};
+
 struct RunOptions {
     int jobs = 1;
     bool progress = true;  // a progress line on stderr
@@ -32,6 +42,8 @@ struct RunOptions {
     std::function<bool(int point, int sample, SampleResult& out)> restore;
     // Called once per computed sample, from the thread that ran it.
     std::function<void(int point, int sample, const SampleResult& result)> onSampleDone;
+    // With remote workers, `jobs` threads work here and the calling thread serves them.
+    RemoteWorkers* remote = nullptr;
 };
 
 // Runs every (point, sample) task on `jobs` threads. Each task's seed is
