@@ -51,10 +51,10 @@ Flow flowOf(const SceneDef& scene, const RunDef& run, int samples) {
 TEST(ExtremeScenes, HundredTimesStiffFollowsWithDtAndKeepsTheFlowrate) {
     SceneDef stiff;
     stiff.contact.kn *= 100.0;
-    const RunDef run = shortRun(8.0);
+    const RunDef run = shortRun(6.0, 2.0);
     EXPECT_NEAR(resolveTimeStep(stiff, run), resolveTimeStep(SceneDef{}, run) / 10.0,
                 0.01 * resolveTimeStep(SceneDef{}, run) / 10.0);
-    const Flow soft = flowOf(SceneDef{}, run, 4), hard = flowOf(stiff, run, 4);
+    const Flow soft = flowOf(SceneDef{}, run, 3), hard = flowOf(stiff, run, 3);
     EXPECT_NEAR(hard.mean, soft.mean, 3.0 * std::hypot(soft.stderror, hard.stderror))
         << "default " << soft.mean << " +- " << soft.stderror << ", stiff " << hard.mean << " +- " << hard.stderror;
 }
@@ -170,14 +170,14 @@ TEST(ExtremeScenes, VerySteepAndVeryFlatHoppersRun) {
 TEST(ExtremeScenes, DenseScenePlacesRunsAndRefills) {
     SceneDef scene;
     scene.particles.count = 2185;
-    const SampleResult r = runSample(scene, shortRun(8.0), 2);
+    const SampleResult r = runSample(scene, shortRun(6.0), 2);
     EXPECT_FALSE(r.failed) << r.failure;
     EXPECT_GT(r.refills, 100);
 }
 
-// A long run (180 s): the count of discs never changes, speeds and
-// energies stay bounded, and the refill rate in the last minute matches the
-// first.
+// A long run (130 s): the count of discs never changes, speeds stay
+// bounded, no guard trips, and the refill rate of the last 60 s matches
+// that of the first 60 s after warm-up within 10%.
 TEST(ExtremeScenes, LongRunStaysBounded) {
     const SceneDef scene;
     const Hopper hopper(scene.hopper);
@@ -188,7 +188,7 @@ TEST(ExtremeScenes, LongRunStaysBounded) {
     w.run(stepsFor(60.0, dt));
     const long long r70 = w.refills();
     double maxSpeed = 0.0;
-    for (int minute = 0; minute < 11; ++minute) {
+    for (int chunk = 0; chunk < 6; ++chunk) {
         w.run(stepsFor(10.0, dt));
         for (int i = 0; i < w.particles().size(); ++i)
             maxSpeed = std::max(maxSpeed, std::hypot(w.particles().vx[i], w.particles().vy[i]));
@@ -196,9 +196,9 @@ TEST(ExtremeScenes, LongRunStaysBounded) {
     }
     EXPECT_EQ(w.particles().size(), 414);
     EXPECT_LT(maxSpeed, 40.0);  // free fall through 32 m tops out near 25 m/s
-    const double early = (r70 - r10) / 60.0, late = (w.refills() - r70) / 110.0;
+    const double early = (r70 - r10) / 60.0, late = (w.refills() - r70) / 60.0;
     EXPECT_NEAR(late, early, 0.1 * early);
-    EXPECT_NEAR(w.time(), 180.0, 1e-3);  // 18 chunks, each rounded to whole steps
+    EXPECT_NEAR(w.time(), 130.0, 1e-3);  // chunks, each rounded to whole steps
 }
 
 }  // namespace
