@@ -1,5 +1,6 @@
 #include <chrono>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -18,6 +19,46 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 }
 
 }  // namespace
+
+// The force stage alone on one frozen state of the default scene (t = 10 s,
+// flowing), with the scene's options switched off one at a time: the same
+// discs in the same places, so the difference is the work each option costs.
+void benchForceStage() {
+    const SceneDef scene;
+    const Hopper hopper(scene.hopper);
+    const double dt = resolveTimeStep(scene, RunDef{});
+    World flowing = makeWorld(scene, hopper, dt, sampleSeed(1, 0, 0));
+    flowing.run(stepsFor(10.0, dt));
+    struct Variant {
+        const char* name;
+        bool obstacle, friction;
+    };
+    std::printf("\nforce stage on one state of the default scene at t = 10 s (%d discs), one thread:\n",
+                flowing.particles().size());
+    std::printf("%-28s %12s\n", "variant", "ns per disc");
+    const std::vector<Variant> variants = {{"default", true, true},
+                                           {"without the obstacle", false, true},
+                                           {"without friction", true, false}};
+    std::vector<World> worlds;
+    for (const Variant& v : variants) {
+        WorldDef def = flowing.def();
+        if (!v.friction) def.contact.friction = 0.0;
+        Boundary boundary = flowing.boundary();
+        if (!v.obstacle) boundary.obstacle.reset();
+        worlds.emplace_back(def, boundary, flowing.particles());
+    }
+    // Interleaved rounds, best of five: other load on the machine shows up
+    // as slow rounds, not as a difference between variants.
+    std::vector<double> best(variants.size(), INFINITY);
+    for (int round = 0; round < 5; ++round)
+        for (std::size_t k = 0; k < variants.size(); ++k) {
+            const int repeats = 4000;
+            const auto start = std::chrono::steady_clock::now();
+            for (int r = 0; r < repeats; ++r) worlds[k].evaluateForces();
+            best[k] = std::min(best[k], secondsSince(start) * 1e9 / repeats / worlds[k].particles().size());
+        }
+    for (std::size_t k = 0; k < variants.size(); ++k) std::printf("%-28s %12.2f\n", variants[k].name, best[k]);
+}
 
 struct BenchScene {
     const char* name;
@@ -60,6 +101,7 @@ int benchCommand(const BenchCommandArgs& args) {
         std::fflush(stdout);
     }
     std::printf("(columns: particle-steps per second in the warm-up, in steady flow and over the whole sample)\n");
+    benchForceStage();
     return kExitDone;
 }
 

@@ -38,8 +38,8 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
     const int* second = pairs.second.data();
     double* xi = Friction ? pairs.xi.data() : nullptr;
     double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
-    double *fx = p.fx.data(), *fy = p.fy.data();
-    const double* radius = p.radius.data();
+    double *fx = p.fx.data(), *fy = p.fy.data(), *torque = p.torque.data();
+    const double *radius = p.radius.data(), *mass = p.mass.data(), *omega = p.omega.data();
     for (int k = 0; k < count; ++k) {
         const int i = first[k], j = second[k];
         const double dx = x[i] - x[j];
@@ -54,7 +54,7 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
         const double nx = dx / r, ny = dy / r;  // from j to i
         const double overlap = reach - r;
         worst = std::max(worst, overlap / std::min(radius[i], radius[j]));
-        const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
         const double rvx = vx[i] - vx[j], rvy = vy[i] - vy[j];
         const double vn = rvx * nx + rvy * ny;
         const double fn = law.normalForce(overlap, vn, meff);
@@ -64,7 +64,7 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
             // Relative velocity of the contact points along t, rotation included:
             // (v_i - v_j).t - (r_i w_i + r_j w_j).
             const double vt =
-                rvx * tx + rvy * ty - (radius[i] * p.omega[i] + radius[j] * p.omega[j]);
+                rvx * tx + rvy * ty - (radius[i] * omega[i] + radius[j] * omega[j]);
             ft = law.tangentialForce(fn, vt, meff, dt, xi[k]);
         }
         const double cfx = fn * nx + ft * tx, cfy = fn * ny + ft * ty;
@@ -73,8 +73,8 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
         fx[j] -= cfx;
         fy[j] -= cfy;
         if constexpr (Friction) {
-            p.torque[i] -= radius[i] * ft;
-            p.torque[j] -= radius[j] * ft;
+            torque[i] -= radius[i] * ft;
+            torque[j] -= radius[j] * ft;
         }
     }
     return worst;

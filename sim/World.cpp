@@ -30,6 +30,7 @@ World::~World() = default;
 
 void World::resetForces() {
     neighbors_.rebuild(particles_, boundary_, law_.friction);
+    travelBound_ = 0.0;
     computeForces();
     if (def_.integrator == Integrator::Gear5) gear_ = std::make_unique<GearIntegrator>(particles_, def_.dt);
 }
@@ -61,14 +62,17 @@ void World::halfKick() {
         for (int i = 0; i < n; ++i) p.omega[i] += h * p.torque[i] * p.invInertia[i];
 }
 
-void World::drift() {
+double World::drift() {
     Particles& p = particles_;
     const int n = p.size();
     const double dt = def_.dt;
+    double fastest2 = 0.0;
     for (int i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];
+        fastest2 = std::max(fastest2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
     }
+    return std::sqrt(fastest2) * dt;
 }
 
 // Refilling (SPEC section 1): a centre leaving through y = 0 re-enters at
@@ -97,14 +101,24 @@ void World::refill() {
 }
 
 void World::step() {
+    bool rebuild = false;
     if (gear_) {
         gear_->predict(particles_);
+        rebuild = neighbors_.needsRebuild(particles_);
     } else {
         halfKick();
-        drift();
+        // No disc has moved farther since the last build than the sum of
+        // each step's fastest displacement: when that bound stays under
+        // half the skin, the exact per-disc check (a pass over every disc,
+        // 11% of a step) can be skipped.
+        travelBound_ += drift();
+        rebuild = travelBound_ > 0.5 * neighbors_.skin() && neighbors_.needsRebuild(particles_);
     }
     refill();
-    if (neighbors_.needsRebuild(particles_)) neighbors_.rebuild(particles_, boundary_, law_.friction);
+    if (rebuild) {
+        neighbors_.rebuild(particles_, boundary_, law_.friction);
+        travelBound_ = 0.0;
+    }
     computeForces();
     if (gear_)
         gear_->correct(particles_);

@@ -53,6 +53,9 @@ public:
     // after changing positions or velocities by hand.
     Particles& mutableParticles() { return particles_; }
     void resetForces();
+    // Recomputes the forces at the present state without stepping (the
+    // tangential springs advance by one dt): for benchmarks of the force stage.
+    void evaluateForces() { computeForces(); }
 
     const Boundary& boundary() const { return boundary_; }
     const WorldDef& def() const { return def_; }
@@ -75,7 +78,7 @@ public:
 private:
     void computeForces();
     void halfKick();
-    void drift();
+    double drift();  // returns the largest displacement of this step
     void refill();
 
     WorldDef def_;
@@ -88,6 +91,7 @@ private:
     long long refills_ = 0;
     std::vector<double> wraps_;  // per-particle net periods crossed, for potential energy
     double maxOverlapFraction_ = 0.0;
+    double travelBound_ = 0.0;  // sum of each step's largest displacement since the last build
 };
 
 }  // namespace hopperlab
