@@ -10,7 +10,9 @@
 # dense case, 84% of the placement capacity) and, above that, a box tall
 # enough that N is at most 80% of the capacity `hopperlab check` reports, so
 # the large counts are as dense as the 2185 case. Cost = wall / (N * steps),
-# wall = /timing/wall_seconds of each sample (warm-up included).
+# wall = /timing/wall_seconds of each sample (warm-up included), and the same
+# from the process's CPU seconds (user + sys; with one sample, placement and
+# HDF5 included), which a shared machine disturbs less.
 # Part 2: the default scene, S2 samples of T2 s, with --jobs 1 and --jobs 2
 # (no pinning): samples per hour = S2 * 3600 / wall of the whole run.
 set -euo pipefail
@@ -68,7 +70,7 @@ h5val() {  # file dataset -> values, one a line
 }
 
 echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg)" | tee "$out/machine.txt"
-printf "%7s %9s %9s %6s %11s %17s %13s %s\n" N "Ly (m)" capacity fill "steps" "particle-steps/s" "ns/p-step" "load1" | tee "$out/scaling.txt"
+printf "%7s %7s %9s %5s %9s %17s %10s %14s %6s\n" N "Ly (m)" capacity fill steps "particle-steps/s" "ns/p-step" "ns/p-step CPU" load1 | tee "$out/scaling.txt"
 for n in $counts; do
   ly=32
   cap=$(capacity $ly)
@@ -80,12 +82,14 @@ for n in $counts; do
   mkdir -p "$d"
   scene_yaml "scaling_n$n" "$ly" "$n" "$duration" "$samples" >"$d/scene.yaml"
   load=$(cut -d' ' -f1 /proc/loadavg)
-  taskset -c "$cpu" "$hopperlab" run "$d/scene.yaml" --out "$d" --jobs 1 --quiet >"$d/run.log" 2>&1
+  /usr/bin/time -f "%U %S" -o "$d/time.txt" \
+    taskset -c "$cpu" "$hopperlab" run "$d/scene.yaml" --out "$d" --jobs 1 --quiet >"$d/run.log" 2>&1
+  cpu_s=$(awk '{print $1 + $2}' "$d/time.txt")
   dt=$(h5val "$d/results.h5" /dt | head -1)
   steps=$(awk -v T="$duration" -v dt="$dt" 'BEGIN {printf "%d", T / dt + 0.5}')
   h5val "$d/results.h5" /timing/wall_seconds | while read -r wall; do
-    awk -v n="$n" -v ly="$ly" -v cap="$cap" -v s="$steps" -v w="$wall" -v l="$load" \
-      'BEGIN {printf "%7d %9d %9d %5.0f%% %11d %17.4g %13.2f %s\n", n, ly, cap, 100 * n / cap, s, n * s / w, 1e9 * w / (n * s), l}'
+    awk -v n="$n" -v ly="$ly" -v cap="$cap" -v s="$steps" -v w="$wall" -v c="$cpu_s" -v k="$samples" -v l="$load" \
+      'BEGIN {printf "%7d %7d %9d %4.0f%% %9d %17.4g %10.2f %14.2f %6s\n", n, ly, cap, 100 * n / cap, s, n * s / w, 1e9 * w / (n * s), 1e9 * c / (k * n * s), l}'
   done | tee -a "$out/scaling.txt"
 done
 
@@ -96,10 +100,11 @@ declare -A sph
 for j in 1 2 1 2; do
   load=$(cut -d' ' -f1 /proc/loadavg)
   t0=$(date +%s.%N)
-  "$hopperlab" run "$out/jobs.yaml" --out "$out/jobs$j" --jobs "$j" --quiet >"$out/jobs$j.log" 2>&1
+  /usr/bin/time -f "%U %S %P" -o "$out/jobs$j.time" \
+    "$hopperlab" run "$out/jobs.yaml" --out "$out/jobs$j" --jobs "$j" --quiet >"$out/jobs$j.log" 2>&1
   t1=$(date +%s.%N)
   rate=$(awk -v s="$jobs_samples" -v a="$t0" -v b="$t1" 'BEGIN {printf "%.1f", s * 3600 / (b - a)}')
-  echo "--jobs $j: $(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}') s wall, $rate samples/hour (load before: $load)" | tee -a "$out/jobs.txt"
+  echo "--jobs $j: $(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}') s wall, $rate samples/hour, CPU use $(awk '{print $3}' "$out/jobs$j.time") (load before: $load)" | tee -a "$out/jobs.txt"
   sph[$j]="${sph[$j]:-} $rate"
 done
 awk -v a="${sph[1]}" -v b="${sph[2]}" 'BEGIN {n = split(a, x, " "); split(b, y, " "); for (i = 1; i <= n; i++) {s1 += x[i]; s2 += y[i]}; printf "samples/hour ratio jobs 2 / jobs 1: %.2f (target >= 1.8)\n", s2 / s1}' | tee -a "$out/jobs.txt"
