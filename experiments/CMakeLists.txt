@@ -32,3 +32,12 @@ target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)
 endif()
+
+# With MPI (OpenMPI from Debian), `mpirun -np K hopperlab run FILE.yaml`
+# shares the tasks among ranks (MpiRunner.h); without it, one process.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_sources(hopperlab PRIVATE MpiRunner.cpp)
+  target_link_libraries(hopperlab PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(hopperlab PRIVATE HOPPERLAB_WITH_MPI)
+endif()

@@ -1,42 +1,23 @@
-#include <chrono>
 #include <cstdio>
 
 #include "Commands.h"
+#include "CostEstimate.h"
 #include "ExperimentLoader.h"
 #include "Hopper.h"
 #include "Placement.h"
-#include "Random.h"
-#include "Sample.h"
 #include "TimeStep.h"
 
 namespace hopperlab {
 
 int defaultJobs(int requested);
 
-namespace {
-
-// Particle-steps per second of point 0, measured on one simulated second of
-// its first sample. The discs are still falling then, which is cheaper than
-// steady flow (the default scene: about 1.6x), so the estimate is a floor.
-double calibrate(const Experiment& e, double& calibrationWall) {
-    const SceneDef scene = e.sceneAt(0);
-    const Hopper hopper(scene.hopper);
-    const double dt = resolveTimeStep(scene, e.run);
-    World world = makeWorld(scene, hopper, dt, sampleSeed(e.run.seed, 0, 0));
-    const long long steps = std::min<long long>(stepsFor(1.0, dt), 200000);
-    const auto start = std::chrono::steady_clock::now();
-    world.run(steps);
-    calibrationWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return double(steps) * scene.particles.count / calibrationWall;
-}
-
-}  // namespace
-
 int checkCommand(const CheckCommandArgs& args) {
     Experiment e;
+    double budget = 0.0;
     try {
         e = loadExperiment(args.experimentFile);
         applyOverrides(e, {args.samples, args.duration});
+        budget = budgetHours(args.budgetHours);
     } catch (const InputError& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;
@@ -44,28 +25,42 @@ int checkCommand(const CheckCommandArgs& args) {
     std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
     std::printf("%-40s %8s %7s %11s %11s %11s %9s\n", "point", "A (m)", "A/d", "t_c (s)", "dt (s)",
                 "steps", "capacity");
-    double particleSteps = 0.0;
     for (int k = 0; k < e.pointCount(); ++k) {
         const SceneDef s = e.sceneAt(k);
         const Hopper hopper(s.hopper);
         const double dt = resolveTimeStep(s, e.run);
-        const long long steps = stepsFor(e.run.duration, dt);
-        particleSteps += double(steps) * s.particles.count * e.run.samples;
         std::printf("%-40s %8.4f %7.3f %11.4g %11.4g %11lld %9d\n", e.pointLabel(k).c_str(),
                     hopper.aperture(), hopper.aperture() / s.particles.diameter, sceneCollisionTime(s),
-                    dt, steps, placementCapacity(hopper, s.particles));
+                    dt, stepsFor(e.run.duration, dt), placementCapacity(hopper, s.particles));
     }
+    const double particleSteps = totalParticleSteps(e);
     double calibrationWall = 0.0;
-    const double rate = calibrate(e, calibrationWall);
+    const double rate = calibrateRate(e, 2.0, calibrationWall);
     const int jobs = defaultJobs(args.jobs);
-    const double seconds = particleSteps / rate / jobs;
+    const int workers = concurrentTasks(e, jobs);
+    const double seconds = particleSteps / rate / workers;
     std::printf("\npoints: %d, samples per point: %d, particle-steps in all: %.3g\n", e.pointCount(),
                 e.run.samples, particleSteps);
-    std::printf("calibration: %.3g particle-steps/s on one thread (1 s of point 0, %.2f s wall)\n", rate,
+    std::printf("calibration: %.3g particle-steps/s on one thread (point 0, %.2f s wall)\n", rate,
                 calibrationWall);
     std::printf("estimated cost: at least %.0f s wall on %d thread(s) (%.0f core-seconds); steady flow "
                 "costs up to ~1.6x the calibration\n",
-                seconds, jobs, seconds * jobs);
+                seconds, workers, seconds * workers);
+
+    const MemoryEstimate m = estimateMemory(e, jobs);
+    const double available = availableMemoryBytes();
+    std::printf("estimated memory: about %s: discs and neighbour lists %s (%d sample(s) at once), band "
+                "snapshots %s ([P, S, K] = [%d, %d, %d]), %.0f captured frame(s) %s, drawing %s; "
+                "available: %s\n",
+                formatBytes(m.total()).c_str(), formatBytes(m.particleBytes).c_str(), m.liveSamples,
+                formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
+                m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
+                available > 0.0 ? formatBytes(available).c_str() : "unknown");
+    const bool overTime = seconds > budget * 3600.0;
+    const bool overMemory = available > 0.0 && m.total() > available;
+    std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS): %s\n", budget,
+                overTime || overMemory ? "exceeded; 'hopperlab run' needs --yes to start it"
+                                       : "within; 'hopperlab run' will start it");
     return kExitDone;
 }
 

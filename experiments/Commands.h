@@ -16,6 +16,8 @@ struct RunCommandArgs {
     std::optional<int> samples;
     std::optional<double> duration;
     bool quiet = false;
+    std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
+    bool yes = false;                   // start even beyond the time or memory budget
 };
 int runCommand(const RunCommandArgs& args);
 
@@ -24,6 +26,7 @@ struct CheckCommandArgs {
     std::optional<int> samples;
     std::optional<double> duration;
     int jobs = 0;
+    std::optional<double> budgetHours;
 };
 int checkCommand(const CheckCommandArgs& args);
 

@@ -31,8 +31,14 @@ constexpr int kMaxSweepPoints = 100000;
 // long long.
 constexpr std::size_t kMaxFileBytes = 1 << 20;
 constexpr int kMaxNesting = 64;
-constexpr double kMaxLatticeSitesPerPoint = 4e6;
-constexpr double kMaxLatticeSitesPerExperiment = 1.6e7;
+constexpr double kMaxLatticeSitesPerPoint = 2e6;
+// About 10,000 distinct default hoppers (a few seconds); the fuzzer, which
+// would spend most of its time there, gets a tenth.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr double kMaxLatticeSitesPerExperiment = 4e6;
+#else
+constexpr double kMaxLatticeSitesPerExperiment = 4e7;
+#endif
 constexpr double kMaxStepsPerSample = 1e12;
 constexpr std::size_t kMaxNameBytes = 100;
 
@@ -51,8 +57,7 @@ SourceMark markOf(const YAML::Node& n) {
 // quoted, plain and block scalars, so `name: a[b` or `x: a, b` is text.
 void checkText(const std::string& text, const std::string& file) {
     if (text.size() > kMaxFileBytes)
-        throw InputError(file, {}, "", "the file has " + std::to_string(text.size()) +
-                                           " bytes; an experiment file may have at most 1 MiB");
+        throw InputError(file, {}, "", "the file has more than 1 MiB; experiment files are smaller");
     auto fail = [&](int line, int column, const std::string& message) {
         throw InputError(file, {line, column}, "", message);
     };
@@ -128,6 +133,11 @@ void checkText(const std::string& text, const std::string& file) {
                 indents.push_back(column);
                 if (int(indents.size()) > kMaxNesting) fail(line, column, tooDeep);
             }
+            // yaml-cpp reads a '%' in the first column as a directive, to the end of the line.
+            if (!skipLine && column == 1 && c == '%' && flowDepth == 0) {
+                skipLine = true;
+                continue;
+            }
             // "---" and "..." mark documents; a node may follow.
             if (!skipLine && column == 1 &&
                 (text.compare(i - 1, 3, "---") == 0 || text.compare(i - 1, 3, "...") == 0) && blank(at(i + 2))) {
@@ -169,8 +179,8 @@ void checkText(const std::string& text, const std::string& file) {
                 if (int(indents.size()) > kMaxNesting) fail(line, column, tooDeep);
             }
         } else if (c == '&' || c == '!' || c == '*') {
-            // An anchor, tag or alias name.
-            while (!blank(at(i)) && !(flowDepth > 0 && flowIndicator(at(i)))) ++i, ++column;
+            // An anchor, tag or alias name (yaml-cpp ends it at a flow indicator too).
+            while (!blank(at(i)) && !flowIndicator(at(i))) ++i, ++column;
         } else if ((c == '|' || c == '>') && flowDepth == 0) {
             blockScalarParent = lineIndent;
             skipLine = true;  // the header's indicators and comment
@@ -671,7 +681,7 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
                          "YAML syntax error: " + ex.msg);
     }
     if (documents.size() > 1)
-        r.fail(documents[1], "", "a second YAML document ('---'); an experiment file holds one");
+        r.fail(documents[1], "", "a second YAML document or top-level value; an experiment file holds one map");
     if (documents.empty() || documents[0].IsNull())
         r.fail(SourceMark{1, 1}, "", "the file is empty; expected a map with keys name, scene, run, sweep, outputs");
     const YAML::Node root = documents[0];
@@ -731,11 +741,16 @@ Experiment loadExperiment(const std::string& path) {
     if (stat(path.c_str(), &st) != 0)
         throw InputError(path, {}, "", "cannot open the experiment file: " + std::string(strerror(errno)));
     if (S_ISDIR(st.st_mode)) throw InputError(path, {}, "", "is a directory, not an experiment file");
+    // Not /dev/zero or a pipe, which would be read forever.
+    if (!S_ISREG(st.st_mode)) throw InputError(path, {}, "", "is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, {}, "", "cannot open the experiment file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseExperiment(text.str(), path);
+    // One byte past the limit is enough for parseExperiment to refuse it.
+    std::string text(kMaxFileBytes + 1, '\0');
+    in.read(text.data(), std::streamsize(text.size()));
+    text.resize(std::size_t(in.gcount()));
+    if (in.bad()) throw InputError(path, {}, "", "cannot read the experiment file: " + std::string(strerror(errno)));
+    return parseExperiment(text, path);
 }
 
 void applyOverrides(Experiment& e, const RunOverrides& o) {
@@ -770,8 +785,30 @@ void validatePoints(const Experiment& e) {
     };
     // Points that differ only in what placement ignores (count, mass,
     // contact, ...) share one capacity; the lattice work is capped.
+    auto geometryOf = [](const SceneDef& s) {
+        const HopperDef& h = s.hopper;
+        return std::vector<double>{h.boxWidth, h.boxHeight, h.neckWidth, h.angleDeg,
+                                   h.obstacle ? h.obstacle->diameter : -1.0, h.obstacle ? h.obstacle->height : -1.0,
+                                   s.particles.diameter, s.particles.polydispersity};
+    };
+    auto latticeSitesOf = [](const SceneDef& s) {
+        const double spacing = 1.1 * s.particles.diameter * (1.0 + s.particles.polydispersity);
+        return (s.hopper.boxWidth / spacing + 1.0) * (s.hopper.boxHeight / (0.866 * spacing) + 1.0);
+    };
+    // The lattice work of the whole sweep, known before any of it is done.
     std::map<std::vector<double>, int> capacities;
     double latticeSites = 0.0;
+    for (int k = 0; k < e.pointCount(); ++k) {
+        const SceneDef s = e.sceneAt(k);
+        const double sites = latticeSitesOf(s);
+        if (sites <= kMaxLatticeSitesPerPoint && capacities.emplace(geometryOf(s), -1).second) latticeSites += sites;
+    }
+    if (latticeSites > kMaxLatticeSitesPerExperiment) {
+        std::ostringstream msg;
+        msg << "checking where the discs of every point fit would lay out " << latticeSites
+            << " lattice sites; at most " << kMaxLatticeSitesPerExperiment << ": sweep fewer or smaller boxes";
+        r.fail(e.sweep.empty() ? SourceMark{} : e.sweep.front().mark, "sweep", msg.str());
+    }
     for (int k = 0; k < e.pointCount(); ++k) {
         const SceneDef s = e.sceneAt(k);
         const HopperDef& h = s.hopper;
@@ -798,8 +835,7 @@ void validatePoints(const Experiment& e) {
                 r.fail(m, path, msg.str());
             }
         }
-        const double spacing = 1.1 * s.particles.diameter * (1.0 + s.particles.polydispersity);
-        const double sites = (h.boxWidth / spacing + 1.0) * (h.boxHeight / (0.866 * spacing) + 1.0);
+        const double sites = latticeSitesOf(s);
         if (!(sites <= kMaxLatticeSitesPerPoint)) {
             auto [m, path] = blame({"box.width", "box.height", "particles.diameter"}, k);
             std::ostringstream msg;
@@ -808,22 +844,8 @@ void validatePoints(const Experiment& e) {
                 << kMaxLatticeSitesPerPoint << " are allowed";
             r.fail(m, path, msg.str());
         }
-        const std::vector<double> geometry = {h.boxWidth, h.boxHeight, h.neckWidth, h.angleDeg,
-                                              h.obstacle ? h.obstacle->diameter : -1.0,
-                                              h.obstacle ? h.obstacle->height : -1.0, s.particles.diameter,
-                                              s.particles.polydispersity};
-        auto known = capacities.find(geometry);
-        if (known == capacities.end()) {
-            latticeSites += sites;
-            if (latticeSites > kMaxLatticeSitesPerExperiment) {
-                std::ostringstream msg;
-                msg << "checking where the discs of every point fit would lay out more than "
-                    << kMaxLatticeSitesPerExperiment << " lattice sites; sweep fewer or smaller boxes";
-                r.fail(e.sweep.empty() ? SourceMark{} : e.sweep.front().mark, "sweep", msg.str());
-            }
-            known = capacities.emplace(geometry, placementCapacity(hopper, s.particles)).first;
-        }
-        const int capacity = known->second;
+        int& capacity = capacities[geometryOf(s)];
+        if (capacity < 0) capacity = placementCapacity(hopper, s.particles);
         if (s.particles.count > capacity) {
             auto [m, path] = blame({"particles.count"}, k);
             r.fail(m, path, std::to_string(s.particles.count) + " particles cannot be placed in this hopper; at most " +

@@ -128,7 +128,7 @@ constexpr int kBandBreakpoints = 2;
 void addZoneFits(PlotSpec& spec, const std::string& unit) {
     const std::size_t count = spec.series.size();
     for (std::size_t k = 0; k < count; ++k) {
-        const Series& s = spec.series[k];
+        const Series s = spec.series[k];  // a copy: push_back below may move the series
         std::vector<double> w;
         for (double e : s.yerr) w.push_back(e > 0 ? 1.0 / (e * e) : 1.0);
         const PiecewiseLinearFit fit = fitPiecewiseLinear(s.x, s.y, w, kBandBreakpoints);

@@ -1,7 +1,10 @@
 #include "ResultsFile.h"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -15,12 +18,45 @@ namespace hopperlab {
 
 namespace {
 
+// Once per process, before any other HDF5 call: errors become exceptions
+// with our text, and HDF5 does not close files at exit. A write that failed
+// (a full disk) can leave a dataset HDF5 cannot close; its exit-time
+// cleanup then crashes (HDF5 1.10), turning exit code 1 into a segfault.
+void initHdf5() {
+    static const bool done = [] {
+        H5dont_atexit();
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        return true;
+    }();
+    (void)done;
+}
+
+// The system's reason for the HDF5 call that just failed ("File too large",
+// "No space left on device"), which HDF5 keeps on its error stack as
+// "... error message = '...'"; empty when it failed for another reason.
+std::string systemReason() {
+    std::string reason;
+    H5Ewalk2(
+        H5E_DEFAULT, H5E_WALK_DOWNWARD,
+        [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+            const std::string desc = e->desc ? e->desc : "";
+            const std::string key = "error message = '";
+            const auto at = desc.find(key);
+            auto& found = *static_cast<std::string*>(data);
+            if (at != std::string::npos && found.empty())
+                found = desc.substr(at + key.size(), desc.find('\'', at + key.size()) - at - key.size());
+            return 0;
+        },
+        &reason);
+    return reason.empty() ? "" : " (" + reason + ")";
+}
+
 // Closes an HDF5 handle on scope exit.
 struct Handle {
     hid_t id;
     herr_t (*close)(hid_t);
     Handle(hid_t i, herr_t (*c)(hid_t), const char* what) : id(i), close(c) {
-        if (id < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + what);
+        if (id < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + what + systemReason());
     }
     ~Handle() {
         if (id >= 0) close(id);
@@ -30,7 +66,7 @@ struct Handle {
 };
 
 void check(herr_t status, const std::string& what) {
-    if (status < 0) throw std::runtime_error("HDF5: cannot write " + what);
+    if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
 }
 
 void stringAttribute(hid_t object, const char* name, const std::string& value) {
@@ -177,7 +213,7 @@ std::string readStringAttribute(hid_t object, const char* name, const std::strin
 }  // namespace
 
 StoredResults readResults(const std::string& path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    initHdf5();
     const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (id < 0) throw std::runtime_error(path + ": cannot open as an HDF5 results file");
     Handle file(id, H5Fclose, path.c_str());
@@ -206,11 +242,33 @@ StoredResults readResults(const std::string& path) {
     return r;
 }
 
-void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
+namespace {
+
+// Data on the disk before the name points at it: without this a crash or
+// power cut just after the rename can leave an empty file under the final name.
+void syncFile(const std::string& path, int flags) {
+    const int fd = ::open(path.c_str(), flags);
+    if (fd < 0 || ::fsync(fd) != 0) {
+        const int error = errno;
+        if (fd >= 0) ::close(fd);
+        throw std::runtime_error("cannot sync " + path + " to disk: " + std::strerror(error));
+    }
+    ::close(fd);
+}
+
+std::string folderOf(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     const std::string partial = path + ".partial";
     std::remove(partial.c_str());
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions with our text
-    {
+    initHdf5();
+    const std::string untouched = "; " + path + " is left as it was";
+    try {
         Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                     partial.c_str());
         try {
@@ -220,20 +278,35 @@ void writeResults(const std::string& path, const Experiment& e, const Experiment
         } catch (...) {
             H5Fclose(file.id);
             file.id = -1;
-            std::remove(partial.c_str());
             throw;
         }
-        if (H5Fclose(file.id) < 0) {
-            file.id = -1;
-            std::remove(partial.c_str());
-            throw std::runtime_error("HDF5: cannot close " + partial);
-        }
+        const herr_t closed = H5Fclose(file.id);
         file.id = -1;
-    }
-    if (std::rename(partial.c_str(), path.c_str()) != 0) {
+        if (closed < 0) throw std::runtime_error("HDF5: cannot close the file" + systemReason());
+        syncFile(partial, O_RDONLY);
+    } catch (const std::exception& ex) {
         std::remove(partial.c_str());
-        throw std::runtime_error("cannot rename " + partial + " to " + path);
+        throw std::runtime_error("cannot write " + path + ": " + ex.what() + untouched);
     }
+    return partial;
+}
+
+void commitResults(const std::string& partial, const std::string& path) {
+    if (std::rename(partial.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        std::remove(partial.c_str());
+        throw std::runtime_error("cannot rename " + partial + " to " + path + ": " + std::strerror(error));
+    }
+    // The rename itself, on the disk.
+    try {
+        syncFile(folderOf(path), O_RDONLY | O_DIRECTORY);
+    } catch (const std::exception&) {
+        // The file is complete and in place; only its durability is unconfirmed.
+    }
+}
+
+void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
+    commitResults(writeResultsPartial(path, e, r), path);
 }
 
 }  // namespace hopperlab

@@ -16,6 +16,15 @@ namespace hopperlab {
 void writeResults(const std::string& path, const Experiment& experiment,
                   const ExperimentResult& result);
 
+// writeResults in two halves, for a run that draws figures in between and
+// must not replace an earlier file if they fail: the complete file, synced
+// to disk, under `path + ".partial"` (returned; removed again on an error,
+// whose message names `path` and the system's reason, e.g. "No space left
+// on device"), then its rename into place.
+std::string writeResultsPartial(const std::string& path, const Experiment& experiment,
+                                const ExperimentResult& result);
+void commitResults(const std::string& partial, const std::string& path);
+
 // Reads a complete results file back. Throws std::runtime_error naming the
 // file and what is missing (an unfinished file has no `complete` attribute).
 StoredResults readResults(const std::string& path);

@@ -1,11 +1,15 @@
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <set>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <thread>
 
 #include "Commands.h"
+#include "CostEstimate.h"
 #include "Figures.h"
 #include "FrameCapture.h"
 #include "ExperimentLoader.h"
@@ -36,6 +40,68 @@ static std::string prepareOutDir(const std::string& dir) {
     return dir;
 }
 
+// Whether to start a run whose estimate exceeds the time budget or the
+// memory available: with --yes, always; on a terminal, the user says; in a
+// script or a batch job, no (a mistake must not hold a node for days).
+// Returns the exit code to stop with, or nothing to go on.
+static std::optional<int> checkBudget(const Experiment& e, int jobs, const RunCommandArgs& args) {
+    if (args.yes) return std::nullopt;
+    double budget = 0.0;
+    try {
+        budget = budgetHours(args.budgetHours);
+    } catch (const InputError& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    std::vector<std::string> problems;
+    const MemoryEstimate memory = estimateMemory(e, jobs);
+    const double available = availableMemoryBytes();
+    if (available > 0.0 && memory.total() > available)
+        problems.push_back("needs about " + formatBytes(memory.total()) + " of memory (band snapshots " +
+                           formatBytes(memory.bandBytes) + ", frames " + formatBytes(memory.frameBytes) +
+                           ", discs " + formatBytes(memory.particleBytes) + "), more than the " +
+                           formatBytes(available) + " available");
+    const int workers = concurrentTasks(e, jobs);
+    const double particleSteps = totalParticleSteps(e);
+    // Only a run that might not fit is worth the calibration (up to 2 s).
+    if (particleSteps / (kSlowestRate * workers) > budget * 3600.0) {
+        double wall = 0.0;
+        const double seconds = particleSteps / calibrateRate(e, 2.0, wall) / workers;
+        if (seconds > budget * 3600.0)
+            problems.push_back("is estimated to take at least " + formatDuration(seconds) + " on " +
+                               std::to_string(workers) + " thread(s), more than the budget of " +
+                               formatDuration(budget * 3600.0) + " (--budget, HOPPERLAB_BUDGET_HOURS)");
+    }
+    if (problems.empty()) return std::nullopt;
+    std::string what = "this run";
+    for (std::size_t k = 0; k < problems.size(); ++k) what += (k ? ", and " : " ") + problems[k];
+    if (isatty(STDIN_FILENO) && isatty(STDERR_FILENO)) {
+        std::fprintf(stderr, "%s.\nStart it anyway? [y/N] ", what.c_str());
+        std::string answer;
+        std::getline(std::cin, answer);
+        if (answer == "y" || answer == "Y" || answer == "yes") return std::nullopt;
+        return kExitBadInput;
+    }
+    std::fprintf(stderr,
+                 "error: %s; not started. Pass --yes to start it anyway, or lower run.samples, "
+                 "run.duration, run.band.snapshots or the sweep ('hopperlab check' shows the estimates).\n",
+                 what.c_str());
+    return kExitBadInput;
+}
+
+// Figures are drawn into a hidden folder beside the results and moved into
+// place only when every figure and the results file are complete, so a
+// failure halfway leaves the earlier set as it was. Renames within one
+// folder tree are atomic.
+static void moveFigures(const fs::path& staging, const fs::path& outDir) {
+    for (const auto& entry : fs::recursive_directory_iterator(staging)) {
+        if (!entry.is_regular_file()) continue;
+        const fs::path target = outDir / fs::relative(entry.path(), staging);
+        fs::create_directories(target.parent_path());
+        fs::rename(entry.path(), target);
+    }
+}
+
 // With HOPPERLAB_REPORT_LIBRARIES set, lists the graphics libraries mapped
 // into this process: the proof (tested) that a run without figures loads none.
 static void reportLoadedLibraries() {
@@ -56,9 +122,16 @@ static void reportLoadedLibraries() {
 int runCommand(const RunCommandArgs& args) {
     Experiment experiment;
     std::string outDir;
+    const int jobs = defaultJobs(args.jobs);
     try {
         experiment = loadExperiment(args.experimentFile);
         applyOverrides(experiment, {args.samples, args.duration});
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    if (const std::optional<int> stop = checkBudget(experiment, jobs, args)) return *stop;
+    try {
         outDir = prepareOutDir(args.outDir.empty() ? "out/" + experiment.name : args.outDir);
     } catch (const InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
@@ -80,23 +153,46 @@ int runCommand(const RunCommandArgs& args) {
         options.configureHooks = [&](int point, int sample, SampleHooks& hooks) {
             capture.configure(point, sample, hooks);
         };
-    options.jobs = defaultJobs(args.jobs);
+    options.jobs = jobs;
     options.progress = !args.quiet;
     std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d thread(s)\n",
                  experiment.name.c_str(), experiment.pointCount(), experiment.run.samples,
                  experiment.run.duration, options.jobs);
+    const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
+    const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
+    std::string partial;
     try {
         const ExperimentResult result = runExperiment(experiment, options);
-        const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
-        writeResults(resultsPath, experiment, result);
+        partial = writeResultsPartial(resultsPath, experiment, result);
         printSummaryTable(stdout, experiment, result);
+        std::vector<std::string> figures;
+        if (experiment.outputs.wantsFigures()) {
+            fs::remove_all(staging);
+            fs::create_directories(staging);
+            figures = writeSnapshotFigures(experiment, capture, staging.string());
+            if (!experiment.outputs.plots.empty())
+                for (const std::string& name : writePlots(readResults(partial), staging.string()))
+                    figures.push_back(name);
+            moveFigures(staging, outDir);
+            fs::remove_all(staging);
+        }
+        commitResults(partial, resultsPath);
         std::printf("results: %s\n", resultsPath.c_str());
-        std::vector<std::string> figures = writeSnapshotFigures(experiment, capture, outDir);
-        if (!experiment.outputs.plots.empty())
-            for (const std::string& name : writePlots(readResults(resultsPath), outDir)) figures.push_back(name);
         for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
+        std::error_code ignored;
+        fs::remove_all(staging, ignored);
+        // A figure's message names its final place, not the staging folder.
+        std::string message = e.what();
+        const std::string hidden = staging.string() + "/";
+        for (auto at = message.find(hidden); at != std::string::npos; at = message.find(hidden))
+            message.replace(at, hidden.size(), (fs::path(outDir) / "").string());
+        std::fprintf(stderr, "error: %s\n", message.c_str());
+        // Hours of simulation are not thrown away for a figure: the complete
+        // file stays under its temporary name, and any earlier one in place.
+        if (!partial.empty() && fs::exists(partial))
+            std::fprintf(stderr, "error: the new results are complete in %s (hopperlab plot redraws its figures); "
+                                 "%s is left as it was\n", partial.c_str(), resultsPath.c_str());
         return kExitFailure;
     }
     reportLoadedLibraries();

@@ -31,6 +31,7 @@ struct Writer {
     template <class T>
     void putVector(const std::vector<T>& v) {
         put<std::uint64_t>(v.size());
+        if (v.empty()) return;
         const auto* p = reinterpret_cast<const std::uint8_t*>(v.data());
         bytes.insert(bytes.end(), p, p + v.size() * sizeof(T));
     }
@@ -59,7 +60,7 @@ struct Reader {
             return {};
         }
         std::vector<T> v(n);
-        std::memcpy(v.data(), data + at, n * sizeof(T));
+        if (n) std::memcpy(v.data(), data + at, n * sizeof(T));
         at += n * sizeof(T);
         return v;
     }

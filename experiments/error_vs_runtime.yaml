@@ -8,13 +8,13 @@ name: error_vs_runtime
 scene:
   obstacle: {diameter: 2, height: 3}
 run:
-  duration: 30
+  duration: 25
   warmup: 5
-  samples: 8
+  samples: 6
   seed: 1
   band: {snapshots: 0}
 accuracy:
   dt_fractions: [0.1, 0.05, 0.02, 0.01, 0.005]
   integrators: [velocity_verlet, gear5]
-  sample_counts: [2, 4, 8]
-  durations: [10, 20, 30]
+  sample_counts: [2, 4, 6]
+  durations: [10, 15, 25]

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
     runCmd->add_option("--samples", run.samples, "Override run.samples")->check(CLI::PositiveNumber);
     runCmd->add_option("--duration", run.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
     runCmd->add_flag("--quiet,-q", run.quiet, "No progress line");
+    runCmd->add_option("--budget", run.budgetHours,
+                       "Refuse a run estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
+        ->check(CLI::PositiveNumber);
+    runCmd->add_flag("--yes,-y", run.yes, "Start even if the time or memory estimate exceeds the budget");
 
     CheckCommandArgs check;
     auto* checkCmd = app.add_subcommand(
@@ -27,6 +31,8 @@ int main(int argc, char** argv) {
     checkCmd->add_option("--samples", check.samples, "Override run.samples")->check(CLI::PositiveNumber);
     checkCmd->add_option("--duration", check.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(CLI::PositiveNumber);
+    checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
+        ->check(CLI::PositiveNumber);
 
     PlotCommandArgs plot;
     auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");

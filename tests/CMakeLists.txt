@@ -42,3 +42,18 @@ add_dependencies(experiment_tests hopperlab)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_subdirectory(render)
+
+# Hostile input (bad_inputs/ through the real binary), crash-safe files,
+# the budget and the loader's limits.
+add_executable(hardening_tests
+  hardening/BadInputTest.cpp
+  hardening/BudgetTest.cpp
+  hardening/CrashSafeTest.cpp
+  hardening/Launch.cpp
+  hardening/LoaderLimitsTest.cpp)
+target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main)
+target_compile_definitions(hardening_tests PRIVATE
+  HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
+  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(hardening_tests hopperlab)
+gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -9,3 +9,6 @@ add_executable(loader_fuzzer LoaderFuzzer.cpp
 target_include_directories(loader_fuzzer PRIVATE ${experiments_dir})
 target_link_libraries(loader_fuzzer PRIVATE hopperlab_sim yaml-cpp)
 target_link_options(loader_fuzzer PRIVATE -fsanitize=fuzzer)
+# libFuzzer's convention: the loader caps its validation work lower (see
+# kMaxLatticeSitesPerExperiment) so that no single input costs seconds.
+target_compile_definitions(loader_fuzzer PRIVATE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)

@@ -51,10 +51,10 @@ Flow flowOf(const SceneDef& scene, const RunDef& run, int samples) {
 TEST(ExtremeScenes, HundredTimesStiffFollowsWithDtAndKeepsTheFlowrate) {
     SceneDef stiff;
     stiff.contact.kn *= 100.0;
-    const RunDef run = shortRun(6.0, 2.0);
+    const RunDef run = shortRun(8.0, 3.0);
     EXPECT_NEAR(resolveTimeStep(stiff, run), resolveTimeStep(SceneDef{}, run) / 10.0,
                 0.01 * resolveTimeStep(SceneDef{}, run) / 10.0);
-    const Flow soft = flowOf(SceneDef{}, run, 3), hard = flowOf(stiff, run, 3);
+    const Flow soft = flowOf(SceneDef{}, run, 4), hard = flowOf(stiff, run, 4);
     EXPECT_NEAR(hard.mean, soft.mean, 3.0 * std::hypot(soft.stderror, hard.stderror))
         << "default " << soft.mean << " +- " << soft.stderror << ", stiff " << hard.mean << " +- " << hard.stderror;
 }

@@ -1,0 +1,54 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "Experiment.h"
+
+namespace hopperlab {
+
+// What a run will cost, known before it starts, so that `check` can say it
+// and `run` can refuse a mistake (a sweep too long, a count too large)
+// instead of finding out hours later.
+
+// Peak memory, from the sizes the experiment asks for. Approximate (a few
+// hundred bytes per disc), but the terms that can reach gigabytes are exact
+// counts: band snapshots and captured frames.
+struct MemoryEstimate {
+    int liveSamples = 0;          // samples running at once
+    double particleBytes = 0.0;   // their discs, neighbour lists and contact history
+    double bandBytes = 0.0;       // [P, S, K] density and velocity, kept and copied when written
+    double frameCount = 0.0;      // frames captured for snapshots and panels
+    double frameBytes = 0.0;
+    double imageBytes = 0.0;      // the largest figure being drawn
+    double total() const { return particleBytes + bandBytes + frameBytes + imageBytes; }
+};
+MemoryEstimate estimateMemory(const Experiment& experiment, int jobs);
+
+// Particle-steps over every point and sample, and how many tasks can run at once.
+double totalParticleSteps(const Experiment& experiment);
+int concurrentTasks(const Experiment& experiment, int jobs);
+
+// Particle-steps per second on one thread, measured on the first sample of
+// point 0 for one simulated second or `maxWallSeconds`, whichever is first.
+// The discs are still falling then, which is cheaper than steady flow (the
+// default scene: about 1.6x), so a time from it is a floor.
+double calibrateRate(const Experiment& experiment, double maxWallSeconds, double& wallUsed);
+
+// Slower than any machine this runs on (the default scene does ~1e7 per
+// second per thread): a run that fits the budget even at this rate needs no
+// calibration.
+constexpr double kSlowestRate = 1e5;
+
+// Bytes this process may still allocate: MemAvailable, the cgroup limit and
+// RLIMIT_AS, whichever is least; 0 when unknown.
+double availableMemoryBytes();
+
+// The time budget in hours: `flag` (--budget), else HOPPERLAB_BUDGET_HOURS,
+// else 24. Throws InputError for a malformed environment value.
+constexpr double kDefaultBudgetHours = 24.0;
+double budgetHours(const std::optional<double>& flag);
+
+std::string formatBytes(double bytes);      // "12.3 MiB"
+std::string formatDuration(double seconds); // "3.2 h", "12 min", "40 s"
+
+}  // namespace hopperlab

@@ -1,0 +1,2 @@
+name: unclosed
+sweep: {parameter: hopper.angle, values: [26, 30

@@ -1,0 +1,4 @@
+scene:
+  hopper:
+    angle: 30
+   neck_width: 2

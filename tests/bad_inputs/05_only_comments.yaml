@@ -1,0 +1,2 @@
+# an experiment that was never written
+

@@ -1,0 +1,2 @@
+name: typo
+sweeps: {parameter: hopper.angle, values: [30]}

@@ -1,0 +1,2 @@
+scene:
+  hoper: {angle: 30}

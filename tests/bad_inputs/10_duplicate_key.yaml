@@ -1,0 +1,4 @@
+run:
+  samples: 4
+  duration: 20
+  samples: 8

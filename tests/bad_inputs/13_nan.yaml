@@ -1,0 +1,2 @@
+scene:
+  hopper: {angle: .nan}

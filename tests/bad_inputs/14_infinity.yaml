@@ -1,0 +1,2 @@
+run:
+  duration: .inf

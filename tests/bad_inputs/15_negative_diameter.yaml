@@ -1,0 +1,2 @@
+scene:
+  particles: {diameter: -0.317}

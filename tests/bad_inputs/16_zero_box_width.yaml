@@ -1,0 +1,2 @@
+scene:
+  box: {width: 0}

@@ -1,0 +1,2 @@
+scene:
+  particles: {count: 9223372036854775808}

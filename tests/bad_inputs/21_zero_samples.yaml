@@ -1,0 +1,2 @@
+run:
+  samples: 0

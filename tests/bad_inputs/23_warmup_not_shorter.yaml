@@ -1,0 +1,1 @@
+run: {duration: 10, warmup: 10}

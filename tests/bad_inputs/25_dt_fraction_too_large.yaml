@@ -1,0 +1,1 @@
+run: {dt_fraction: 0.5}

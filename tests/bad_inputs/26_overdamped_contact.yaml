@@ -1,0 +1,2 @@
+scene:
+  contact: {gamma_n: 1e6}

@@ -1,0 +1,2 @@
+scene:
+  obstacle: {diameter: 7, height: 3}

@@ -1,0 +1,2 @@
+scene:
+  particles: {count: 100000}

@@ -1,0 +1,2 @@
+scene:
+  particles: {diameter: 2.5, mass: 100}

@@ -1,0 +1,1 @@
+sweep: {parameter: hopper.angle, values: []}

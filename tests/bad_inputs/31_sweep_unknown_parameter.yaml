@@ -1,0 +1,1 @@
+sweep: {parameter: hopper.colour, values: [1, 2]}

@@ -1,0 +1,2 @@
+sweep:
+  - {parameter: obstacle.diameter, values: [2, 7]}

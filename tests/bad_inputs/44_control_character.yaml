@@ -1,0 +1,2 @@
+scene:
+  gravity: 10

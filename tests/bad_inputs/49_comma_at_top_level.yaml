@@ -1,0 +1,2 @@
+name: x
+, run: {samples: 2}

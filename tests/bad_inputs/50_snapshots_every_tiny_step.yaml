@@ -1,0 +1,2 @@
+outputs:
+  snapshots: {every: 1e-300}

@@ -1,0 +1,1 @@
+run: {duration: 1e300}

@@ -1,0 +1,3 @@
+run: {duration: 10, warmup: 2}
+outputs:
+  snapshots: {times: [5, 20]}

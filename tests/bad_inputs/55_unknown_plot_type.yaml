@@ -1,0 +1,2 @@
+outputs:
+  plots: [{type: pie_chart}]

@@ -1,0 +1,2 @@
+outputs:
+  results: ../results.h5

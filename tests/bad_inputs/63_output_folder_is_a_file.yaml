@@ -1,0 +1,5 @@
+# A valid experiment; the driver passes --out as a path to an existing file.
+name: tiny
+scene:
+  particles: {count: 120}
+run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}

@@ -1,0 +1,27 @@
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hopperlab::testing {
+
+// The real hopperlab binary run as a child process, stdin from /dev/null
+// (never a terminal, so it cannot ask), stdout and stderr kept apart.
+struct Launch {
+    std::string workingDir;                                   // empty: this process's
+    std::vector<std::pair<std::string, std::string>> env;     // added to the environment
+    long long fileSizeLimit = -1;                             // RLIMIT_FSIZE in bytes; SIGXFSZ ignored
+    double killAfterSeconds = -1.0;                           // SIGKILL then, if still running
+};
+
+struct Outcome {
+    int exitCode = -1;  // -1: killed by a signal
+    std::string out, err;
+};
+
+Outcome runHopperlab(const std::vector<std::string>& args, const Launch& launch = {});
+
+// The whole file, or "" when missing.
+std::string readFile(const std::string& path);
+
+}  // namespace hopperlab::testing
