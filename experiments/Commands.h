@@ -18,6 +18,7 @@ struct RunCommandArgs {
     bool quiet = false;
     std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
     bool yes = false;                   // start even beyond the time or memory budget
+    bool resume = false;                // keep the samples journalled by an interrupted run
 };
 int runCommand(const RunCommandArgs& args);
 

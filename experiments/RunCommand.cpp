@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 #include <cstdlib>
 #include <set>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "Report.h"
 #include "ResultsFile.h"
 #include "Runner.h"
+#include "SampleJournal.h"
 
 namespace hopperlab {
 
@@ -160,6 +162,20 @@ int runCommand(const RunCommandArgs& args) {
                  experiment.run.duration, options.jobs);
     const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
     const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
+    // Every finished sample goes to the journal at once (fsync), so a killed
+    // run loses only the samples in flight; --resume reads them back.
+    std::unique_ptr<SampleJournal> journal;
+    try {
+        journal = std::make_unique<SampleJournal>(resultsPath + ".journal", resolvedYaml(experiment), args.resume);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    if (journal->restoredCount() > 0)
+        std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
+                     journal->path().c_str());
+    options.restore = [&](int point, int sample, SampleResult& out) { return journal->restore(point, sample, out); };
+    options.onSampleDone = [&](int point, int sample, const SampleResult& r) { journal->record(point, sample, r); };
     std::string partial;
     try {
         const ExperimentResult result = runExperiment(experiment, options);
@@ -177,6 +193,7 @@ int runCommand(const RunCommandArgs& args) {
             fs::remove_all(staging);
         }
         commitResults(partial, resultsPath);
+        journal->remove();  // the results file now holds every sample
         std::printf("results: %s\n", resultsPath.c_str());
         for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     runCmd->add_option("--budget", run.budgetHours,
                        "Refuse a run estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
         ->check(CLI::PositiveNumber);
+    runCmd->add_flag("--resume", run.resume,
+                     "Keep the samples an interrupted run of the same experiment finished; run the rest");
     runCmd->add_flag("--yes,-y", run.yes, "Start even if the time or memory estimate exceeds the budget");
 
     CheckCommandArgs check;

@@ -28,6 +28,7 @@ add_executable(experiment_tests
   experiments/FigureTest.cpp
   experiments/FitsTest.cpp
   experiments/JournalTest.cpp
+  experiments/ResumeTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
