@@ -16,6 +16,7 @@
 #include "ExperimentLoader.h"
 #include "Report.h"
 #include "ResultsFile.h"
+#include "RunReport.h"
 #include "Runner.h"
 #include "SampleJournal.h"
 
@@ -195,6 +196,9 @@ int runCommand(const RunCommandArgs& args) {
         commitResults(partial, resultsPath);
         journal->remove();  // the results file now holds every sample
         std::printf("results: %s\n", resultsPath.c_str());
+        // The headline numbers beside the results, from the file just written.
+        std::printf("report: %s\n",
+                    (fs::path(outDir) / writeRunReport(readResults(resultsPath), figures, outDir)).string().c_str());
         for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {
         std::error_code ignored;
