@@ -9,6 +9,7 @@
 
 #include "ExperimentLoader.h"
 #include "Fits.h"
+#include "RunReport.h"
 #include "Figures.h"
 #include "SceneParameters.h"
 #include "Statistics.h"
@@ -310,14 +311,8 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                         averages.y.push_back(r.bandVelocityMean[k]);
                     }
                 }
-                // Bilinear V(rho) over every snapshot; its breakpoint is the critical density.
-                std::vector<double> rhoAll, vAll;
-                for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
-                    if (std::isfinite(r.bandVelocity[at])) {
-                        rhoAll.push_back(r.bandDensity[at]);
-                        vAll.push_back(r.bandVelocity[at]);
-                    }
-                const PiecewiseLinearFit fit = fitPiecewiseLinear(rhoAll, vAll, {}, 1);
+                const VelocityDensityFit vd = fitVelocityDensity(r);
+                const PiecewiseLinearFit& fit = vd.fit;
                 if (!colourByPoint && !all.x.empty()) spec.series.push_back(std::move(all));
                 if (!averages.x.empty()) spec.series.push_back(std::move(averages));
                 if (fit.ok) {
@@ -325,9 +320,9 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                     line.kind = SeriesKind::Line;
                     line.colorIndex = kBlack;
                     line.label = "bilinear fit";
-                    const auto [lo, hi] = std::minmax_element(rhoAll.begin(), rhoAll.end());
+                    const double lo = vd.densityMin, hi = vd.densityMax;
                     for (int i = 0; i <= 200; ++i) {
-                        line.x.push_back(*lo + (*hi - *lo) * i / 200.0);
+                        line.x.push_back(lo + (hi - lo) * i / 200.0);
                         line.y.push_back(fit.at(line.x.back()));
                     }
                     spec.series.push_back(std::move(line));

@@ -1,5 +1,6 @@
 #include "RunReport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,6 +83,24 @@ std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
     return out;
 }
 
+VelocityDensityFit fitVelocityDensity(const StoredResults& r) {
+    std::vector<double> rho, v;
+    for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
+        if (std::isfinite(r.bandVelocity[at])) {
+            rho.push_back(r.bandDensity[at]);
+            v.push_back(r.bandVelocity[at]);
+        }
+    VelocityDensityFit out;
+    out.fit = fitPiecewiseLinear(rho, v, {}, 1);
+    out.snapshots = rho.size();
+    if (!rho.empty()) {
+        const auto [lo, hi] = std::minmax_element(rho.begin(), rho.end());
+        out.densityMin = *lo;
+        out.densityMax = *hi;
+    }
+    return out;
+}
+
 std::string writeRunReport(const StoredResults& r, const std::vector<std::string>& figures,
                            const std::string& outDir) {
     const Experiment& e = r.experiment;
@@ -138,15 +157,10 @@ std::string writeRunReport(const StoredResults& r, const std::vector<std::string
         }
     }
     if (r.snapshots > 0) {
-        std::vector<double> rhoAll, vAll;
-        for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
-            if (std::isfinite(r.bandVelocity[at])) {
-                rhoAll.push_back(r.bandDensity[at]);
-                vAll.push_back(r.bandVelocity[at]);
-            }
-        const PiecewiseLinearFit f = fitPiecewiseLinear(rhoAll, vAll, {}, 1);
+        const VelocityDensityFit vd = fitVelocityDensity(r);
+        const PiecewiseLinearFit& f = vd.fit;
         if (f.ok)
-            md << "\n## Critical density\n\nBilinear V(rho) over " << rhoAll.size()
+            md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots
                << " band snapshots: rho_c = " << f.breakpoints[0] << " 1/m^2, slopes " << f.slopes[0] << " and "
                << f.slopes[1] << " m^3/s.\n";
     }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "Fits.h"
 #include "StoredResults.h"
 
 namespace hopperlab {
@@ -25,6 +26,16 @@ struct OptimumSummary {
 };
 
 std::vector<OptimumSummary> summarizeOptima(const StoredResults& results);
+
+// The bilinear V(rho) over every band snapshot with a velocity (a
+// non-empty band); its breakpoint is the critical density. Shared by the
+// velocity-density plot and report.md.
+struct VelocityDensityFit {
+    PiecewiseLinearFit fit;
+    std::size_t snapshots = 0;
+    double densityMin = 0.0, densityMax = 0.0;  // the range of rho it was fitted over
+};
+VelocityDensityFit fitVelocityDensity(const StoredResults& results);
 
 // Writes report.md beside the results: the figures (PNG links) and the
 // headline numbers. Returns the file name.
