@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -49,7 +50,13 @@ struct SegmentProjection {
     Vec2 closest;
     double t = 0.0;
 };
-SegmentProjection projectOnSegment(Vec2 p, const WallSegment& s);
+// Inline: the wall loops and the rebuild call it for every candidate.
+inline SegmentProjection projectOnSegment(Vec2 p, const WallSegment& s) {
+    const Vec2 ab = s.b - s.a;
+    const double t = dot(p - s.a, ab) / dot(ab, ab);
+    const double tc = std::clamp(t, 0.0, 1.0);
+    return {s.a + tc * ab, t};
+}
 
 // Distance from p to the nearest point of any segment or corner of the walls.
 double distanceToWalls(Vec2 p, const Boundary& boundary);

@@ -10,6 +10,10 @@ add_library(hopperlab_sim STATIC
   Placement.cpp
   Probes.cpp
   Sample.cpp
+  SpatialOrder.cpp
   TimeStep.cpp
   World.cpp)
 target_include_directories(hopperlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# `#pragma omp simd` on the integration loops (their max/min reductions do
+# not vectorize otherwise); no OpenMP runtime, no threads.
+target_compile_options(hopperlab_sim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)

@@ -51,9 +51,13 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
             continue;
         }
         const double r = std::sqrt(r2);
-        const double nx = dx / r, ny = dy / r;  // from j to i
+        const double invR = 1.0 / r;
+        const double nx = dx * invR, ny = dy * invR;  // from j to i
         const double overlap = reach - r;
-        worst = std::max(worst, overlap / std::min(radius[i], radius[j]));
+        // The deepest overlap as a fraction of the smaller radius, with the
+        // division only when this contact is the deepest so far.
+        const double smaller = std::min(radius[i], radius[j]);
+        if (overlap > worst * smaller) worst = overlap / smaller;
         const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
         const double rvx = vx[i] - vx[j], rvy = vy[i] - vy[j];
         const double vn = rvx * nx + rvy * ny;

@@ -1,5 +1,7 @@
 #include "GearIntegrator.h"
 
+#include "SpatialOrder.h"
+
 namespace hopperlab {
 
 namespace {
@@ -47,6 +49,10 @@ void GearIntegrator::restart(const Particles& p, int i) {
     y2_[i] = h * p.fy[i] * p.invMass[i];
     a2_[i] = h * p.torque[i] * p.invInertia[i];
     x3_[i] = x4_[i] = y3_[i] = y4_[i] = a3_[i] = a4_[i] = 0.0;
+}
+
+void GearIntegrator::permute(const std::vector<int>& order) {
+    for (std::vector<double>* a : {&x2_, &x3_, &x4_, &y2_, &y3_, &y4_, &a2_, &a3_, &a4_}) applyOrder(*a, order);
 }
 
 void GearIntegrator::predict(Particles& p) {

@@ -28,6 +28,8 @@ public:
     void correct(Particles& p);
     // A disc refilled at rest restarts with no history of acceleration.
     void restart(const Particles& p, int i);
+    // The discs were renumbered: the new disc k is the old disc order[k].
+    void permute(const std::vector<int>& order);
 
 private:
     double dt_;

@@ -10,8 +10,11 @@ namespace hopperlab {
 
 namespace {
 
-GuardFailure failure(const World& w, int particle, const std::string& quantity,
+// `index` is the disc's present index; messages name its identity (id),
+// which spatial renumbering does not change.
+GuardFailure failure(const World& w, int index, const std::string& quantity,
                      const std::string& detail) {
+    const int particle = index >= 0 ? w.particles().id[index] : -1;
     std::ostringstream m;
     m << quantity << " at t = " << w.time() << " s";
     if (particle >= 0) m << ", particle " << particle;
@@ -34,7 +37,8 @@ std::optional<GuardFailure> checkGuards(const World& world, const Hopper& hopper
         std::ostringstream d;
         d << "overlap reached " << world.maxOverlapFraction() << " of the radius (limit "
           << limits.maxOverlapFraction << ")";
-        if (deepest.second >= 0) d << " between particles " << deepest.first << " and " << deepest.second;
+        if (deepest.second >= 0)
+            d << " between particles " << p.id[deepest.first] << " and " << p.id[deepest.second];
         else if (deepest.first >= 0) d << " against a wall or the obstacle";
         return failure(world, deepest.first, "overlap", d.str());
     }

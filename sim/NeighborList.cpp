@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "SpatialOrder.h"
+
 namespace hopperlab {
 
 namespace {
@@ -37,6 +39,65 @@ void carrySprings(const std::vector<double>& oldXi, const OldKey& oldKey, int ol
 NeighborList::NeighborList(double boxWidth, double periodY, double skin)
     : boxWidth_(boxWidth), periodY_(periodY), skin_(skin) {}
 
+double NeighborList::cellSize(const Particles& p) const { return 2.0 * maxRadius(p) + skin_; }
+
+namespace {
+
+// Feature lists are kept in (particle, shift, feature) order.
+std::uint64_t featureKey(const FeatureContacts& l, int k) {
+    const int s = l.shiftY[k] == 0.0 ? 0 : (l.shiftY[k] > 0.0 ? 1 : 2);
+    return (std::uint64_t(l.particle[k]) * 3 + s) * 1024 + std::uint64_t(l.feature[k]);
+}
+
+// Puts entries [0, count) in the order of key(k), applying the same order to
+// every column through `move(from, to)`.
+template <class Key, class Reorder>
+void sortEntries(int count, Key key, Reorder reorder) {
+    std::vector<std::pair<std::uint64_t, int>> keyed(count);
+    for (int k = 0; k < count; ++k) keyed[k] = {key(k), k};
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<int> order(count);
+    for (int k = 0; k < count; ++k) order[k] = keyed[k].second;
+    reorder(order);
+}
+
+template <class T>
+void reorderColumn(std::vector<T>& column, const std::vector<int>& order) {
+    if (!column.empty()) applyOrder(column, order);  // frictionless lists keep no xi
+}
+
+}  // namespace
+
+void NeighborList::renumber(const std::vector<int>& newIndex) {
+    const std::uint64_t n = newIndex.size();
+    for (int k = 0; k < pairs.size(); ++k) {
+        int i = newIndex[pairs.first[k]], j = newIndex[pairs.second[k]];
+        if (i > j) std::swap(i, j);
+        pairs.first[k] = i;
+        pairs.second[k] = j;
+    }
+    sortEntries(
+        pairs.size(), [&](int k) { return std::uint64_t(pairs.first[k]) * n + std::uint64_t(pairs.second[k]); },
+        [&](const std::vector<int>& order) {
+            reorderColumn(pairs.first, order);
+            reorderColumn(pairs.second, order);
+            reorderColumn(pairs.xi, order);
+        });
+    for (FeatureContacts* list : {&segments, &corners, &obstacle}) {
+        for (int& i : list->particle) i = newIndex[i];
+        sortEntries(
+            list->size(), [&](int k) { return featureKey(*list, k); },
+            [&](const std::vector<int>& order) {
+                reorderColumn(list->particle, order);
+                reorderColumn(list->feature, order);
+                reorderColumn(list->shiftY, order);
+                reorderColumn(list->xi, order);
+            });
+    }
+    xAtBuild_.clear();  // forces the rebuild that must follow
+    yAtBuild_.clear();
+}
+
 bool NeighborList::needsRebuild(const Particles& p) const {
     const int n = p.size();
     if (int(xAtBuild_.size()) != n) return true;
@@ -52,7 +113,7 @@ bool NeighborList::needsRebuild(const Particles& p) const {
 void NeighborList::buildPairs(const Particles& p, std::vector<std::uint64_t>& keys) {
     const int n = p.size();
     keys.clear();
-    const double cutoff = 2.0 * maxRadius(p) + skin_;
+    const double cutoff = cellSize(p);
     const int nx = std::max(1, int(boxWidth_ / cutoff));
     const int ny = std::max(1, int(periodY_ / cutoff));
     auto push = [&](int i, int j) {
@@ -109,11 +170,25 @@ void NeighborList::buildFeatures(const Particles& p, const Boundary& boundary) {
     corners.clear();
     obstacle.clear();
     const int n = p.size();
+    // The y-range every feature lies in: a y-image of a disc farther than
+    // its reach from that range touches nothing, which rules out the two
+    // shifted images of all but the discs near y = 0 and y = Ly.
+    double lowest = INFINITY, highest = -INFINITY;
+    auto cover = [&](double y0, double y1) {
+        lowest = std::min(lowest, y0);
+        highest = std::max(highest, y1);
+    };
+    for (const WallSegment& w : boundary.segments) cover(std::min(w.a.y, w.b.y), std::max(w.a.y, w.b.y));
+    for (const WallCorner& c : boundary.corners) cover(c.point.y, c.point.y);
+    if (boundary.obstacle)
+        cover(boundary.obstacle->centre.y - boundary.obstacle->radius,
+              boundary.obstacle->centre.y + boundary.obstacle->radius);
     const double shifts[3] = {0.0, periodY_, -periodY_};
     for (int i = 0; i < n; ++i) {
         const double reach = p.radius[i] + skin_;
         for (double shift : shifts) {
             const Vec2 c{p.x[i], p.y[i] + shift};
+            if (c.y + reach < lowest || c.y - reach > highest) continue;
             auto add = [&](FeatureContacts& list, int f) {
                 list.particle.push_back(i);
                 list.feature.push_back(f);
@@ -158,15 +233,10 @@ void NeighborList::rebuild(const Particles& p, const Boundary& boundary, bool ke
                     oldObstacle = std::move(obstacle);
     buildFeatures(p, boundary);
     if (keepHistory) {
-        // Feature lists are generated in (particle, shift, feature) order.
         auto carry = [&](const FeatureContacts& old, FeatureContacts& now) {
             now.xi.assign(now.size(), 0.0);
-            auto key = [](const FeatureContacts& l, int k) {
-                const int s = l.shiftY[k] == 0.0 ? 0 : (l.shiftY[k] > 0.0 ? 1 : 2);
-                return (std::uint64_t(l.particle[k]) * 3 + s) * 1024 + std::uint64_t(l.feature[k]);
-            };
-            auto oldKey = [&](int k) { return key(old, k); };
-            auto newKey = [&](int k) { return key(now, k); };
+            auto oldKey = [&](int k) { return featureKey(old, k); };
+            auto newKey = [&](int k) { return featureKey(now, k); };
             carrySprings(old.xi, oldKey, int(old.xi.size()), now.xi, newKey, now.size());
         };
         carry(oldSegments, segments);

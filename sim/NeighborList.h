@@ -52,6 +52,12 @@ public:
     // Rebuilds all candidate lists, keeping the spring of every contact that
     // persists (keepHistory false: frictionless scenes store none).
     void rebuild(const Particles& p, const Boundary& boundary, bool keepHistory);
+    // The discs were renumbered (old disc i is now newIndex[i]): relabels
+    // every stored contact and its spring, re-sorted, so the next rebuild
+    // carries the springs over as usual. Call rebuild() right after.
+    void renumber(const std::vector<int>& newIndex);
+    // Side of the cells the pair search uses (one cutoff or more).
+    double cellSize(const Particles& p) const;
 
     PairContacts pairs;
     FeatureContacts segments, corners, obstacle;

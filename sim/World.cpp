@@ -5,6 +5,7 @@
 
 #include "ContactForces.h"
 #include "ContactGeometry.h"
+#include "SpatialOrder.h"
 
 namespace hopperlab {
 
@@ -29,8 +30,7 @@ World::World(const WorldDef& def, Boundary boundary, Particles particles)
 World::~World() = default;
 
 void World::resetForces() {
-    neighbors_.rebuild(particles_, boundary_, law_.friction);
-    travelBound_ = 0.0;
+    rebuildNeighbors();
     computeForces();
     if (def_.integrator == Integrator::Gear5) gear_ = std::make_unique<GearIntegrator>(particles_, def_.dt);
 }
@@ -54,24 +54,60 @@ void World::halfKick() {
     Particles& p = particles_;
     const int n = p.size();
     const double h = 0.5 * def_.dt;
-    for (int i = 0; i < n; ++i) {
-        p.vx[i] += h * p.fx[i] * p.invMass[i];
-        p.vy[i] += h * p.fy[i] * p.invMass[i];
+    double* __restrict vx = p.vx.data();
+    double* __restrict vy = p.vy.data();
+    const double* __restrict fx = p.fx.data();
+    const double* __restrict fy = p.fy.data();
+    const double* __restrict invMass = p.invMass.data();
+    if (law_.friction) {
+        double* __restrict omega = p.omega.data();
+        const double* __restrict torque = p.torque.data();
+        const double* __restrict invInertia = p.invInertia.data();
+#pragma omp simd
+        for (int i = 0; i < n; ++i) {
+            vx[i] += h * fx[i] * invMass[i];
+            vy[i] += h * fy[i] * invMass[i];
+            omega[i] += h * torque[i] * invInertia[i];
+        }
+    } else {
+        for (int i = 0; i < n; ++i) {
+            vx[i] += h * fx[i] * invMass[i];
+            vy[i] += h * fy[i] * invMass[i];
+        }
     }
-    if (law_.friction)
-        for (int i = 0; i < n; ++i) p.omega[i] += h * p.torque[i] * p.invInertia[i];
 }
 
-double World::drift() {
+double World::kickDriftRefill() {
     Particles& p = particles_;
     const int n = p.size();
-    const double dt = def_.dt;
-    double fastest2 = 0.0;
+    const double dt = def_.dt, h = 0.5 * dt;
+    double* __restrict x = p.x.data();
+    double* __restrict y = p.y.data();
+    double* __restrict vx = p.vx.data();
+    double* __restrict vy = p.vy.data();
+    const double* __restrict fx = p.fx.data();
+    const double* __restrict fy = p.fy.data();
+    const double* __restrict invMass = p.invMass.data();
+    const double Ly = def_.periodY;
+    double fastest2 = 0.0, lowest = Ly, highest = 0.0;
+#pragma omp simd reduction(max : fastest2, highest) reduction(min : lowest)
     for (int i = 0; i < n; ++i) {
-        p.x[i] += dt * p.vx[i];
-        p.y[i] += dt * p.vy[i];
-        fastest2 = std::max(fastest2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+        vx[i] += h * fx[i] * invMass[i];
+        vy[i] += h * fy[i] * invMass[i];
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+        fastest2 = std::max(fastest2, vx[i] * vx[i] + vy[i] * vy[i]);
+        lowest = std::min(lowest, y[i]);
+        highest = std::max(highest, y[i]);
     }
+    if (law_.friction) {
+        double* __restrict omega = p.omega.data();
+        const double* __restrict torque = p.torque.data();
+        const double* __restrict invInertia = p.invInertia.data();
+        for (int i = 0; i < n; ++i) omega[i] += h * torque[i] * invInertia[i];
+    }
+    // Few steps move a centre across y = 0 or Ly: only those pay for the refill pass.
+    if (lowest < 0.0 || highest >= Ly) refill();
     return std::sqrt(fastest2) * dt;
 }
 
@@ -82,6 +118,8 @@ void World::refill() {
     const int n = p.size();
     const double Ly = def_.periodY;
     for (int i = 0; i < n; ++i) {
+        if (p.y[i] >= 0.0 && p.y[i] < Ly) [[likely]]
+            continue;
         if (p.y[i] < 0.0) {
             p.y[i] += Ly;
             // -1e-17 + Ly rounds to Ly, which would wrap straight back.
@@ -92,7 +130,7 @@ void World::refill() {
                 p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
                 if (gear_) gear_->restart(p, i);
             }
-        } else if (p.y[i] >= Ly) {
+        } else {
             p.y[i] -= Ly;
             --refills_;
             wraps_[i] += 1.0;
@@ -100,25 +138,41 @@ void World::refill() {
     }
 }
 
+void World::rebuildNeighbors() {
+    const bool sortNow = def_.sortEveryRebuilds > 0 && particles_.size() >= def_.sortMinParticles &&
+                         rebuildsSinceSort_ % def_.sortEveryRebuilds == 0;
+    if (sortNow) sortSpatially();
+    ++rebuildsSinceSort_;
+    neighbors_.rebuild(particles_, boundary_, law_.friction);
+    travelBound_ = 0.0;
+}
+
+// Renumbers every per-disc array, and the contact lists that name discs, in
+// cell order; the physics is unchanged (only the order of force sums).
+void World::sortSpatially() {
+    const std::vector<int> order =
+        cellOrder(particles_, def_.boxWidth, def_.periodY, neighbors_.cellSize(particles_));
+    particles_.permute(order);
+    applyOrder(wraps_, order);
+    if (gear_) gear_->permute(order);
+    neighbors_.renumber(inverseOrder(order));
+}
+
 void World::step() {
     bool rebuild = false;
     if (gear_) {
         gear_->predict(particles_);
         rebuild = neighbors_.needsRebuild(particles_);
+        refill();
     } else {
-        halfKick();
         // No disc has moved farther since the last build than the sum of
         // each step's fastest displacement: when that bound stays under
         // half the skin, the exact per-disc check (a pass over every disc,
         // 11% of a step) can be skipped.
-        travelBound_ += drift();
+        travelBound_ += kickDriftRefill();
         rebuild = travelBound_ > 0.5 * neighbors_.skin() && neighbors_.needsRebuild(particles_);
     }
-    refill();
-    if (rebuild) {
-        neighbors_.rebuild(particles_, boundary_, law_.friction);
-        travelBound_ = 0.0;
-    }
+    if (rebuild) rebuildNeighbors();
     computeForces();
     if (gear_)
         gear_->correct(particles_);

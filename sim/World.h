@@ -25,6 +25,12 @@ struct WorldDef {
     // Verlet skin as a fraction of the largest radius: wider means fewer
     // rebuilds but more candidates per step (measured in the benchmark).
     double skinOverRadius = 0.4;
+    // Renumber the discs in cell order (SpatialOrder.h) at every this many
+    // neighbour rebuilds, when there are at least sortMinParticles of them
+    // (0: never). Below that count every per-disc array fits in cache and
+    // renumbering only costs; the identity of a disc is Particles::id.
+    int sortEveryRebuilds = 20;
+    int sortMinParticles = 1000;
 };
 
 // The particle state, the fixed boundary and the step loop. The default
@@ -78,8 +84,12 @@ public:
 private:
     void computeForces();
     void halfKick();
-    double drift();  // returns the largest displacement of this step
+    // The first half-kick, the drift and the refill in one pass over the
+    // discs (velocity Verlet); returns the largest displacement of this step.
+    double kickDriftRefill();
     void refill();
+    void rebuildNeighbors();
+    void sortSpatially();
 
     WorldDef def_;
     Boundary boundary_;
@@ -92,6 +102,7 @@ private:
     std::vector<double> wraps_;  // per-particle net periods crossed, for potential energy
     double maxOverlapFraction_ = 0.0;
     double travelBound_ = 0.0;  // sum of each step's largest displacement since the last build
+    int rebuildsSinceSort_ = 0;
 };
 
 }  // namespace hopperlab

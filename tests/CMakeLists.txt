@@ -14,7 +14,8 @@ add_executable(sim_tests
   physics/HopperGeometryTest.cpp
   physics/PlacementTest.cpp
   physics/DefaultSampleTest.cpp
-  physics/ExtremeScenesTest.cpp)
+  physics/ExtremeScenesTest.cpp
+  physics/SpatialOrderTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

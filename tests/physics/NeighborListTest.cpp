@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "Hopper.h"
 #include "NeighborList.h"
 #include "Random.h"
 
@@ -35,6 +36,58 @@ TEST(NeighborList, CellListFindsExactlyTheBruteForcePairs) {
         list.rebuild(p, Boundary{}, true);
         EXPECT_EQ(keysOf(list.pairs, p.size()), bruteForcePairs(p, 32.0, 0.06));
         EXPECT_GT(list.pairs.size(), 100);
+    }
+}
+
+// Wall candidates, by brute force: every disc in its three y-images against
+// every feature, with no pruning.
+std::vector<std::uint64_t> bruteForceFeatures(const Particles& p, const Boundary& b, double Ly, double skin,
+                                              int kind) {
+    std::vector<std::uint64_t> keys;
+    const double shifts[3] = {0.0, Ly, -Ly};
+    for (int i = 0; i < p.size(); ++i)
+        for (int s = 0; s < 3; ++s) {
+            const Vec2 c{p.x[i], p.y[i] + shifts[s]};
+            const double reach = p.radius[i] + skin;
+            auto key = [&](int f) { return (std::uint64_t(i) * 3 + s) * 1024 + f; };
+            if (kind == 0)
+                for (int f = 0; f < int(b.segments.size()); ++f)
+                    if (norm(c - projectOnSegment(c, b.segments[f]).closest) < reach) keys.push_back(key(f));
+            if (kind == 1)
+                for (int f = 0; f < int(b.corners.size()); ++f)
+                    if (norm(c - b.corners[f].point) < reach) keys.push_back(key(f));
+            if (kind == 2 && norm(c - b.obstacle->centre) < reach + b.obstacle->radius) keys.push_back(key(0));
+        }
+    return keys;
+}
+
+std::vector<std::uint64_t> keysOf(const FeatureContacts& c, double Ly) {
+    std::vector<std::uint64_t> keys;
+    for (int k = 0; k < c.size(); ++k) {
+        const int s = c.shiftY[k] == 0.0 ? 0 : (c.shiftY[k] == Ly ? 1 : 2);
+        keys.push_back((std::uint64_t(c.particle[k]) * 3 + s) * 1024 + c.feature[k]);
+    }
+    return keys;
+}
+
+// The rebuild skips y-images that are out of reach of every feature's
+// y-range; it must still find every wall, corner and obstacle candidate,
+// including the side walls seen across the periodic edge.
+TEST(NeighborList, WallCandidatesAreExactlyTheBruteForceOnes) {
+    HopperDef def;
+    def.obstacle = ObstacleDef{};
+    const Hopper hopper(def);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const Particles p = randomDiscs(3000, def.boxWidth, def.boxHeight, seed);
+        NeighborList list(def.boxWidth, def.boxHeight, 0.06);
+        list.rebuild(p, hopper.boundary(), true);
+        EXPECT_EQ(keysOf(list.segments, def.boxHeight),
+                  bruteForceFeatures(p, hopper.boundary(), def.boxHeight, 0.06, 0));
+        EXPECT_EQ(keysOf(list.corners, def.boxHeight),
+                  bruteForceFeatures(p, hopper.boundary(), def.boxHeight, 0.06, 1));
+        EXPECT_EQ(keysOf(list.obstacle, def.boxHeight),
+                  bruteForceFeatures(p, hopper.boundary(), def.boxHeight, 0.06, 2));
+        EXPECT_GT(list.segments.size(), 100);
     }
 }
 
