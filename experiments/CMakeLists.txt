@@ -8,10 +8,12 @@ find_package(Threads REQUIRED)
 # writer, as a library the tests link too.
 add_library(hopperlab_experiments STATIC
   Accuracy.cpp
+  Analysis.cpp
   Experiment.cpp
   ExperimentLoader.cpp
   Fits.cpp
   FrameCapture.cpp
+  Optimize.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp
   Report.cpp
@@ -27,8 +29,11 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
-  CostEstimate.cpp)
+  CostEstimate.cpp OptimizeCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
+# optimize.h5 (OptimizeCommand.cpp) has its own layout.
+target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hopperlab PRIVATE ${HDF5_C_LIBRARIES})
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)
 endif()

@@ -37,6 +37,24 @@ struct PlotCommandArgs {
 };
 int plotCommand(const PlotCommandArgs& args);
 
+// `optimize`: the obstacle diameter or height with the highest flowrate
+// within a budget of samples, against no obstacle (OptimizeCommand.cpp).
+struct OptimizeCommandArgs {
+    std::string experimentFile;
+    std::string over = "diameter";  // or "height"
+    std::string range;              // "LO:HI" in m; empty: 1:3 for D, 1.5:6 for H, narrowed to what fits
+    int budget = 64;                // samples in all, the no-obstacle reference included
+    int samplesPerPoint = 4;
+    std::optional<double> duration;
+    std::optional<double> angle;    // overrides hopper.angle
+    int jobs = 0;                   // 0: all cores
+    std::string outDir;             // default: out/<experiment name>/optimize-<over>
+    bool quiet = false;
+    std::optional<double> maxHours; // time budget as for run's --budget
+    bool yes = false;
+};
+int optimizeCommand(const OptimizeCommandArgs& args);
+
 struct BenchCommandArgs {
     double duration = 60.0;
 };

@@ -24,47 +24,98 @@ std::vector<double> SnapshotOutputs::resolvedTimes(double duration) const {
     return t;
 }
 
-int Experiment::pointCount() const {
-    int n = 1;
-    for (const SweepAxis& a : sweep) n *= int(a.values.size());
+int SweepAxis::size() const {
+    if (!isUnion()) return int(values.size());
+    int n = 0;
+    for (const SweepAxis& m : members) n += m.size();
     return n;
 }
 
-std::vector<SweepValue> Experiment::pointValues(int index) const {
-    std::vector<SweepValue> values(sweep.size());
+bool SweepAxis::sweeps(const std::string& p) const {
+    if (!isUnion()) return parameter == p;
+    for (const SweepAxis& m : members)
+        if (m.parameter == p) return true;
+    return false;
+}
+
+int Experiment::pointCount() const {
+    int n = 1;
+    for (const SweepAxis& a : sweep) n *= a.size();
+    return n;
+}
+
+std::vector<SweepSetting> Experiment::pointSettings(int index) const {
+    std::vector<SweepSetting> settings(sweep.size());
     for (int a = int(sweep.size()) - 1; a >= 0; --a) {
-        const int n = int(sweep[a].values.size());
-        values[a] = sweep[a].values[index % n];
+        const SweepAxis& axis = sweep[a];
+        const int n = axis.size();
+        int along = index % n;
         index /= n;
+        if (!axis.isUnion()) {
+            settings[a] = {axis.parameter, axis.values[along], -1};
+            continue;
+        }
+        for (std::size_t m = 0; m < axis.members.size(); ++m) {
+            const SweepAxis& member = axis.members[m];
+            if (along < member.size()) {
+                settings[a] = {member.parameter, member.values[along], int(m)};
+                break;
+            }
+            along -= member.size();
+        }
     }
-    return values;
+    return settings;
+}
+
+std::vector<std::string> Experiment::sweptParameters() const {
+    std::vector<std::string> parameters;
+    for (const SweepAxis& a : sweep) {
+        if (!a.isUnion()) parameters.push_back(a.parameter);
+        for (const SweepAxis& m : a.members) parameters.push_back(m.parameter);
+    }
+    return parameters;
+}
+
+int Experiment::axisOf(const std::string& parameter) const {
+    for (std::size_t a = 0; a < sweep.size(); ++a)
+        if (sweep[a].sweeps(parameter)) return int(a);
+    return -1;
+}
+
+SweepValue Experiment::parameterValue(int index, const std::string& parameter) const {
+    for (const SweepSetting& s : pointSettings(index))
+        if (s.parameter == parameter) return s.value;
+    const SceneDef s = sceneAt(index);
+    const SceneParameter* p = findSceneParameter(parameter);
+    if (!p || (parameter.rfind("obstacle.", 0) == 0 && !s.hopper.obstacle)) return std::nullopt;
+    return p->get(s);
 }
 
 SceneDef Experiment::sceneAt(int index) const {
     SceneDef s = scene;
-    const std::vector<SweepValue> values = pointValues(index);
-    for (std::size_t a = 0; a < sweep.size(); ++a) {
-        if (!values[a]) {
-            s.hopper.obstacle.reset();  // "none": only obstacle.* axes accept it
+    bool none = false;
+    for (const SweepSetting& setting : pointSettings(index)) {
+        if (!setting.value) {
+            none = true;  // "none": only obstacle.* axes accept it
             continue;
         }
-        findSceneParameter(sweep[a].parameter)->set(s, *values[a]);
+        findSceneParameter(setting.parameter)->set(s, *setting.value);
     }
-    // An axis with "none" wins over a later numeric obstacle axis.
-    for (std::size_t a = 0; a < sweep.size(); ++a)
-        if (!values[a]) s.hopper.obstacle.reset();
+    // An axis with "none" wins over any numeric obstacle axis.
+    if (none) s.hopper.obstacle.reset();
     return s;
 }
 
 std::string Experiment::pointLabel(int index) const {
     if (sweep.empty()) return "base scene";
-    const std::vector<SweepValue> values = pointValues(index);
     std::ostringstream s;
-    for (std::size_t a = 0; a < sweep.size(); ++a) {
-        if (a) s << ", ";
-        s << sweep[a].parameter << " = ";
-        if (values[a])
-            s << *values[a];
+    bool first = true;
+    for (const SweepSetting& setting : pointSettings(index)) {
+        if (!first) s << ", ";
+        first = false;
+        s << setting.parameter << " = ";
+        if (setting.value)
+            s << *setting.value;
         else
             s << "none";
     }

@@ -17,10 +17,28 @@ struct SourceMark {
 // One swept value: a number, or "none" (no obstacle) for obstacle.* axes.
 using SweepValue = std::optional<double>;
 
+// One axis of a sweep: a parameter over a list of values, or a union of
+// such axes. A union's points are those of each member in turn, each member
+// varying its own parameter with the others at their base-scene values
+// (e.g. D at the base H, then H at the base D), so one file can hold scans
+// that a product of axes would multiply.
 struct SweepAxis {
-    std::string parameter;  // a scene path, e.g. "obstacle.diameter"
+    std::string parameter;  // a scene path, e.g. "obstacle.diameter"; empty for a union
     std::vector<SweepValue> values;
     SourceMark mark;        // where the axis is written, for errors at its points
+    std::vector<SweepAxis> members;  // a union's axes (plain ones); empty otherwise
+
+    bool isUnion() const { return !members.empty(); }
+    int size() const;  // points along this axis
+    // This axis is `parameter`'s, or one of its members is.
+    bool sweeps(const std::string& parameter) const;
+};
+
+// What one axis sets at one point.
+struct SweepSetting {
+    std::string parameter;  // the axis's, or for a union its member's
+    SweepValue value;
+    int member = -1;        // the union member it comes from; -1 for a plain axis
 };
 
 // Image size in pixels.
@@ -58,6 +76,7 @@ enum class PlotType {
     FlowrateVsAperture,   // the same data against A/d
     BandVsParameter,      // band V and rho against a parameter, and counted Q beside J
     VelocityDensity,      // V against rho: one dot per snapshot, time averages as circles
+    OptimumVsParameter,   // best Q over D and over H, and Q without obstacle, against x; where the best lies
 };
 
 struct PlotOutputs {
@@ -104,8 +123,17 @@ struct Experiment {
     std::map<std::string, SourceMark> marks;
 
     int pointCount() const;
-    // The value of every axis at point `index` (outer axis varies slowest).
-    std::vector<SweepValue> pointValues(int index) const;
+    // What every axis sets at point `index`, one setting per axis (outer
+    // axis varies slowest; along a union, its members one after the other).
+    std::vector<SweepSetting> pointSettings(int index) const;
+    // Every parameter an axis or a union member sweeps, in file order.
+    std::vector<std::string> sweptParameters() const;
+    // The axis that sweeps `parameter` (itself or through a member), or -1.
+    int axisOf(const std::string& parameter) const;
+    // A swept parameter's value at point `index` as results.h5 stores it
+    // under /sweep/: the point's own value where its axis or union member
+    // sets it, else the scene's there (nullopt: no obstacle).
+    SweepValue parameterValue(int index, const std::string& parameter) const;
     // The base scene with point `index`'s values applied.
     SceneDef sceneAt(int index) const;
     // "obstacle.diameter = 2, hopper.angle = 30" (or "base scene").

@@ -443,6 +443,35 @@ SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& p
     return axis;
 }
 
+// One item of `sweep:`: a plain axis, or `union: [axis, ...]`, whose
+// members are plain axes.
+SweepAxis readSweepItem(const Reader& r, const YAML::Node& node, const std::string& path) {
+    if (!node.IsMap() || !node["union"]) return readAxis(r, node, path);
+    for (const auto& kv : node)
+        if (kv.first.IsScalar() && kv.first.Scalar() != "union")
+            r.fail(kv.first, path + "." + kv.first.Scalar(),
+                   "a union holds only 'union: [axis, ...]'; give this key in one of its axes");
+    r.expectMap(node, path, {"union"});  // duplicate or non-scalar keys
+    const YAML::Node& list = node["union"];
+    const std::string upath = path + ".union";
+    if (!list.IsSequence()) r.fail(list, upath, "expected a list of axes {parameter, values | from, to, step}");
+    if (list.size() == 0) r.fail(list, upath, "expected at least one axis");
+    SweepAxis u;
+    u.mark = markOf(node);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string mpath = upath + "[" + std::to_string(k) + "]";
+        if (list[k].IsMap() && list[k]["union"])
+            r.fail(list[k], mpath, "a union cannot hold another union; list its axes in the outer one");
+        u.members.push_back(readAxis(r, list[k], mpath));
+        // Checked after each member, so many long ranges are refused before
+        // they are all expanded.
+        if (u.size() > kMaxSweepPoints)
+            r.fail(node, path, "the union has " + std::to_string(u.size()) + " points; at most " +
+                                   std::to_string(kMaxSweepPoints) + " are allowed");
+    }
+    return u;
+}
+
 AccuracyDef readAccuracy(const Reader& r, const YAML::Node& node) {
     const std::string path = "accuracy";
     r.expectMap(node, path, {"dt_fractions", "integrators", "sample_counts", "durations"});
@@ -538,6 +567,7 @@ const std::vector<std::pair<std::string, PlotType>>& plotTypeNames() {
         {"flowrate_vs_aperture", PlotType::FlowrateVsAperture},
         {"band_vs_parameter", PlotType::BandVsParameter},
         {"velocity_density", PlotType::VelocityDensity},
+        {"optimum_vs_parameter", PlotType::OptimumVsParameter},
     };
     return names;
 }
@@ -648,20 +678,30 @@ void validateOutputs(const Experiment& e) {
         checkIndices({p.sample}, e.run.samples, path + ".sample", "sample");
         checkIndices(p.points, e.pointCount(), path + ".points", "point");
     }
-    auto swept = [&](const std::string& parameter) {
-        for (const SweepAxis& a : e.sweep)
-            if (a.parameter == parameter) return true;
-        return false;
-    };
+    auto swept = [&](const std::string& parameter) { return e.axisOf(parameter) >= 0; };
     for (std::size_t k = 0; k < e.outputs.plots.size(); ++k) {
         const PlotOutputs& p = e.outputs.plots[k];
         const std::string path = "outputs.plots[" + std::to_string(k) + "]";
-        const bool needsX = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::BandVsParameter;
+        const bool needsX = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::BandVsParameter ||
+                            p.type == PlotType::OptimumVsParameter;
         if (needsX && p.x.empty()) r.fail(at(path), path + ".x", "missing: the swept parameter to plot against");
         if (!p.x.empty() && !swept(p.x))
             r.fail(at(path), path + ".x", "'" + p.x + "' is not a sweep parameter of this experiment");
         if (!p.curves.empty() && (!swept(p.curves) || p.curves == p.x))
             r.fail(at(path), path + ".curves", "'" + p.curves + "' is not another sweep parameter of this experiment");
+        if (p.type != PlotType::OptimumVsParameter) continue;
+        // The best flowrate is taken over an obstacle dimension at each x, so
+        // x must vary on its own axis and some other axis must scan D or H.
+        if (e.sweep[e.axisOf(p.x)].isUnion())
+            r.fail(at(path), path + ".x",
+                   "'" + p.x + "' is swept by a union member; plot the optimum against a whole axis such as hopper.angle");
+        bool optimised = false;
+        for (const std::string& q : {std::string("obstacle.diameter"), std::string("obstacle.height")})
+            optimised = optimised || (q != p.x && swept(q));
+        if (!optimised)
+            r.fail(at(path), path + ".type",
+                   "optimum_vs_parameter needs an obstacle.diameter or obstacle.height axis (or union member) "
+                   "besides x to take the best flowrate over");
     }
 }
 
@@ -709,24 +749,30 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
         // their values are all read.
         double points = 1.0;
         auto add = [&](SweepAxis axis) {
-            points *= double(axis.values.size());
+            points *= double(axis.size());
             if (points > kMaxSweepPoints)
                 r.fail(s, "sweep", "the axes nest to " + std::to_string((long long)points) +
                                        " points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
             e.sweep.push_back(std::move(axis));
         };
         if (s.IsMap()) {
-            add(readAxis(r, s, "sweep"));
+            add(readSweepItem(r, s, "sweep"));
         } else if (s.IsSequence()) {
-            for (std::size_t k = 0; k < s.size(); ++k) add(readAxis(r, s[k], "sweep[" + std::to_string(k) + "]"));
+            for (std::size_t k = 0; k < s.size(); ++k) add(readSweepItem(r, s[k], "sweep[" + std::to_string(k) + "]"));
         } else {
             r.fail(s, "sweep", "expected an axis {parameter, values | from, to, step} or a list of them");
         }
         std::set<std::string> seen;
-        for (std::size_t k = 0; k < e.sweep.size(); ++k)
-            if (!seen.insert(e.sweep[k].parameter).second)
-                r.fail(e.sweep[k].mark, "sweep[" + std::to_string(k) + "].parameter",
-                       "'" + e.sweep[k].parameter + "' is swept twice");
+        for (std::size_t k = 0; k < e.sweep.size(); ++k) {
+            const std::string path = s.IsMap() ? "sweep" : "sweep[" + std::to_string(k) + "]";
+            const SweepAxis& a = e.sweep[k];
+            if (!a.isUnion() && !seen.insert(a.parameter).second)
+                r.fail(a.mark, path + ".parameter", "'" + a.parameter + "' is swept twice");
+            for (std::size_t m = 0; m < a.members.size(); ++m)
+                if (!seen.insert(a.members[m].parameter).second)
+                    r.fail(a.members[m].mark, path + ".union[" + std::to_string(m) + "].parameter",
+                           "'" + a.members[m].parameter + "' is swept twice");
+        }
     }
     if (root["outputs"]) readOutputs(r, root["outputs"], e.outputs);
     if (root["accuracy"]) e.accuracy = readAccuracy(r, root["accuracy"]);
@@ -772,11 +818,18 @@ void validatePoints(const Experiment& e) {
     const auto& marks = e.marks;
     Reader r(e.sourcePath);
     // Blame a swept field's axis, or the field itself, or its section.
+    // A union member is blamed only at its own points.
     auto blame = [&](const std::vector<std::string>& fields, int point) -> std::pair<SourceMark, std::string> {
+        const std::vector<SweepSetting> settings = e.pointSettings(point);
         for (std::size_t a = 0; a < e.sweep.size(); ++a)
-            for (const std::string& f : fields)
-                if (e.sweep[a].parameter == f)
-                    return {e.sweep[a].mark, "sweep[" + std::to_string(a) + "] (" + e.pointLabel(point) + ")"};
+            for (const std::string& f : fields) {
+                if (settings[a].parameter != f) continue;
+                const std::string axis = "sweep[" + std::to_string(a) + "]";
+                const std::string where = " (" + e.pointLabel(point) + ")";
+                if (settings[a].member < 0) return {e.sweep[a].mark, axis + where};
+                return {e.sweep[a].members[settings[a].member].mark,
+                        axis + ".union[" + std::to_string(settings[a].member) + "]" + where};
+            }
         for (const std::string& f : fields) {
             auto it = marks.find("scene." + f);
             if (it != marks.end()) return {it->second, "scene." + f};
@@ -918,8 +971,7 @@ std::string resolvedYaml(const Experiment& e) {
         << e.run.band.snapshots << YAML::EndMap;
     out << YAML::EndMap;
     if (!e.sweep.empty()) {
-        out << YAML::Key << "sweep" << YAML::Value << YAML::BeginSeq;
-        for (const SweepAxis& a : e.sweep) {
+        auto axis = [&](const SweepAxis& a) {
             out << YAML::BeginMap << YAML::Key << "parameter" << YAML::Value << a.parameter;
             out << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
             for (const SweepValue& v : a.values) {
@@ -928,6 +980,16 @@ std::string resolvedYaml(const Experiment& e) {
                 else
                     out << "none";
             }
+            out << YAML::EndSeq << YAML::EndMap;
+        };
+        out << YAML::Key << "sweep" << YAML::Value << YAML::BeginSeq;
+        for (const SweepAxis& a : e.sweep) {
+            if (!a.isUnion()) {
+                axis(a);
+                continue;
+            }
+            out << YAML::BeginMap << YAML::Key << "union" << YAML::Value << YAML::BeginSeq;
+            for (const SweepAxis& m : a.members) axis(m);
             out << YAML::EndSeq << YAML::EndMap;
         }
         out << YAML::EndSeq;

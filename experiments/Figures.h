@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "Analysis.h"
 #include "Experiment.h"
 #include "FrameCapture.h"
 #include "RenderApi.h"
@@ -20,9 +21,20 @@ const render::Api& renderer();
 std::vector<std::string> writeSnapshotFigures(const Experiment& e, const FrameCapture& frames,
                                               const std::string& outDir);
 
-// Every plot of outputs.plots, drawn from stored results. Returns the files
-// written (relative to outDir).
+// Every snapshot and panel file the experiment's outputs name, with what
+// each shows ("point 1 (D = 2 m), sample 0, t = 20 s"), whether or not a
+// run drew it (a sample that failed early has fewer frames).
+std::vector<std::pair<std::string, std::string>> snapshotFigureNames(const Experiment& e);
+
+// Every plot of outputs.plots, drawn from stored results and their analysis
+// (fits, optima). Returns the files written (relative to outDir).
 std::vector<std::string> writePlots(const StoredResults& results, const std::string& outDir);
+std::vector<std::string> writePlots(const StoredResults& results, const ResultsAnalysis& analysis,
+                                    const std::string& outDir);
+// The PNG files one plot entry writes, and what one of them shows ("" for
+// a file no plot writes).
+std::vector<std::string> plotFiles(const PlotOutputs& plot);
+std::string plotCaption(const Experiment& e, const std::string& file);
 
 // The smallest of 1, 2, 2.5, 5 x 10^k at or above v: colour bars end on a
 // round number.

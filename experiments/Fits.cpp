@@ -12,9 +12,45 @@ namespace hopperlab {
 
 namespace {
 
+// Points sharing an x are pooled into one (weighted mean, summed weight,
+// their count): the same least-squares coefficients, and an RSS less by
+// the constant `within`, at a fraction of the cost when x takes few values
+// (a band density is a count over a fixed area).
 struct Data {
     std::vector<double> x, y, w;
+    std::vector<int> count;  // data points behind each pooled one
+    double within = 0.0;     // weighted sum of squares about the pooled means
+    int total = 0;           // data points in all
 };
+
+Data pooled(Data raw) {
+    raw.total = int(raw.x.size());
+    raw.count.assign(raw.x.size(), 1);
+    std::vector<std::size_t> order(raw.x.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return raw.x[a] < raw.x[b]; });
+    std::size_t distinct = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) distinct += i == 0 || raw.x[order[i]] != raw.x[order[i - 1]];
+    if (distinct == raw.x.size()) return raw;  // nothing to pool: the data as given
+    Data d;
+    d.total = raw.total;
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        double sw = 0.0, swy = 0.0;
+        for (; j < order.size() && raw.x[order[j]] == raw.x[order[i]]; ++j) {
+            sw += raw.w[order[j]];
+            swy += raw.w[order[j]] * raw.y[order[j]];
+        }
+        const double mean = swy / sw;
+        for (std::size_t k = i; k < j; ++k) d.within += raw.w[order[k]] * std::pow(raw.y[order[k]] - mean, 2);
+        d.x.push_back(raw.x[order[i]]);
+        d.y.push_back(mean);
+        d.w.push_back(sw);
+        d.count.push_back(int(j - i));
+        i = j;
+    }
+    return d;
+}
 
 // Least squares for fixed breakpoints; returns the weighted RSS and fills fit.
 double solve(const Data& d, const std::vector<double>& beta, PiecewiseLinearFit* fit) {
@@ -23,7 +59,7 @@ double solve(const Data& d, const std::vector<double>& beta, PiecewiseLinearFit*
     for (int z = 0; z <= k; ++z) {
         const double lo = z == 0 ? -INFINITY : beta[z - 1], hi = z == k ? INFINITY : beta[z];
         int inside = 0;
-        for (double xi : d.x) inside += xi > lo && xi <= hi;
+        for (int i = 0; i < n; ++i) inside += d.x[i] > lo && d.x[i] <= hi ? d.count[i] : 0;
         if (inside < 2) return INFINITY;
     }
     Eigen::MatrixXd A(n, k + 2);
@@ -36,7 +72,7 @@ double solve(const Data& d, const std::vector<double>& beta, PiecewiseLinearFit*
         b(i) = sw * d.y[i];
     }
     const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
-    const double rss = (A * c - b).squaredNorm();
+    const double rss = (A * c - b).squaredNorm() + d.within;
     if (fit) {
         fit->ok = true;
         fit->breakpoints = beta;
@@ -59,17 +95,18 @@ double PiecewiseLinearFit::at(double x) const {
 
 PiecewiseLinearFit fitPiecewiseLinear(const std::vector<double>& x, const std::vector<double>& y,
                                       const std::vector<double>& weights, int breakpoints) {
-    Data d;
+    Data raw;
     for (std::size_t i = 0; i < x.size(); ++i) {
         const double w = weights.empty() ? 1.0 : weights[i];
         if (std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(w) && w > 0) {
-            d.x.push_back(x[i]);
-            d.y.push_back(y[i]);
-            d.w.push_back(w);
+            raw.x.push_back(x[i]);
+            raw.y.push_back(y[i]);
+            raw.w.push_back(w);
         }
     }
+    const Data d = pooled(std::move(raw));
     PiecewiseLinearFit best;
-    if (int(d.x.size()) < 2 * (breakpoints + 1)) return best;
+    if (d.total < 2 * (breakpoints + 1)) return best;
     const auto [lo, hi] = std::minmax_element(d.x.begin(), d.x.end());
     const double xmin = *lo, xmax = *hi;
     // Grid search: 60 candidates per breakpoint, ordered tuples only.
@@ -113,6 +150,49 @@ PiecewiseLinearFit fitPiecewiseLinear(const std::vector<double>& x, const std::v
             }
         }
     solve(d, bestBeta, &best);
+    best.points = d.total;
+    const int dof = d.total - 2 * (breakpoints + 1);
+    const double perDof = dof > 0 ? bestRss / dof : NAN;
+    const double rise = weights.empty() ? perDof : std::max(1.0, perDof);
+    for (int j = 0; j < breakpoints; ++j) {
+        if (!(rise > 0.0)) {  // no degree of freedom left (NaN), or the data lie on the fit (0)
+            best.breakpointErrors.push_back(std::isnan(rise) ? NAN : 0.0);
+            continue;
+        }
+        auto rssAt = [&](double v) {
+            std::vector<double> t = bestBeta;
+            t[j] = v;
+            return solve(d, t, nullptr);
+        };
+        // Distance from the breakpoint, towards `limit`, where the RSS reaches
+        // bestRss + rise: bracket by doubling, then bisect.
+        auto reach = [&](double limit) {
+            const double span = limit - bestBeta[j];
+            if (span == 0.0) return 0.0;
+            double inside = 0.0, outside = NAN;
+            for (double f = 1.0 / 1024; f <= 1.0; f *= 2.0) {
+                const double rss = rssAt(bestBeta[j] + f * span);
+                if (!std::isfinite(rss) || rss >= bestRss + rise) {
+                    outside = f;
+                    break;
+                }
+                inside = f;
+            }
+            if (std::isnan(outside)) return std::fabs(span);  // never rises enough: the whole side
+            for (int it = 0; it < 30; ++it) {
+                const double mid = 0.5 * (inside + outside);
+                const double rss = rssAt(bestBeta[j] + mid * span);
+                if (std::isfinite(rss) && rss < bestRss + rise)
+                    inside = mid;
+                else
+                    outside = mid;
+            }
+            // A zone that ran out of points ends the interval where it did.
+            return std::fabs(span) * (std::isfinite(rssAt(bestBeta[j] + outside * span)) ? outside : inside);
+        };
+        const double lo = j ? bestBeta[j - 1] : xmin, hi = j + 1 < breakpoints ? bestBeta[j + 1] : xmax;
+        best.breakpointErrors.push_back(0.5 * (reach(lo) + reach(hi)));
+    }
     return best;
 }
 

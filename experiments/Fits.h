@@ -9,12 +9,23 @@ namespace hopperlab {
 // breakpoints this is linear least squares (Eigen); the breakpoints are
 // found by a grid search over the data range followed by golden-section
 // refinement of each in turn. Each zone keeps at least two data points.
+//
+// Each breakpoint's standard error comes from the profile of the residual
+// sum of squares: with the other breakpoints held and the linear terms
+// refitted, the half-width of the interval where the (weighted) RSS rises
+// by T above its minimum, T = max(1, chi^2 / dof) with weights 1/sigma^2
+// (the chi^2 rule, widened when the fit is worse than the errors say),
+// T = RSS / dof with equal weights (sigma estimated from the scatter). It
+// treats the points as independent. Where the interval meets the end of
+// the data or a zone of two points, that side stops there.
 struct PiecewiseLinearFit {
     bool ok = false;
     std::vector<double> breakpoints;  // ascending
+    std::vector<double> breakpointErrors;  // one per breakpoint; NaN with no degree of freedom left, 0 for exact data
     std::vector<double> slopes;       // one per zone (breakpoints + 1)
     double intercept = 0.0;           // a
     double residualSumOfSquares = 0.0;
+    int points = 0;                   // data points used
     double at(double x) const;
 };
 

@@ -8,19 +8,18 @@
 namespace hopperlab {
 
 std::string pointCaption(const Experiment& e, int point) {
-    const std::vector<SweepValue> values = e.pointValues(point);
     const bool hasObstacle = e.sceneAt(point).hopper.obstacle.has_value();
     std::string caption;
     bool saidNoObstacle = false;
-    for (std::size_t a = 0; a < e.sweep.size(); ++a) {
-        const bool obstacleAxis = e.sweep[a].parameter.rfind("obstacle.", 0) == 0;
+    for (const SweepSetting& s : e.pointSettings(point)) {
+        const bool obstacleAxis = s.parameter.rfind("obstacle.", 0) == 0;
         // Without an obstacle its other dimensions mean nothing: say "no obstacle" once.
         if (obstacleAxis && !hasObstacle) {
             if (saidNoObstacle) continue;
             saidNoObstacle = true;
         }
-        const SweepValue v = obstacleAxis && !hasObstacle ? SweepValue{} : values[a];
-        caption += (caption.empty() ? "" : ", ") + captionFor(e.sweep[a].parameter, v);
+        const SweepValue v = obstacleAxis && !hasObstacle ? SweepValue{} : s.value;
+        caption += (caption.empty() ? "" : ", ") + captionFor(s.parameter, v);
     }
     return caption;
 }

@@ -10,7 +10,8 @@ namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-// Redraws every plot of a results file, and its report.md, from the file alone.
+// Redraws every plot of a results file, and its report.md, from the file
+// alone, and rewrites the file's /analysis from its data.
 int plotCommand(const PlotCommandArgs& args) {
     StoredResults results;
     try {
@@ -26,9 +27,17 @@ int plotCommand(const PlotCommandArgs& args) {
         if (results.experiment.outputs.plots.empty())
             std::printf("%s asks for no plots\n", args.resultsFile.c_str());
         const std::string dir = outDir.empty() ? "." : outDir;
-        const std::vector<std::string> plots = writePlots(results, dir);
+        // One analysis for the file's /analysis, the plots and report.md.
+        const ResultsAnalysis analysis = analyzeResults(results);
+        try {
+            writeAnalysis(args.resultsFile, analysis);
+            std::printf("wrote %s:/analysis\n", args.resultsFile.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "warning: %s\n", e.what());
+        }
+        const std::vector<std::string> plots = writePlots(results, analysis, dir);
         for (const std::string& name : plots) std::printf("wrote %s\n", (fs::path(dir) / name).string().c_str());
-        std::printf("wrote %s\n", (fs::path(dir) / writeRunReport(results, plots, dir)).string().c_str());
+        std::printf("wrote %s\n", (fs::path(dir) / writeRunReport(results, analysis, plots, dir)).string().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitFailure;

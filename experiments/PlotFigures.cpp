@@ -7,10 +7,10 @@
 #include <set>
 #include <stdexcept>
 
+#include "Analysis.h"
 #include "ExperimentLoader.h"
-#include "Fits.h"
-#include "RunReport.h"
 #include "Figures.h"
+#include "Fits.h"
 #include "SceneParameters.h"
 #include "Statistics.h"
 
@@ -26,57 +26,17 @@ namespace {
 
 constexpr int kBlack = 6;  // palette index of black: time averages
 
-// Points that share the values of every axis not in `excluded`; each group
-// becomes one curve, labelled by those values.
-struct Group {
-    std::string label;
-    std::vector<int> points;
-};
-
-std::vector<Group> groupPoints(const Experiment& e, const std::set<std::string>& excluded) {
-    std::vector<Group> groups;
-    std::map<std::string, std::size_t> index;
-    for (int k = 0; k < e.pointCount(); ++k) {
-        const std::vector<SweepValue> values = e.pointValues(k);
-        std::string label;
-        for (std::size_t a = 0; a < e.sweep.size(); ++a) {
-            if (excluded.count(e.sweep[a].parameter)) continue;
-            label += (label.empty() ? "" : ", ") + captionFor(e.sweep[a].parameter, values[a]);
-        }
-        auto [it, added] = index.emplace(label, groups.size());
-        if (added) groups.push_back({label, {}});
-        groups[it->second].points.push_back(k);
-    }
-    return groups;
+bool hasObstacleAxis(const Experiment& e) {
+    for (const std::string& p : e.sweptParameters())
+        if (p.rfind("obstacle.", 0) == 0) return true;
+    return false;
 }
 
-std::set<std::string> obstacleAxes(const Experiment& e) {
-    std::set<std::string> axes;
-    for (const SweepAxis& a : e.sweep)
-        if (a.parameter.rfind("obstacle.", 0) == 0) axes.insert(a.parameter);
-    return axes;
-}
-
-int axisOf(const Experiment& e, const std::string& parameter) {
-    for (std::size_t a = 0; a < e.sweep.size(); ++a)
-        if (e.sweep[a].parameter == parameter) return int(a);
-    return -1;
-}
-
-// Mean and standard error over samples of each sample's time average of a
-// band quantity ([P, S, K] data).
-MeanError bandAverage(const StoredResults& r, const std::vector<double>& data, int point) {
-    std::vector<double> perSample;
-    for (int s = 0; s < r.samples; ++s) {
-        double sum = 0.0;
-        int n = 0;
-        for (int k = 0; k < r.snapshots; ++k) {
-            const double v = data[(std::size_t(point) * r.samples + s) * r.snapshots + k];
-            if (std::isfinite(v)) sum += v, ++n;
-        }
-        perSample.push_back(n ? sum / n : NAN);
-    }
-    return meanAndError(perSample);
+std::set<std::string> obstacleParameters(const Experiment& e) {
+    std::set<std::string> parameters;
+    for (const std::string& p : e.sweptParameters())
+        if (p.rfind("obstacle.", 0) == 0) parameters.insert(p);
+    return parameters;
 }
 
 struct Quantity {
@@ -86,7 +46,7 @@ struct Quantity {
 
 // One curve per group of `quantity` against x (an axis value or A/d); the
 // points of a group that have no obstacle give a dashed reference line.
-void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<Group>& groups,
+void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGroup>& groups,
                const std::function<double(int)>& xOf, const Quantity& q, SeriesKind kind,
                render::MarkerFill fill, int colorOffset, const std::string& suffix,
                bool referenceLines = true) {
@@ -102,10 +62,10 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<Group>&
         for (int point : groups[g].points) {
             const MeanError m = q.at(point);
             const double x = xOf(point);
-            if (!e.sceneAt(point).hopper.obstacle && obstacleAxes(e).size() > 0 && !std::isfinite(x)) {
+            if (!e.sceneAt(point).hopper.obstacle && hasObstacleAxis(e) && !std::isfinite(x)) {
                 if (referenceLines && std::isfinite(m.mean))
                     spec.referenceLines.push_back(
-                        {m.mean, "no obstacle" + (groups[g].label.empty() ? "" : ", " + groups[g].label) + suffix,
+                        {m.mean, "no obstacle" + (groups[g].reference.empty() ? "" : ", " + groups[g].reference) + suffix,
                          s.colorIndex});
                 continue;
             }
@@ -121,18 +81,15 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<Group>&
     }
 }
 
-// A fitted continuous piecewise-linear curve through each group's series
-// (weights 1/stderr^2), drawn as a line, with its breakpoints as vertical
+// The analysis's zone fit of each series (one per group that has points,
+// in order), drawn as a dashed line, with its breakpoints as vertical
 // markers for the first group. Zones: the study's three.
-constexpr int kBandBreakpoints = 2;
-
-void addZoneFits(PlotSpec& spec, const std::string& unit) {
+void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::string& unit) {
     const std::size_t count = spec.series.size();
+    if (fits.size() != count) return;  // not the analysis of these curves
     for (std::size_t k = 0; k < count; ++k) {
         const Series s = spec.series[k];  // a copy: push_back below may move the series
-        std::vector<double> w;
-        for (double e : s.yerr) w.push_back(e > 0 ? 1.0 / (e * e) : 1.0);
-        const PiecewiseLinearFit fit = fitPiecewiseLinear(s.x, s.y, w, kBandBreakpoints);
+        const PiecewiseLinearFit& fit = fits[k].fit;
         if (!fit.ok) continue;
         Series line;
         line.kind = SeriesKind::Line;
@@ -161,6 +118,7 @@ std::string defaultName(const PlotOutputs& p) {
         case PlotType::FlowrateVsAperture: return "flowrate_vs_aperture.png";
         case PlotType::BandVsParameter: return "band_vs_" + x + ".png";
         case PlotType::VelocityDensity: return "velocity_density.png";
+        case PlotType::OptimumVsParameter: return "optimum_vs_" + x + ".png";
     }
     return "plot.png";
 }
@@ -198,9 +156,182 @@ std::string lowerFirst(std::string s) {
     return s;
 }
 
+// One curve of the optimum plot: the best over one obstacle dimension at
+// each x, with where it lies and A/d there.
+struct OptimumPoint {
+    double x, y, error;
+    bool interior;
+};
+struct OptimumCurve {
+    std::string symbol, held, rest;
+    std::vector<OptimumPoint> best, location, aperture;
+};
+
+// Interior optima as markers joined by a line; optima at an end of the
+// scanned range (the true optimum may lie beyond) as open markers apart.
+void addOptimumSeries(PlotSpec& spec, std::vector<OptimumPoint> points, const std::string& label, int index) {
+    std::sort(points.begin(), points.end(), [](const OptimumPoint& a, const OptimumPoint& b) { return a.x < b.x; });
+    Series inside, edge;
+    inside.kind = SeriesKind::MarkersWithLine;
+    edge.kind = SeriesKind::Markers;
+    edge.fill = render::MarkerFill::Open;
+    inside.colorIndex = edge.colorIndex = index % 6;
+    inside.markerIndex = edge.markerIndex = index % 5;
+    inside.label = label;
+    edge.label = label + ", at an end of the range";
+    for (const OptimumPoint& p : points) {
+        Series& s = p.interior ? inside : edge;
+        s.x.push_back(p.x);
+        s.y.push_back(p.y);
+        s.yerr.push_back(std::isfinite(p.error) ? p.error : 0.0);
+    }
+    if (!inside.x.empty()) spec.series.push_back(std::move(inside));
+    if (!edge.x.empty()) spec.series.push_back(std::move(edge));
+}
+
+// Three figures from the analysis's optima against x: the best flowrate
+// over each obstacle dimension and the flowrate without obstacle; the
+// optimal dimension; A/d there. Errors: bootstrap over samples (best,
+// where), standard error of the mean (no obstacle).
+void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::string& file, const std::string& outDir,
+                 std::vector<std::string>& written) {
+    const std::vector<std::string>& parameters = a.parameters;
+    const int xIndex = int(std::find(parameters.begin(), parameters.end(), p.x) - parameters.begin());
+    std::vector<OptimumCurve> curves;
+    std::map<std::string, std::size_t> curveIndex;
+    std::vector<std::pair<std::string, std::map<double, std::pair<double, double>>>> references;
+    for (const OptimumSummary& o : a.optima) {
+        if (xIndex >= int(parameters.size())) break;
+        const double x = o.shared[xIndex];
+        if (!std::isfinite(x)) continue;
+        // Other swept values split the curves; the obstacle's are in `held`.
+        std::string rest;
+        for (std::size_t i = 0; i < parameters.size(); ++i)
+            if (int(i) != xIndex && parameters[i].rfind("obstacle.", 0) != 0 && std::isfinite(o.shared[i]))
+                rest += ", " + captionFor(parameters[i], o.shared[i]);
+        const std::string key = o.parameter + "|" + o.held + "|" + rest;
+        auto [it, added] = curveIndex.emplace(key, curves.size());
+        if (added) curves.push_back({findSceneParameter(o.parameter)->symbol, o.held, rest, {}, {}, {}});
+        OptimumCurve& c = curves[it->second];
+        if (std::isfinite(o.best)) {
+            c.best.push_back({x, o.best, o.bestError, o.interior});
+            c.location.push_back({x, o.location, o.locationError, o.interior});
+            c.aperture.push_back({x, o.apertureOverD, o.apertureOverDError, o.interior});
+        }
+        if (std::isfinite(o.noObstacle)) {
+            auto ref = std::find_if(references.begin(), references.end(), [&](const auto& r) { return r.first == rest; });
+            if (ref == references.end()) ref = references.insert(references.end(), {rest, {}});
+            ref->second.emplace(x, std::make_pair(o.noObstacle, o.noObstacleError));
+        }
+    }
+    const std::string xLabel = axisLabelFor(p.x);
+    const std::string against = " against " + lowerFirst(xLabel.substr(0, xLabel.find(" (")));
+    auto held = [](const OptimumCurve& c) { return (c.held.empty() ? "" : " (" + c.held + ")") + c.rest; };
+
+    PlotSpec q = specOf(p);
+    q.title = "Best flowrate" + against;
+    q.xLabel = xLabel;
+    q.yLabel = "flowrate Q (s⁻¹)";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(q, curves[c].best, "best Q over " + curves[c].symbol + held(curves[c]), int(c));
+    // Without obstacle: a dashed line (so drawn in the legend too) through open markers.
+    for (std::size_t k = 0; k < references.size(); ++k) {
+        Series line, none;
+        line.kind = SeriesKind::Line;
+        line.lineStyle = render::LineStyle::Dashed;
+        none.kind = SeriesKind::Markers;
+        none.fill = render::MarkerFill::Open;
+        line.colorIndex = none.colorIndex = references.size() == 1 ? kBlack : int(curves.size() + k) % 6;
+        none.markerIndex = 0;
+        line.label = "no obstacle" + references[k].first;
+        for (const auto& [x, value] : references[k].second) {
+            line.x.push_back(x);
+            line.y.push_back(value.first);
+            none.x.push_back(x);
+            none.y.push_back(value.first);
+            none.yerr.push_back(std::isfinite(value.second) ? value.second : 0.0);
+        }
+        q.series.push_back(std::move(line));
+        q.series.push_back(std::move(none));
+    }
+    save(q, outDir, withSuffix(file, "_flowrate"), written);
+
+    PlotSpec where = specOf(p);
+    where.title = "Optimal obstacle" + against;
+    where.xLabel = xLabel;
+    std::string symbols;
+    for (const OptimumCurve& c : curves)
+        if (symbols.find(c.symbol) == std::string::npos) symbols += (symbols.empty() ? "" : " or ") + c.symbol;
+    where.yLabel = "optimal " + symbols + " (m)";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(where, curves[c].location, "optimal " + curves[c].symbol + held(curves[c]), int(c));
+    save(where, outDir, withSuffix(file, "_location"), written);
+
+    PlotSpec aperture = specOf(p);
+    aperture.title = "Normalised aperture at the optimum" + against;
+    aperture.xLabel = xLabel;
+    aperture.yLabel = "aperture A/d at the best flowrate";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(aperture, curves[c].aperture, "at the optimal " + curves[c].symbol + held(curves[c]), int(c));
+    save(aperture, outDir, withSuffix(file, "_aperture"), written);
+}
+
 }  // namespace
 
+std::vector<std::string> plotFiles(const PlotOutputs& p) {
+    const std::string file = p.file.empty() ? defaultName(p) : p.file;
+    switch (p.type) {
+        case PlotType::BandVsParameter:
+            return {withSuffix(file, "_velocity"), withSuffix(file, "_density"), withSuffix(file, "_flowrate")};
+        case PlotType::OptimumVsParameter:
+            return {withSuffix(file, "_flowrate"), withSuffix(file, "_location"), withSuffix(file, "_aperture")};
+        default:
+            return {file};
+    }
+}
+
+std::string plotCaption(const Experiment& e, const std::string& name) {
+    for (const PlotOutputs& p : e.outputs.plots) {
+        const std::vector<std::string> files = plotFiles(p);
+        const auto at = std::find(files.begin(), files.end(), name);
+        if (at == files.end()) continue;
+        const std::size_t part = std::size_t(at - files.begin());
+        const std::string x = p.x.empty() ? "" : axisLabelFor(p.x);
+        const std::string curves = "one curve per value of the other swept parameters";
+        switch (p.type) {
+            case PlotType::FlowrateVsParameter:
+                return "Flowrate Q (mean and standard error over samples) against " + x + ", " + curves +
+                       "; dashed lines: the flowrate without obstacle.";
+            case PlotType::FlowrateVsAperture:
+                return "Flowrate Q against the normalised aperture A/d, " + curves + "; dashed lines: without obstacle.";
+            case PlotType::BandVsParameter:
+                if (part == 0)
+                    return "Time-averaged downward velocity V in the neck band against " + x +
+                           ", with continuous three-zone linear fits (fitted breakpoints dash-dotted).";
+                if (part == 1)
+                    return "Time-averaged density rho in the neck band against " + x + ", with three-zone fits.";
+                return "Counted flowrate Q beside the hydrodynamic J = rho V W against " + x + ".";
+            case PlotType::VelocityDensity:
+                return "V against rho in the neck band: one dot per snapshot, time averages as circles, the "
+                       "bilinear fit and its breakpoint, the critical density.";
+            case PlotType::OptimumVsParameter:
+                if (part == 0)
+                    return "Best flowrate over D (H held) and over H (D held), and the flowrate without obstacle, "
+                           "against " + x + ". Best: the peak of a parabola through the best mean and its "
+                           "neighbours, errors from bootstrap resamples of the samples; open markers: the best "
+                           "mean at an end of the scanned range.";
+                if (part == 1) return "Where the best flowrate lies, the optimal D and H, against " + x + " (bootstrap errors).";
+                return "The normalised aperture A/d at the optimal D and H against " + x + ".";
+        }
+    }
+    return "";
+}
+
 std::vector<std::string> writePlots(const StoredResults& r, const std::string& outDir) {
+    return writePlots(r, analyzeResults(r), outDir);
+}
+
+std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysis& analysis, const std::string& outDir) {
     const Experiment& e = r.experiment;
     std::vector<std::string> written;
     const Quantity flowrate{"flowrate Q", [&](int k) {
@@ -213,9 +344,8 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                                 }};
     for (const PlotOutputs& p : e.outputs.plots) {
         const std::string file = p.file.empty() ? defaultName(p) : p.file;
-        const int xAxis = axisOf(e, p.x);
         auto sweptX = [&](int point) {
-            const SweepValue v = e.pointValues(point)[xAxis];
+            const SweepValue v = e.parameterValue(point, p.x);
             return v ? *v : NAN;
         };
         switch (p.type) {
@@ -224,7 +354,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                 spec.title = "Flowrate against " + lowerFirst(axisLabelFor(p.x).substr(0, axisLabelFor(p.x).find(" (")));
                 spec.xLabel = axisLabelFor(p.x);
                 spec.yLabel = "flowrate Q (s⁻¹)";
-                addCurves(spec, r, groupPoints(e, {p.x}), sweptX, flowrate, SeriesKind::MarkersWithLine,
+                addCurves(spec, r, groupPoints(e, {p.x}, p.x), sweptX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
                 save(spec, outDir, file, written);
                 break;
@@ -234,10 +364,10 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                 spec.title = "Flowrate against the normalised aperture";
                 spec.xLabel = "aperture A/d";
                 spec.yLabel = "flowrate Q (s⁻¹)";
-                std::set<std::string> excluded = obstacleAxes(e);
+                std::set<std::string> excluded = obstacleParameters(e);
                 if (!p.curves.empty())
-                    for (const SweepAxis& a : e.sweep)
-                        if (a.parameter != p.curves) excluded.insert(a.parameter);
+                    for (const std::string& parameter : e.sweptParameters())
+                        if (parameter != p.curves) excluded.insert(parameter);
                 auto apertureX = [&](int point) {
                     return e.sceneAt(point).hopper.obstacle ? r.apertureOverD[point] : NAN;
                 };
@@ -247,21 +377,22 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                 break;
             }
             case PlotType::BandVsParameter: {
-                const std::vector<Group> groups = groupPoints(e, {p.x});
+                const std::vector<PointGroup> groups = groupPoints(e, {p.x}, p.x);
+                const ZoneAnalysis* zones = analysis.zonesAgainst(p.x);
                 const std::string xLabel = axisLabelFor(p.x);
                 PlotSpec v = specOf(p);
                 v.title = "Mean velocity in the neck band";
                 v.xLabel = xLabel;
                 v.yLabel = "band velocity V (m/s, downward)";
                 addCurves(v, r, groups, sweptX, velocity, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                addZoneFits(v, unitOf(p.x));
+                if (zones) addZoneFits(v, zones->velocity, unitOf(p.x));
                 save(v, outDir, withSuffix(file, "_velocity"), written);
                 PlotSpec rho = specOf(p);
                 rho.title = "Density in the neck band";
                 rho.xLabel = xLabel;
                 rho.yLabel = "band density ρ (m⁻²)";
                 addCurves(rho, r, groups, sweptX, density, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                addZoneFits(rho, unitOf(p.x));
+                if (zones) addZoneFits(rho, zones->density, unitOf(p.x));
                 save(rho, outDir, withSuffix(file, "_density"), written);
                 PlotSpec q = specOf(p);
                 q.title = "Counted flowrate Q and hydrodynamic J = ρVW";
@@ -311,7 +442,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                         averages.y.push_back(r.bandVelocityMean[k]);
                     }
                 }
-                const VelocityDensityFit vd = fitVelocityDensity(r);
+                const VelocityDensityFit& vd = analysis.velocityDensity;
                 const PiecewiseLinearFit& fit = vd.fit;
                 if (!colourByPoint && !all.x.empty()) spec.series.push_back(std::move(all));
                 if (!averages.x.empty()) spec.series.push_back(std::move(averages));
@@ -333,6 +464,9 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
                 save(spec, outDir, file, written);
                 break;
             }
+            case PlotType::OptimumVsParameter:
+                drawOptimum(p, analysis, file, outDir, written);
+                break;
         }
     }
     return written;

@@ -8,108 +8,145 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
+#include "Analysis.h"
+#include "Hdf5Writing.h"
 #include "ExperimentLoader.h"
+#include "SceneParameters.h"
 #include "Statistics.h"
 
 namespace hopperlab {
 
 namespace {
 
-// Once per process, before any other HDF5 call: errors become exceptions
-// with our text, and HDF5 does not close files at exit. A write that failed
-// (a full disk) can leave a dataset HDF5 cannot close; its exit-time
-// cleanup then crashes (HDF5 1.10), turning exit code 1 into a segfault.
-void initHdf5() {
-    static const bool done = [] {
-        H5dont_atexit();
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-        return true;
-    }();
-    (void)done;
+using namespace hdf5;
+
+// "m/s per m" for a slope of V against D; "m/s" against a unitless x.
+std::string perUnitOf(const std::string& quantityUnit, const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    const std::string unit = p ? p->unit : "";
+    return unit.empty() ? quantityUnit : quantityUnit + " per " + unit;
 }
 
-// The system's reason for the HDF5 call that just failed ("File too large",
-// "No space left on device"), which HDF5 keeps on its error stack as
-// "... error message = '...'"; empty when it failed for another reason.
-std::string systemReason() {
-    std::string reason;
-    H5Ewalk2(
-        H5E_DEFAULT, H5E_WALK_DOWNWARD,
-        [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
-            const std::string desc = e->desc ? e->desc : "";
-            const std::string key = "error message = '";
-            const auto at = desc.find(key);
-            auto& found = *static_cast<std::string*>(data);
-            if (at != std::string::npos && found.empty())
-                found = desc.substr(at + key.size(), desc.find('\'', at + key.size()) - at - key.size());
-            return 0;
-        },
-        &reason);
-    return reason.empty() ? "" : " (" + reason + ")";
-}
-
-// Closes an HDF5 handle on scope exit.
-struct Handle {
-    hid_t id;
-    herr_t (*close)(hid_t);
-    Handle(hid_t i, herr_t (*c)(hid_t), const char* what) : id(i), close(c) {
-        if (id < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + what + systemReason());
+// /analysis: the fits and optima of analyzeResults (README, "Results
+// file"), as tables: one row per fitted group, its swept values under
+// sweep/<parameter>.
+void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
+    auto sweepColumns = [&](const std::string& at, const std::vector<const std::vector<double>*>& rows) {
+        for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+            std::vector<double> column;
+            for (const std::vector<double>* row : rows) column.push_back((*row)[i]);
+            doubles(file, at + "/sweep/" + a.parameters[i], {hsize_t(rows.size())}, column, "as in the scene",
+                    "the value of this swept parameter that every point of the row shares; NaN for the parameter "
+                    "optimised or fitted against, one that varies, or no obstacle");
+        }
+    };
+    {
+        Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+        Handle group(H5Gcreate2(file, "/analysis", lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "/analysis");
+        stringAttribute(group.id, "description",
+                        "fits and optima computed from this file's data (hopperlab's analyzeResults, the numbers "
+                        "of report.md and the plots); 'hopperlab plot' rewrites it");
     }
-    ~Handle() {
-        if (id >= 0) close(id);
+    if (!a.optima.empty()) {
+        const std::string at = "/analysis/optimum";
+        const hsize_t G = a.optima.size();
+        std::vector<std::string> group, parameter, held;
+        std::vector<const std::vector<double>*> shared;
+        std::vector<double> value, valueError, best, bestError, none, noneError, ad, adError, interior, beats, points;
+        for (const OptimumSummary& o : a.optima) {
+            group.push_back(o.group);
+            parameter.push_back(o.parameter);
+            held.push_back(o.held);
+            shared.push_back(&o.shared);
+            value.push_back(o.location);
+            valueError.push_back(o.locationError);
+            best.push_back(o.best);
+            bestError.push_back(o.bestError);
+            none.push_back(o.noObstacle);
+            noneError.push_back(o.noObstacleError);
+            ad.push_back(o.apertureOverD);
+            adError.push_back(o.apertureOverDError);
+            interior.push_back(o.interior ? 1.0 : 0.0);
+            beats.push_back(o.beatsNoObstacle() ? 1.0 : 0.0);
+            points.push_back(o.points);
+        }
+        strings(file, at + "/group", {G}, group, "the other swept values of the row's points");
+        strings(file, at + "/parameter", {G}, parameter, "the obstacle dimension the best flowrate is taken over");
+        strings(file, at + "/held", {G}, held, "the other obstacle dimension, held at this value (empty: it varies)");
+        sweepColumns(at, shared);
+        doubles(file, at + "/value", {G}, value, "m",
+                "where the best flowrate lies: the vertex of a parabola through the best mean and up to two neighbours on each side");
+        doubles(file, at + "/value_stderr", {G}, valueError, "m",
+                "standard deviation of that location over bootstrap resamples of the samples");
+        doubles(file, at + "/flowrate", {G}, best, "1/s", "the best flowrate: the parabola's maximum");
+        doubles(file, at + "/flowrate_stderr", {G}, bestError, "1/s",
+                "standard deviation of the best flowrate over bootstrap resamples of the samples");
+        doubles(file, at + "/none_flowrate", {G}, none, "1/s", "mean flowrate without obstacle for the same other values (NaN: not swept)");
+        doubles(file, at + "/none_flowrate_stderr", {G}, noneError, "1/s", "its standard error");
+        doubles(file, at + "/aperture_over_d", {G}, ad, "1", "aperture A/d at the optimum");
+        doubles(file, at + "/aperture_over_d_stderr", {G}, adError, "1", "A/d across the optimum's +- its error, halved");
+        doubles(file, at + "/interior", {G}, interior, "1",
+                "1: the best mean lies inside the scanned range; 0: at an end (the optimum may lie beyond it)");
+        doubles(file, at + "/beats_none", {G}, beats, "1",
+                "1: the best flowrate exceeds the no-obstacle one by more than the combined error");
+        doubles(file, at + "/points", {G}, points, "1", "obstacle points the optimum is taken over");
+        groupDescription(file, at, "the best flowrate over an obstacle dimension, one row per group of points; "
+                                   "errors from " + std::to_string(kOptimumResamples) + " bootstrap resamples of the samples");
     }
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-};
-
-void check(herr_t status, const std::string& what) {
-    if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
-}
-
-void stringAttribute(hid_t object, const char* name, const std::string& value) {
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name);
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-    Handle attr(H5Acreate2(object, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-    check(H5Awrite(attr.id, type.id, value.empty() ? "" : value.c_str()), name);
-}
-
-void numberAttribute(hid_t object, const char* name, double value) {
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-    Handle attr(H5Acreate2(object, name, H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-    check(H5Awrite(attr.id, H5T_NATIVE_DOUBLE, &value), name);
-}
-
-// A dataset of doubles with the given shape, created with intermediate groups.
-void doubles(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-             const std::vector<double>& data, const char* units, const char* description) {
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
-    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
-    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
-    stringAttribute(set.id, "units", units);
-    stringAttribute(set.id, "description", description);
-}
-
-void strings(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-             const std::vector<std::string>& values, const char* description) {
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
-    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    check(H5Tset_size(type.id, H5T_VARIABLE), path);
-    check(H5Tset_cset(type.id, H5T_CSET_UTF8), path);
-    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), type.id, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
-    std::vector<const char*> ptrs;
-    for (const std::string& s : values) ptrs.push_back(s.c_str());
-    if (!ptrs.empty()) check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), path);
-    stringAttribute(set.id, "description", description);
+    for (const ZoneAnalysis& z : a.zones)
+        for (const auto& [fits, name, unit] : {std::tuple{&z.velocity, "velocity", "m/s"}, std::tuple{&z.density, "density", "1/m^2"}}) {
+            std::vector<const ZoneFit*> ok;
+            for (const ZoneFit& f : *fits)
+                if (f.fit.ok) ok.push_back(&f);
+            if (ok.empty()) continue;
+            const std::string at = "/analysis/zones/" + z.parameter + "/" + name;
+            const hsize_t G = ok.size(), B = kBandBreakpoints;
+            const SceneParameter* x = findSceneParameter(z.parameter);
+            const std::string xUnit = x ? x->unit : "";
+            std::vector<std::string> group;
+            std::vector<const std::vector<double>*> shared;
+            std::vector<double> breaks, breakErrors, slopes, intercept, points, chi2;
+            for (const ZoneFit* f : ok) {
+                group.push_back(f->group);
+                shared.push_back(&f->shared);
+                for (hsize_t j = 0; j < B; ++j) {
+                    breaks.push_back(f->fit.breakpoints[j]);
+                    breakErrors.push_back(f->fit.breakpointErrors[j]);
+                }
+                for (double slope : f->fit.slopes) slopes.push_back(slope);
+                intercept.push_back(f->fit.intercept);
+                points.push_back(f->fit.points);
+                chi2.push_back(f->fit.residualSumOfSquares);
+            }
+            strings(file, at + "/group", {G}, group, "the other swept values of the curve's points");
+            sweepColumns(at, shared);
+            doubles(file, at + "/breakpoints", {G, B}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
+            doubles(file, at + "/breakpoint_stderr", {G, B}, breakErrors, xUnit.c_str(),
+                    "half-width of the interval where chi^2 rises by max(1, chi^2/dof), the other breakpoint held");
+            doubles(file, at + "/slopes", {G, B + 1}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
+            doubles(file, at + "/intercept", {G}, intercept, unit, "the first zone's line at x = 0");
+            doubles(file, at + "/points", {G}, points, "1", "points fitted");
+            doubles(file, at + "/chi2", {G}, chi2, "1", "weighted residual sum of squares");
+            groupDescription(file, at, std::string("continuous three-zone linear fit of the band ") + name + " against " +
+                                           z.parameter + ", weights 1/stderr^2, one row per curve of the band plot");
+        }
+    const PiecewiseLinearFit& vd = a.velocityDensity.fit;
+    if (vd.ok) {
+        const std::string at = "/analysis/velocity_density";
+        doubles(file, at + "/critical_density", {}, {vd.breakpoints[0]}, "1/m^2", "breakpoint of the bilinear V(rho)");
+        doubles(file, at + "/critical_density_stderr", {}, {vd.breakpointErrors[0]}, "1/m^2",
+                "half-width of the interval where the residual sum of squares rises by RSS/dof (snapshots taken as independent)");
+        doubles(file, at + "/slopes", {2}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");
+        doubles(file, at + "/intercept", {}, {vd.intercept}, "m/s", "V at rho = 0 on the first line");
+        doubles(file, at + "/snapshots", {}, {double(a.velocityDensity.snapshots)}, "1", "band snapshots fitted (all points pooled)");
+        doubles(file, at + "/density_range", {2}, {a.velocityDensity.densityMin, a.velocityDensity.densityMax}, "1/m^2",
+                "the range of rho fitted over");
+        groupDescription(file, at, "bilinear V(rho) over every band snapshot with a velocity");
+    }
 }
 
 void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
@@ -125,14 +162,22 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     numberAttribute(file, "jobs", r.jobs);
     numberAttribute(file, "wall_seconds", r.wallSeconds);
 
-    for (std::size_t a = 0; a < e.sweep.size(); ++a) {
+    for (const std::string& parameter : e.sweptParameters()) {
         std::vector<double> v;
         for (hsize_t k = 0; k < P; ++k) {
-            const SweepValue x = e.pointValues(int(k))[a];
+            const SweepValue x = e.parameterValue(int(k), parameter);
             v.push_back(x ? *x : NAN);
         }
-        doubles(file, "/sweep/" + e.sweep[a].parameter, {P}, v, "as in the scene",
-                "value of this parameter at each point; NaN means no obstacle");
+        doubles(file, "/sweep/" + parameter, {P}, v, "as in the scene",
+                "value of this parameter at each point (for a union member, the base scene's at the points of the "
+                "other members); NaN means no obstacle");
+    }
+    std::vector<std::string> members;
+    for (hsize_t k = 0; k < P; ++k) {
+        std::string m;
+        for (const SweepSetting& s : e.pointSettings(int(k)))
+            if (s.member >= 0) m += (m.empty() ? "" : ", ") + s.parameter;
+        members.push_back(m);
     }
     std::vector<std::string> labels;
     std::vector<double> dt, aperture, apertureOverD, mean, stderror, valid, density, velocity, J;
@@ -166,6 +211,8 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
         }
     }
     strings(file, "/points/label", {P}, labels, "the swept values of each point");
+    strings(file, "/points/member", {P}, members,
+            "the parameter of the union member each point belongs to (several: comma-separated; empty without union)");
     doubles(file, "/dt", {P}, dt, "s", "time step of each point");
     doubles(file, "/aperture", {P}, aperture, "m", "smallest gap between obstacle and wall (neck width without obstacle)");
     doubles(file, "/aperture_over_d", {P}, apertureOverD, "1", "aperture divided by the particle diameter");
@@ -181,6 +228,28 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on one thread");
     doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
     strings(file, "/samples/failure", {P, S}, failure, "the guard's message for a failed sample, else empty");
+
+    // The analysis of exactly what readResults will give back: the stored
+    // experiment (parsed from its resolved YAML) and the numbers written.
+    StoredResults stored;
+    try {
+        stored.experiment = parseExperiment(resolvedYaml(e), e.sourcePath + " (experiment)");
+    } catch (const InputError& ex) {
+        throw std::runtime_error(std::string("the resolved experiment does not load: ") + ex.what());
+    }
+    stored.points = int(P);
+    stored.samples = int(S);
+    stored.snapshots = int(K);
+    stored.flowrateMean = mean;
+    stored.flowrateStderr = stderror;
+    stored.flowrateSamples = qs;
+    stored.apertureOverD = apertureOverD;
+    stored.bandDensity = bandRho;
+    stored.bandVelocity = bandV;
+    stored.bandDensityMean = density;
+    stored.bandVelocityMean = velocity;
+    stored.hydrodynamicFlowrate = J;
+    writeAnalysisGroup(file, analyzeResults(stored));
 }
 
 std::vector<double> readDoubles(hid_t file, const std::string& path, const std::string& fileName,
@@ -307,6 +376,41 @@ void commitResults(const std::string& partial, const std::string& path) {
 
 void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     commitResults(writeResultsPartial(path, e, r), path);
+}
+
+void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {
+    initHdf5();
+    // Into a copy, renamed over the file when complete: a failure leaves it as it was.
+    const std::string temporary = path + ".analysis";
+    const std::string untouched = "; " + path + " is left as it was";
+    std::error_code ec;
+    std::filesystem::copy_file(path, temporary, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) {
+        std::remove(temporary.c_str());
+        throw std::runtime_error("cannot write /analysis into " + path + ": cannot copy it to " + temporary + ": " +
+                                 ec.message() + untouched);
+    }
+    try {
+        Handle file(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary.c_str());
+        try {
+            if (H5Lexists(file.id, "/analysis", H5P_DEFAULT) > 0)
+                check(H5Ldelete(file.id, "/analysis", H5P_DEFAULT), "/analysis");
+            writeAnalysisGroup(file.id, analysis);
+            check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
+        } catch (...) {
+            H5Fclose(file.id);
+            file.id = -1;
+            throw;
+        }
+        const herr_t closed = H5Fclose(file.id);
+        file.id = -1;
+        if (closed < 0) throw std::runtime_error("HDF5: cannot close the file" + systemReason());
+        syncFile(temporary, O_RDONLY);
+    } catch (const std::exception& ex) {
+        std::remove(temporary.c_str());
+        throw std::runtime_error("cannot write /analysis into " + path + ": " + ex.what() + untouched);
+    }
+    commitResults(temporary, path);
 }
 
 }  // namespace hopperlab

@@ -1,13 +1,15 @@
 #pragma once
 #include <string>
 
+#include "Analysis.h"
 #include "Experiment.h"
 #include "Runner.h"
 #include "StoredResults.h"
 
 namespace hopperlab {
 
-// The only place that touches HDF5. The layout is documented in README
+// results.h5 (with Hdf5Writing.h, the helpers it shares with optimize.h5 in
+// OptimizeCommand.cpp; nothing else touches HDF5). The layout is documented in README
 // ("Results file"). The file is written under a temporary name in the same
 // folder and renamed into place only when complete, so an interrupted run
 // never leaves a file that looks finished; the root attribute `complete`
@@ -24,6 +26,12 @@ void writeResults(const std::string& path, const Experiment& experiment,
 std::string writeResultsPartial(const std::string& path, const Experiment& experiment,
                                 const ExperimentResult& result);
 void commitResults(const std::string& partial, const std::string& path);
+
+// Replaces /analysis in a complete results file (`hopperlab plot`): into a
+// copy beside it, synced and renamed over it, so a failure leaves the file
+// as it was. Throws std::runtime_error naming the file and the reason.
+// writeResults writes /analysis itself, from analyzeResults of the stored data.
+void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis);
 
 // Reads a complete results file back. Throws std::runtime_error naming the
 // file and what is missing (an unfinished file has no `complete` attribute).

@@ -1,5 +1,7 @@
+#include <sched.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <memory>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include "Figures.h"
 #include "FrameCapture.h"
 #include "ExperimentLoader.h"
+#include "MpiRunner.h"
 #include "Report.h"
 #include "ResultsFile.h"
 #include "RunReport.h"
@@ -47,7 +50,9 @@ static std::string prepareOutDir(const std::string& dir) {
 // memory available: with --yes, always; on a terminal, the user says; in a
 // script or a batch job, no (a mistake must not hold a node for days).
 // Returns the exit code to stop with, or nothing to go on.
-static std::optional<int> checkBudget(const Experiment& e, int jobs, const RunCommandArgs& args) {
+// `jobs` threads here hold the discs in memory; `threads` in all (every MPI
+// rank's) share the work.
+static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads, const RunCommandArgs& args) {
     if (args.yes) return std::nullopt;
     double budget = 0.0;
     try {
@@ -64,7 +69,7 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, const RunCo
                            formatBytes(memory.bandBytes) + ", frames " + formatBytes(memory.frameBytes) +
                            ", discs " + formatBytes(memory.particleBytes) + "), more than the " +
                            formatBytes(available) + " available");
-    const int workers = concurrentTasks(e, jobs);
+    const int workers = concurrentTasks(e, threads);
     const double particleSteps = totalParticleSteps(e);
     // Only a run that might not fit is worth the calibration (up to 2 s).
     if (particleSteps / (kSlowestRate * workers) > budget * 3600.0) {
@@ -122,23 +127,92 @@ static void reportLoadedLibraries() {
     if (seen.empty()) std::fprintf(stderr, "loaded: no graphics library\n");
 }
 
-int runCommand(const RunCommandArgs& args) {
+#ifdef HOPPERLAB_WITH_MPI
+// The cores this process may run on (mpirun binds each rank to some), or 0.
+static int allowedCores() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    return sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
+}
+#endif
+
+// The run itself. With `session` (MPI, several ranks) every rank loads the
+// experiment; rank 0 runs it as a single process would, with the other
+// ranks as remote workers (MpiRunner.h), and alone prints and writes.
+static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     Experiment experiment;
     std::string outDir;
-    const int jobs = defaultJobs(args.jobs);
+    int jobs = defaultJobs(args.jobs);
+    std::string loadError;
     try {
         experiment = loadExperiment(args.experimentFile);
         applyOverrides(experiment, {args.samples, args.duration});
     } catch (const InputError& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
+        loadError = e.what();
+    }
+    int threads = jobs;  // in all, over every rank
+#ifdef HOPPERLAB_WITH_MPI
+    std::unique_ptr<mpi::Coordinator> coordinator;
+    std::vector<std::string> hosts;
+    std::vector<int> threadsByRank;
+    if (session) {
+        // Every rank reads the same file, so bad input usually fails on all
+        // of them alike; either way all of them stop (none is left waiting),
+        // and the error is printed once: by rank 0, or by the rank that
+        // alone could not read it (e.g. a file missing on its node).
+        const std::vector<int> failed = session->allGather(loadError.empty() ? 0 : 1);
+        bool anyFailed = false;
+        for (int f : failed) anyFailed = anyFailed || f;
+        if (anyFailed) {
+            if (session->rank() == 0 && !loadError.empty())
+                std::fprintf(stderr, "error: %s\n", loadError.c_str());
+            else if (!loadError.empty() && !failed[0])
+                std::fprintf(stderr, "error: rank %d (%s): %s\n", session->rank(), session->host().c_str(),
+                             loadError.c_str());
+            return kExitBadInput;
+        }
+        // --jobs is per rank; by default, the cores mpirun bound this rank to.
+        const int cores = allowedCores();
+        if (args.jobs <= 0 && cores > 0) jobs = cores;
+        threadsByRank = session->allGather(jobs);
+        const std::vector<int> coresByRank = session->allGather(cores);
+        hosts = session->allGather(session->host());
+        if (session->rank() == 0)
+            for (int r = 0; r < session->size(); ++r)
+                if (coresByRank[std::size_t(r)] > 0 && threadsByRank[std::size_t(r)] > coresByRank[std::size_t(r)])
+                    std::fprintf(stderr,
+                                 "warning: rank %d (%s) runs %d thread(s) on the %d core(s) mpirun bound it to; "
+                                 "pass --bind-to none or --map-by slot:PE=%d to mpirun\n",
+                                 r, hosts[std::size_t(r)].c_str(), threadsByRank[std::size_t(r)],
+                                 coresByRank[std::size_t(r)], threadsByRank[std::size_t(r)]);
+        if (session->rank() != 0) {
+            // A worker: no prompt, no progress line, no file; rank 0 says it all.
+            mpi::serveAsWorker(experiment, jobs);
+            return kExitDone;
+        }
+        threads = 0;
+        for (int t : threadsByRank) threads += t;
+        coordinator = std::make_unique<mpi::Coordinator>(*session, experiment);
+    }
+    // Rank 0 stopping before the run: the workers are waiting for tasks.
+    auto stop = [&](int code) {
+        if (coordinator) coordinator->dismiss();
+        return code;
+    };
+#else
+    (void)session;
+    auto stop = [](int code) { return code; };
+#endif
+    if (!loadError.empty()) {
+        std::fprintf(stderr, "error: %s\n", loadError.c_str());
         return kExitBadInput;
     }
-    if (const std::optional<int> stop = checkBudget(experiment, jobs, args)) return *stop;
+    if (const std::optional<int> code = checkBudget(experiment, jobs, threads, args)) return stop(*code);
     try {
         outDir = prepareOutDir(args.outDir.empty() ? "out/" + experiment.name : args.outDir);
     } catch (const InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
-        return kExitBadInput;
+        return stop(kExitBadInput);
     }
     // A figure-less run never loads the renderer (no GL library, no context);
     // one with figures loads it before hours of simulation, not after.
@@ -147,20 +221,26 @@ int runCommand(const RunCommandArgs& args) {
             renderer();
         } catch (const std::exception& e) {
             std::fprintf(stderr, "error: %s\n", e.what());
-            return kExitFailure;
+            return stop(kExitFailure);
         }
     }
     FrameCapture capture(experiment);
     RunOptions options;
+    // Frames stay in this process: Runner.cpp keeps the tasks that draw them here.
     if (!capture.empty())
         options.configureHooks = [&](int point, int sample, SampleHooks& hooks) {
             capture.configure(point, sample, hooks);
         };
     options.jobs = jobs;
     options.progress = !args.quiet;
-    std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d thread(s)\n",
-                 experiment.name.c_str(), experiment.pointCount(), experiment.run.samples,
-                 experiment.run.duration, options.jobs);
+    if (session)
+        std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d MPI rank(s), %d thread(s) in all\n",
+                     experiment.name.c_str(), experiment.pointCount(), experiment.run.samples,
+                     experiment.run.duration, session->size(), threads);
+    else
+        std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d thread(s)\n",
+                     experiment.name.c_str(), experiment.pointCount(), experiment.run.samples,
+                     experiment.run.duration, options.jobs);
     const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
     const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
     // Every finished sample goes to the journal at once (fsync), so a killed
@@ -170,16 +250,36 @@ int runCommand(const RunCommandArgs& args) {
         journal = std::make_unique<SampleJournal>(resultsPath + ".journal", resolvedYaml(experiment), args.resume);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
-        return kExitBadInput;
+        return stop(kExitBadInput);
     }
     if (journal->restoredCount() > 0)
         std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
                      journal->path().c_str());
+    // Restored samples are never handed out (neither to a thread nor to a rank).
     options.restore = [&](int point, int sample, SampleResult& out) { return journal->restore(point, sample, out); };
-    options.onSampleDone = [&](int point, int sample, const SampleResult& r) { journal->record(point, sample, r); };
+    std::atomic<int> computed{0};
+    options.onSampleDone = [&](int point, int sample, const SampleResult& r) {
+        journal->record(point, sample, r);
+        ++computed;
+    };
+#ifdef HOPPERLAB_WITH_MPI
+    options.remote = coordinator.get();
+#endif
     std::string partial;
     try {
-        const ExperimentResult result = runExperiment(experiment, options);
+        ExperimentResult result = runExperiment(experiment, options);
+#ifdef HOPPERLAB_WITH_MPI
+        if (coordinator) {
+            // Which rank computed how many samples, on how many threads.
+            result.jobs = threads;
+            const std::vector<int>& remote = coordinator->samplesByRank();
+            int here = computed;
+            for (int n : remote) here -= n;
+            for (int r = 0; r < session->size(); ++r)
+                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r, hosts[std::size_t(r)].c_str(),
+                             r == 0 ? here : remote[std::size_t(r)], threadsByRank[std::size_t(r)]);
+        }
+#endif
         partial = writeResultsPartial(resultsPath, experiment, result);
         printSummaryTable(stdout, experiment, result);
         std::vector<std::string> figures;
@@ -214,10 +314,35 @@ int runCommand(const RunCommandArgs& args) {
         if (!partial.empty() && fs::exists(partial))
             std::fprintf(stderr, "error: the new results are complete in %s (hopperlab plot redraws its figures); "
                                  "%s is left as it was\n", partial.c_str(), resultsPath.c_str());
+#ifdef HOPPERLAB_WITH_MPI
+        // A worker may still wait for an answer that will not come: end them all
+        // (the journal keeps every finished sample for --resume).
+        if (coordinator && !coordinator->workersReleased()) {
+            std::fflush(stdout);
+            std::fflush(stderr);
+            session->abort(kExitFailure);
+        }
+#endif
         return kExitFailure;
     }
     reportLoadedLibraries();
     return kExitDone;
+}
+
+int runCommand(const RunCommandArgs& args) {
+#ifdef HOPPERLAB_WITH_MPI
+    // Under mpirun/srun with several ranks: MPI starts here, before any thread.
+    if (mpi::launchedWithSeveralRanks()) {
+        mpi::Session session;
+        if (session.size() > 1) return runOnThisRank(args, &session);
+        // Several copies each believing it is alone would all write the same files.
+        std::fprintf(stderr,
+                     "error: started as one of several tasks, but MPI sees this process alone: each copy "
+                     "would run the whole experiment (under Slurm, use srun --mpi=pmix or mpirun)\n");
+        return kExitBadInput;
+    }
+#endif
+    return runOnThisRank(args, nullptr);
 }
 
 }  // namespace hopperlab

@@ -2,175 +2,205 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 
-#include "Fits.h"
+#include "Figures.h"
 #include "FrameCapture.h"
-#include "Hopper.h"
 #include "SceneParameters.h"
-#include "Statistics.h"
 
 namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-bool OptimumSummary::beatsNoObstacle() const {
-    return std::isfinite(best) && std::isfinite(noObstacle) &&
-           best - noObstacle > std::hypot(std::isfinite(bestError) ? bestError : 0.0,
-                                          std::isfinite(noObstacleError) ? noObstacleError : 0.0);
+namespace {
+
+std::string format(const char* pattern, ...) {
+    char buf[1024];
+    va_list args;
+    va_start(args, pattern);
+    std::vsnprintf(buf, sizeof buf, pattern, args);
+    va_end(args);
+    return buf;
 }
 
-std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
-    const Experiment& e = r.experiment;
-    std::vector<OptimumSummary> out;
-    for (std::size_t axis = 0; axis < e.sweep.size(); ++axis) {
-        const std::string parameter = e.sweep[axis].parameter;
-        if (parameter != "obstacle.diameter" && parameter != "obstacle.height") continue;
-        // Group the points by every other axis.
-        std::map<std::string, std::vector<int>> groups;
-        for (int k = 0; k < r.points; ++k) {
-            std::string key;
-            const std::vector<SweepValue> v = e.pointValues(k);
-            for (std::size_t a = 0; a < e.sweep.size(); ++a)
-                if (a != axis) key += (key.empty() ? "" : ", ") + captionFor(e.sweep[a].parameter, v[a]);
-            groups[key].push_back(k);
-        }
-        for (const auto& [group, points] : groups) {
-            OptimumSummary s;
-            s.group = group.empty() ? "all points" : group;
-            s.parameter = parameter;
-            std::vector<std::pair<double, int>> curve;  // (value, point), obstacle present
-            for (int k : points) {
-                if (!e.sceneAt(k).hopper.obstacle) {
-                    s.noObstacle = r.flowrateMean[k];
-                    s.noObstacleError = r.flowrateStderr[k];
-                } else {
-                    curve.push_back({*e.pointValues(k)[axis], k});
-                }
-            }
-            std::sort(curve.begin(), curve.end());
-            std::vector<double> x;
-            std::vector<std::vector<double>> q;
-            for (const auto& [value, k] : curve) {
-                x.push_back(value);
-                q.emplace_back(r.flowrateSamples.begin() + std::size_t(k) * r.samples,
-                               r.flowrateSamples.begin() + std::size_t(k + 1) * r.samples);
-            }
-            const PeakEstimate peak = estimatePeak(x, q);
-            if (peak.ok) {
-                s.best = peak.value;
-                s.bestError = peak.valueError;
-                s.location = peak.location;
-                s.locationError = peak.locationError;
-                s.interior = peak.interior;
-                // A/d at the optimum, from the geometry of the nearest point's scene.
-                SceneDef scene = e.sceneAt(curve.front().second);
-                auto apertureAt = [&](double value) {
-                    findSceneParameter(parameter)->set(scene, value);
-                    return Hopper(scene.hopper).aperture() / scene.particles.diameter;
-                };
-                s.apertureOverD = apertureAt(peak.location);
-                s.apertureOverDError = 0.5 * std::fabs(apertureAt(peak.location + peak.locationError) -
-                                                       apertureAt(peak.location - peak.locationError));
-            }
-            out.push_back(s);
-        }
+// "1.234 +- 0.056"; "nan" parts as "-".
+std::string withError(double value, double error, const char* pattern = "%.2f") {
+    if (!std::isfinite(value)) return "-";
+    std::string s = format(pattern, value);
+    if (std::isfinite(error)) s += " +- " + format(pattern, error);
+    return s;
+}
+
+std::string unitOf(const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    return p ? (std::string(p->unit) == "deg" ? "deg" : p->unit) : "";
+}
+
+std::string symbolOf(const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    return p ? p->symbol : parameter;
+}
+
+void writeOptima(std::ofstream& md, const std::vector<OptimumSummary>& optima) {
+    if (optima.empty()) return;
+    md << "\n## Optimum obstacle\n\n"
+          "Best flowrate: the maximum of a parabola through the best mean and up to two neighbours on each side "
+          "(not the largest of the noisy means); its errors, and those of where it lies, are the spread over "
+          << kOptimumResamples
+          << " bootstrap resamples of the samples of every point. A/d is the aperture there. \"edge\": the best "
+             "mean sits at an end of the scanned range, so the optimum may lie beyond it and the numbers are "
+             "that end's. Without obstacle: mean +- standard error.\n\n"
+             "| group | best over | held | points | Q without obstacle (1/s) | best Q (1/s) | optimum | A/d there "
+             "| beats no obstacle? |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const OptimumSummary& s : optima) {
+        md << "| " << s.group << " | " << symbolOf(s.parameter) << " | " << (s.held.empty() ? "-" : s.held) << " | "
+           << s.points << " | " << withError(s.noObstacle, s.noObstacleError) << " | "
+           << withError(s.best, s.bestError) << " | " << withError(s.location, s.locationError, "%.3f") << " "
+           << unitOf(s.parameter) << (s.interior || !std::isfinite(s.best) ? "" : " (edge)") << " | "
+           << withError(s.apertureOverD, s.apertureOverDError) << " | " << (s.beatsNoObstacle() ? "yes" : "no")
+           << " |\n";
     }
-    return out;
-}
-
-VelocityDensityFit fitVelocityDensity(const StoredResults& r) {
-    std::vector<double> rho, v;
-    for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
-        if (std::isfinite(r.bandVelocity[at])) {
-            rho.push_back(r.bandDensity[at]);
-            v.push_back(r.bandVelocity[at]);
-        }
-    VelocityDensityFit out;
-    out.fit = fitPiecewiseLinear(rho, v, {}, 1);
-    out.snapshots = rho.size();
-    if (!rho.empty()) {
-        const auto [lo, hi] = std::minmax_element(rho.begin(), rho.end());
-        out.densityMin = *lo;
-        out.densityMax = *hi;
+    // Several dimensions optimised for the same groups (a union of D and H
+    // scans, say): side by side, one row per group, as the optimum figure.
+    std::vector<std::string> parameters, groups;
+    for (const OptimumSummary& s : optima) {
+        if (std::find(parameters.begin(), parameters.end(), s.parameter) == parameters.end())
+            parameters.push_back(s.parameter);
+        if (std::find(groups.begin(), groups.end(), s.group) == groups.end()) groups.push_back(s.group);
     }
-    return out;
+    if (parameters.size() < 2) return;
+    md << "\nSide by side:\n\n| group | Q without obstacle (1/s) |";
+    std::string rule = "|---|---|";
+    for (const std::string& p : parameters) {
+        const std::string sym = symbolOf(p);
+        md << " best Q over " << sym << " (1/s) | optimal " << sym << " (" << unitOf(p) << ") | A/d there |";
+        rule += "---|---|---|";
+    }
+    md << "\n" << rule << "\n";
+    for (const std::string& g : groups) {
+        std::string none = "-";
+        std::string cells;
+        for (const std::string& p : parameters) {
+            const auto it = std::find_if(optima.begin(), optima.end(),
+                                         [&](const OptimumSummary& s) { return s.group == g && s.parameter == p; });
+            if (it == optima.end()) {
+                cells += " - | - | - |";
+                continue;
+            }
+            if (std::isfinite(it->noObstacle)) none = withError(it->noObstacle, it->noObstacleError);
+            cells += " " + withError(it->best, it->bestError) + " | " + withError(it->location, it->locationError, "%.3f") +
+                     (it->interior || !std::isfinite(it->best) ? "" : " (edge)") + " | " +
+                     withError(it->apertureOverD, it->apertureOverDError) + " |";
+        }
+        md << "| " << g << " | " << none << " |" << cells << "\n";
+    }
 }
 
-std::string writeRunReport(const StoredResults& r, const std::vector<std::string>& figures,
+void writeZones(std::ofstream& md, const std::vector<ZoneAnalysis>& zones) {
+    for (const ZoneAnalysis& z : zones) {
+        bool any = false;
+        for (const auto* fits : {&z.velocity, &z.density})
+            for (const ZoneFit& f : *fits) any = any || f.fit.ok;
+        if (!any) continue;
+        const std::string unit = unitOf(z.parameter);
+        md << "\n## Zones of the neck band against " << axisLabelFor(z.parameter)
+           << "\n\nContinuous three-zone linear fits with fitted breakpoints, one per curve of the band plot, "
+              "weighted by 1/stderr^2 of the point means; breakpoint errors from the profile of chi^2 "
+              "(a rise of max(1, chi^2/dof)).\n\n"
+              "| group | quantity | breakpoints (" << unit << ") | slopes | points |\n|---|---|---|---|---|\n";
+        for (const auto& [fits, name, slopeUnit] :
+             {std::tuple{&z.velocity, "V", "m/s per " + unit}, std::tuple{&z.density, "rho", "1/m^2 per " + unit}})
+            for (const ZoneFit& f : *fits) {
+                if (!f.fit.ok) continue;
+                std::string breaks, slopes;
+                for (std::size_t j = 0; j < f.fit.breakpoints.size(); ++j)
+                    breaks += (j ? ", " : "") + withError(f.fit.breakpoints[j], f.fit.breakpointErrors[j], "%.3f");
+                for (std::size_t j = 0; j < f.fit.slopes.size(); ++j) slopes += (j ? ", " : "") + format("%.4g", f.fit.slopes[j]);
+                md << "| " << (f.group.empty() ? "all points" : f.group) << " | " << name << " | " << breaks << " | "
+                   << slopes << " " << slopeUnit << " | " << f.fit.points << " |\n";
+            }
+    }
+}
+
+void writeCriticalDensity(std::ofstream& md, const VelocityDensityFit& vd) {
+    const PiecewiseLinearFit& f = vd.fit;
+    if (!f.ok) return;
+    md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots << " band snapshots (every point pooled, rho from "
+       << format("%.4g", vd.densityMin) << " to " << format("%.4g", vd.densityMax) << " 1/m^2): rho_c = "
+       << withError(f.breakpoints[0], f.breakpointErrors[0], "%.3f")
+       << " 1/m^2 (error from the profile of the residuals, snapshots taken as independent), slopes "
+       << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
+}
+
+void writeFigures(std::ofstream& md, const Experiment& e, const std::vector<std::string>& given,
+                  const std::string& outDir) {
+    std::vector<std::string> figures = given;
+    const std::vector<std::pair<std::string, std::string>> frames = snapshotFigureNames(e);
+    // `hopperlab plot` redraws the plots only: keep the frames a run left here.
+    const bool framesGiven = std::any_of(given.begin(), given.end(), [](const std::string& f) {
+        return f.rfind("snapshots/", 0) == 0 || f.rfind("panel_", 0) == 0;
+    });
+    if (!framesGiven)
+        for (const auto& [name, caption] : frames)
+            if (fs::exists(fs::path(outDir) / name)) figures.push_back(name);
+    if (figures.empty()) return;
+    // The same order whether `run` or `plot` wrote them: panels, plots, snapshots.
+    std::stable_partition(figures.begin(), figures.end(), [](const std::string& f) { return f.rfind("panel_", 0) == 0; });
+    auto captionOf = [&](const std::string& name) {
+        for (const auto& [file, caption] : frames)
+            if (file == name) return caption;
+        return plotCaption(e, name);
+    };
+    md << "\n## Figures\n\n";
+    std::vector<std::string> snapshots;
+    for (const std::string& f : figures) {
+        if (f.rfind("snapshots/", 0) == 0) {
+            snapshots.push_back(f);
+            continue;
+        }
+        const std::string caption = captionOf(f);
+        md << "### " << f << "\n\n" << (caption.empty() ? "" : caption + "\n\n") << "![" << f << "](" << f << ")\n\n";
+    }
+    if (snapshots.empty()) return;
+    md << "### Snapshots\n\n" << snapshots.size()
+       << " frame(s), discs coloured by speed with one scale for the whole run:\n\n";
+    for (const std::string& f : snapshots) {
+        const std::string caption = captionOf(f);
+        md << "- [" << (caption.empty() ? f : caption) << "](" << f << ")\n";
+    }
+}
+
+}  // namespace
+
+std::string writeRunReport(const StoredResults& r, const std::vector<std::string>& figures, const std::string& outDir) {
+    return writeRunReport(r, analyzeResults(r), figures, outDir);
+}
+
+std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, const std::vector<std::string>& figures,
                            const std::string& outDir) {
     const Experiment& e = r.experiment;
     std::ofstream md(fs::path(outDir) / "report.md");
     md << "# " << e.name << "\n\n";
     md << r.points << " point(s) x " << r.samples << " sample(s) of " << e.run.duration << " s (warm-up "
        << e.run.warmup << " s), dt = " << (e.dtAuto ? "t_c * " + std::to_string(e.run.dtFraction) : std::to_string(e.run.dt))
-       << ", seed " << e.run.seed << ". Errors are standard errors over samples unless said.\n\n";
-    md << "## Flowrate per point\n\n| point | A/d | Q (1/s) | J = rho V W (1/s) | rho (1/m^2) | V (m/s) |\n|---|---|---|---|---|---|\n";
-    char line[512];
+       << ", seed " << e.run.seed << ". Errors are standard errors over samples unless said. The numbers below are "
+          "also in results.h5 under /analysis.\n";
+    writeOptima(md, a.optima);
+    writeZones(md, a.zones);
+    writeCriticalDensity(md, a.velocityDensity);
+    writeFigures(md, e, figures, outDir);
+    md << "\n## Flowrate per point\n\n| point | A/d | Q (1/s) | J = rho V W (1/s) | rho (1/m^2) | V (m/s) |\n"
+          "|---|---|---|---|---|---|\n";
     for (int k = 0; k < r.points; ++k) {
         std::string label = pointCaption(e, k);
         if (label.empty()) label = "base scene";
-        std::snprintf(line, sizeof line, "| %s | %.2f | %.2f +- %.2f | %.2f | %.2f | %.2f |\n", label.c_str(),
-                      r.apertureOverD[k], r.flowrateMean[k], r.flowrateStderr[k], r.hydrodynamicFlowrate[k],
-                      r.bandDensityMean[k], r.bandVelocityMean[k]);
-        md << line;
-    }
-    const std::vector<OptimumSummary> optima = summarizeOptima(r);
-    if (!optima.empty()) {
-        md << "\n## Optimum obstacle\n\nBest flowrate from a parabola through the best mean and its neighbours; "
-              "errors from 400 bootstrap resamples of the samples.\n\n"
-              "| group | swept | Q without obstacle (1/s) | best Q (1/s) | at | A/d there | beats no obstacle? |\n"
-              "|---|---|---|---|---|---|---|\n";
-        for (const OptimumSummary& s : optima) {
-            std::snprintf(line, sizeof line, "| %s | %s | %.2f +- %.2f | %.2f +- %.2f | %.3f +- %.3f m%s | %.2f +- %.2f | %s |\n",
-                          s.group.c_str(), s.parameter.c_str(), s.noObstacle, s.noObstacleError, s.best, s.bestError,
-                          s.location, s.locationError, s.interior ? "" : " (edge of range)", s.apertureOverD,
-                          s.apertureOverDError, s.beatsNoObstacle() ? "yes" : "no");
-            md << line;
-        }
-    }
-    // Zone breakpoints of the band against the first swept axis, and the critical density.
-    if (!e.sweep.empty() && r.snapshots > 0) {
-        const int axis = 0;
-        std::vector<double> x, v, rho;
-        for (int k = 0; k < r.points; ++k) {
-            const SweepValue value = e.pointValues(k)[axis];
-            if (!value) continue;
-            x.push_back(*value);
-            v.push_back(r.bandVelocityMean[k]);
-            rho.push_back(r.bandDensityMean[k]);
-        }
-        const PiecewiseLinearFit fv = fitPiecewiseLinear(x, v, {}, 2), fr = fitPiecewiseLinear(x, rho, {}, 2);
-        if (fv.ok || fr.ok) {
-            md << "\n## Zones of the neck band against " << e.sweep[axis].parameter
-               << "\n\nContinuous three-zone linear fits with fitted breakpoints (all points of that axis pooled).\n\n";
-            if (fv.ok)
-                md << "- V: breakpoints " << fv.breakpoints[0] << ", " << fv.breakpoints[1] << "; slopes "
-                   << fv.slopes[0] << ", " << fv.slopes[1] << ", " << fv.slopes[2] << "\n";
-            if (fr.ok)
-                md << "- rho: breakpoints " << fr.breakpoints[0] << ", " << fr.breakpoints[1] << "; slopes "
-                   << fr.slopes[0] << ", " << fr.slopes[1] << ", " << fr.slopes[2] << "\n";
-        }
-    }
-    if (r.snapshots > 0) {
-        const VelocityDensityFit vd = fitVelocityDensity(r);
-        const PiecewiseLinearFit& f = vd.fit;
-        if (f.ok)
-            md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots
-               << " band snapshots: rho_c = " << f.breakpoints[0] << " 1/m^2, slopes " << f.slopes[0] << " and "
-               << f.slopes[1] << " m^3/s.\n";
-    }
-    if (!figures.empty()) {
-        md << "\n## Figures\n\n";
-        for (const std::string& f : figures)
-            if (f.rfind("snapshots/", 0) != 0) md << "![" << f << "](" << f << ")\n\n";
-        int snapshots = 0;
-        for (const std::string& f : figures) snapshots += f.rfind("snapshots/", 0) == 0;
-        if (snapshots) md << snapshots << " snapshot(s) in `snapshots/`.\n";
+        md << format("| %s | %.2f | %s | %.2f | %.2f | %.2f |\n", label.c_str(), r.apertureOverD[k],
+                     withError(r.flowrateMean[k], r.flowrateStderr[k]).c_str(), r.hydrodynamicFlowrate[k],
+                     r.bandDensityMean[k], r.bandVelocityMean[k]);
     }
     return "report.md";
 }

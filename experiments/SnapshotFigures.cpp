@@ -46,6 +46,36 @@ void save(const render::Image& image, const fs::path& path) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> snapshotFigureNames(const Experiment& e) {
+    std::vector<std::pair<std::string, std::string>> names;
+    auto allPoints = [&](const std::vector<int>& listed) {
+        std::vector<int> v = listed;
+        if (v.empty())
+            for (int k = 0; k < e.pointCount(); ++k) v.push_back(k);
+        return v;
+    };
+    auto seconds = [](double t) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g s", t);
+        return std::string(buf);
+    };
+    for (const PanelOutputs& panel : e.outputs.panels)
+        names.push_back({"panel_" + indexTag("sample", panel.sample) + "_" + timeTag(panel.time) + ".png",
+                         "The scenes side by side at t = " + seconds(panel.time) + " (sample " +
+                             std::to_string(panel.sample) + "), coloured by speed."});
+    if (const auto& s = e.outputs.snapshots)
+        for (int point : allPoints(s->points))
+            for (int sample : s->samples)
+                for (double t : s->resolvedTimes(e.run.duration)) {
+                    std::string caption = pointCaption(e, point);
+                    names.push_back({"snapshots/" + indexTag("point", point) + "_" + indexTag("sample", sample) + "_" +
+                                         timeTag(t) + ".png",
+                                     "point " + std::to_string(point) + (caption.empty() ? "" : " (" + caption + ")") +
+                                         ", sample " + std::to_string(sample) + ", t = " + seconds(t)});
+                }
+    return names;
+}
+
 std::vector<std::string> writeSnapshotFigures(const Experiment& e, const FrameCapture& capture,
                                               const std::string& outDir) {
     std::vector<std::string> written;

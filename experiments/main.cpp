@@ -52,6 +52,33 @@ int main(int argc, char** argv) {
     accuracyCmd->add_option("--duration", accuracy.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
     accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "No progress line");
 
+    OptimizeCommandArgs optimize;
+    auto* optimizeCmd = app.add_subcommand(
+        "optimize", "Search the obstacle diameter or height for the highest flowrate within a budget of samples, "
+                    "and compare the best with no obstacle");
+    optimizeCmd->add_option("file", optimize.experimentFile, "Experiment YAML file (its scene; an obstacle sweep is ignored)")
+        ->required();
+    optimizeCmd->add_option("--over", optimize.over, "The parameter searched (default: diameter)")
+        ->check(CLI::IsMember({"diameter", "height"}));
+    optimizeCmd->add_option("--range", optimize.range,
+                            "LO:HI in m (default 1:3 for the diameter, 1.5:6 for the height, narrowed to obstacles that fit)");
+    optimizeCmd->add_option("--budget", optimize.budget,
+                            "Samples in all, the no-obstacle reference included; never exceeded (default 64)")
+        ->check(CLI::PositiveNumber);
+    optimizeCmd->add_option("--samples-per-point", optimize.samplesPerPoint,
+                            "Samples of each new point (default 4, at least 2)")
+        ->check(CLI::Range(2, 1000000));
+    optimizeCmd->add_option("--duration", optimize.duration, "Override run.duration (s)")->check(CLI::PositiveNumber);
+    optimizeCmd->add_option("--angle", optimize.angle, "Override hopper.angle (degrees from the vertical)");
+    optimizeCmd->add_option("--jobs,-j", optimize.jobs, "Threads (default: all cores); results do not depend on it")
+        ->check(CLI::PositiveNumber);
+    optimizeCmd->add_option("--out", optimize.outDir, "Output folder (default: out/<experiment name>/optimize-<over>)");
+    optimizeCmd->add_flag("--quiet,-q", optimize.quiet, "No progress lines");
+    optimizeCmd->add_option("--max-hours", optimize.maxHours,
+                            "Refuse a search estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
+        ->check(CLI::PositiveNumber);
+    optimizeCmd->add_flag("--yes,-y", optimize.yes, "Start even if the time estimate exceeds --max-hours");
+
     BenchCommandArgs bench;
     auto* benchCmd = app.add_subcommand(
         "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
@@ -68,5 +95,6 @@ int main(int argc, char** argv) {
     if (*checkCmd) return checkCommand(check);
     if (*plotCmd) return plotCommand(plot);
     if (*accuracyCmd) return accuracyCommand(accuracy);
+    if (*optimizeCmd) return optimizeCommand(optimize);
     return benchCommand(bench);
 }

@@ -30,6 +30,8 @@ add_executable(experiment_tests
   experiments/FitsTest.cpp
   experiments/JournalTest.cpp
   experiments/ResumeTest.cpp
+  experiments/MpiTest.cpp
+  experiments/OptimizeTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -41,6 +43,13 @@ target_compile_definitions(experiment_tests PRIVATE
   HOPPERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/experiments/output")
 target_include_directories(experiment_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
 add_dependencies(experiment_tests hopperlab)
+# MpiTest.cpp runs `mpirun -np 2 hopperlab run` when hopperlab has MPI (the
+# same find_package as experiments/CMakeLists.txt); it skips otherwise.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(experiment_tests PRIVATE HOPPERLAB_WITH_MPI_BUILD
+    HOPPERLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_subdirectory(render)

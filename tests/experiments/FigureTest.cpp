@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "Analysis.h"
 #include "ExperimentLoader.h"
 #include "Figures.h"
 #include "GoldenImage.h"
@@ -82,6 +83,106 @@ TEST(Figures, EveryPlotTypeMatchesItsGolden) {
         EXPECT_TRUE(render::testing::matchesGolden(api, "experiment_" + name.substr(0, name.size() - 4), image));
     }
     fs::remove_all(dir);
+}
+
+// theta x (D at H = 3 m | H at D = 2 m) with made-up samples: a flowrate
+// peak over D and over H at each angle, the H peak past the scanned range
+// at 50 degrees.
+StoredResults syntheticUnionResults() {
+    StoredResults r;
+    r.experiment = parseExperiment(R"(
+name: optimum
+scene: {obstacle: {diameter: 2, height: 3}}
+run: {samples: 4, band: {snapshots: 0}}
+sweep:
+  - {parameter: hopper.angle, values: [30, 40, 50]}
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6]}
+      - {parameter: obstacle.height, from: 1.5, to: 5.0, step: 0.5}
+outputs:
+  plots:
+    - {type: optimum_vs_parameter, x: hopper.angle}
+    - {type: flowrate_vs_parameter, x: obstacle.height, curves: hopper.angle}
+)",
+                                   "optimum.yaml");
+    const Experiment& e = r.experiment;
+    r.points = e.pointCount();
+    r.samples = 4;
+    r.snapshots = 0;
+    for (int k = 0; k < r.points; ++k) {
+        const SceneDef s = e.sceneAt(k);
+        const double theta = s.hopper.angleDeg;
+        const double base = 120.0 - 0.6 * (theta - 30.0);
+        const bool alongD = e.pointSettings(k)[1].member == 0;
+        double q = base;
+        if (s.hopper.obstacle && alongD)
+            q = base - 4.0 + 9.0 * std::exp(-std::pow(s.hopper.obstacle->diameter - (1.5 + 0.01 * (theta - 30.0)), 2) / 0.3);
+        else if (s.hopper.obstacle)
+            q = base - 6.0 + 7.0 * std::exp(-std::pow(s.hopper.obstacle->height - (theta < 45 ? 3.0 + 0.05 * (theta - 30.0) : 6.0), 2) / 1.5);
+        double sum = 0.0;
+        for (int j = 0; j < r.samples; ++j) {
+            const double v = q + 1.2 * std::sin(1.7 * k + 2.3 * j);
+            r.flowrateSamples.push_back(v);
+            sum += v;
+        }
+        r.flowrateMean.push_back(sum / r.samples);
+        r.flowrateStderr.push_back(0.6);
+        r.apertureOverD.push_back(Hopper(s.hopper).aperture() / 0.317);
+        r.bandDensityMean.push_back(NAN);
+        r.bandVelocityMean.push_back(NAN);
+        r.hydrodynamicFlowrate.push_back(NAN);
+    }
+    return r;
+}
+
+TEST(Figures, TheOptimumAgainstTheAngleMatchesItsGoldens) {
+    const fs::path dir = fs::temp_directory_path() / ("hopperlab-optimum-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const StoredResults r = syntheticUnionResults();
+    const ResultsAnalysis a = analyzeResults(r);
+    // Over D and over H at each of the three angles.
+    ASSERT_EQ(a.optima.size(), 6u);
+    for (const OptimumSummary& o : a.optima) {
+        EXPECT_EQ(o.held, o.parameter == "obstacle.diameter" ? "H = 3 m" : "D = 2 m");
+        EXPECT_EQ(o.points, o.parameter == "obstacle.diameter" ? 9 : 8);
+        EXPECT_TRUE(std::isfinite(o.noObstacle));
+        EXPECT_GT(o.bestError, 0.0);
+    }
+    EXPECT_NEAR(a.optima[0].location, 1.5, 0.1);  // theta = 30, over D
+    EXPECT_TRUE(a.optima[0].interior);
+    EXPECT_FALSE(a.optima[5].interior);  // theta = 50, over H: past the range
+    EXPECT_EQ(a.optima[5].location, 5.0);
+
+    const std::vector<std::string> written = writePlots(r, a, dir.string());
+    const std::vector<std::string> expected = {
+        "optimum_vs_hopper_angle_flowrate.png", "optimum_vs_hopper_angle_location.png",
+        "optimum_vs_hopper_angle_aperture.png", "flowrate_vs_obstacle_height.png"};
+    EXPECT_EQ(written, expected);
+    const render::Api& api = renderer();
+    for (const std::string& name : written) {
+        EXPECT_NE(plotCaption(r.experiment, name), "") << name;
+        if (name.rfind("optimum", 0) != 0) continue;
+        render::Image image;
+        std::string error;
+        ASSERT_TRUE(api.readPng((dir / name).string(), &image, &error)) << error;
+        EXPECT_TRUE(render::testing::matchesGolden(api, "experiment_" + name.substr(0, name.size() - 4), image));
+    }
+    fs::remove_all(dir);
+}
+
+TEST(Figures, CurvesAlongAUnionMemberTakeOnlyItsPointsAndTheNoObstacleLine) {
+    const Experiment e = syntheticUnionResults().experiment;
+    const std::vector<PointGroup> groups = groupPoints(e, {"obstacle.height"}, "obstacle.height");
+    ASSERT_EQ(groups.size(), 3u);
+    EXPECT_EQ(groups[0].label, "θ = 30°");
+    // The no-obstacle point (of D's scan) and H's eight points.
+    EXPECT_EQ(groups[0].points, (std::vector<int>{0, 10, 11, 12, 13, 14, 15, 16, 17}));
+    // Against A/d the two scans are two curves.
+    const std::vector<PointGroup> aperture = groupPoints(e, {"obstacle.diameter", "obstacle.height"});
+    ASSERT_EQ(aperture.size(), 6u);
+    EXPECT_EQ(aperture[0].label, "θ = 30°, D varied");
+    EXPECT_EQ(aperture[0].reference, "θ = 30°");
+    EXPECT_EQ(aperture[1].label, "θ = 30°, H varied");
 }
 
 TEST(Figures, RoundUpGivesOneTwoTwoAndAHalfOrFive) {

@@ -39,6 +39,46 @@ TEST(Fits, ThreeZonesWithNoiseFindBothBreakpoints) {
     EXPECT_NEAR(f.slopes[1], -1.0, 0.05);
 }
 
+TEST(Fits, BreakpointErrorsCoverTheTruthAndShrinkWithTheNoise) {
+    auto truth = [](double v) { return v < 1.5 ? 2.0 * v : v < 2.4 ? 3.0 - 1.0 * (v - 1.5) : 2.1 + 0.5 * (v - 2.4); };
+    auto fitWithNoise = [&](double sigma, std::uint64_t seed) {
+        Random rng(seed);
+        std::vector<double> x, y, w;
+        for (int i = 0; i <= 30; ++i) {
+            x.push_back(1.0 + i * 0.0667);
+            y.push_back(truth(x.back()) + sigma * std::sqrt(12.0) * (rng.uniform() - 0.5));
+            w.push_back(1.0 / (sigma * sigma));
+        }
+        return fitPiecewiseLinear(x, y, w, 2);
+    };
+    const PiecewiseLinearFit coarse = fitWithNoise(0.05, 3), fine = fitWithNoise(0.005, 3);
+    ASSERT_TRUE(coarse.ok && fine.ok);
+    ASSERT_EQ(coarse.breakpointErrors.size(), 2u);
+    EXPECT_EQ(coarse.points, 31);
+    for (int j = 0; j < 2; ++j) {
+        EXPECT_GT(coarse.breakpointErrors[j], 0.0);
+        EXPECT_LT(coarse.breakpointErrors[j], 0.2);
+        EXPECT_LT(fine.breakpointErrors[j], 0.5 * coarse.breakpointErrors[j]) << j;
+        EXPECT_NEAR(coarse.breakpoints[j], j ? 2.4 : 1.5, 3.0 * coarse.breakpointErrors[j]) << j;
+        EXPECT_NEAR(fine.breakpoints[j], j ? 2.4 : 1.5, 3.0 * fine.breakpointErrors[j] + 1e-3) << j;
+    }
+}
+
+TEST(Fits, ExactDataHaveNoBreakpointErrorAndTooFewHaveNone) {
+    std::vector<double> x, y;
+    for (int i = 0; i <= 40; ++i) {
+        x.push_back(i * 0.5);
+        y.push_back(x.back() < 7.3 ? 9.0 - 0.1 * x.back() : 9.0 - 0.73 - 0.4 * (x.back() - 7.3));
+    }
+    const PiecewiseLinearFit f = fitPiecewiseLinear(x, y, {}, 1);
+    ASSERT_TRUE(f.ok);
+    EXPECT_LT(f.breakpointErrors[0], 1e-6);
+    // Four points, two zones of two: no degree of freedom left.
+    const PiecewiseLinearFit g = fitPiecewiseLinear({1, 2, 3, 4}, {1, 2, 2, 1}, {}, 1);
+    ASSERT_TRUE(g.ok);
+    EXPECT_TRUE(std::isnan(g.breakpointErrors[0]));
+}
+
 TEST(Fits, TooFewPointsForTheZonesIsNotAFit) {
     EXPECT_FALSE(fitPiecewiseLinear({1, 2, 3}, {1, 2, 3}, {}, 1).ok);
 }

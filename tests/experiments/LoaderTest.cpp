@@ -164,6 +164,64 @@ TEST(Loader, ResolvedYamlLoadsBackToTheSameExperiment) {
     EXPECT_DOUBLE_EQ(b.scene.hopper.obstacle->diameter, 1.5);
 }
 
+TEST(Loader, ResolvedYamlKeepsAUnion) {
+    const Experiment a = parseExperiment(R"(
+scene: {obstacle: {diameter: 2, height: 3}}
+sweep:
+  - {parameter: hopper.angle, values: [30, 40]}
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.5]}
+      - {parameter: obstacle.height, from: 2, to: 4, step: 1}
+outputs:
+  plots: [{type: optimum_vs_parameter, x: hopper.angle}]
+)",
+                                         "a.yaml");
+    const std::string yaml = resolvedYaml(a);
+    EXPECT_NE(yaml.find("  - union:\n      - parameter: obstacle.diameter\n        values: [none, 1.5]\n"
+                        "      - parameter: obstacle.height\n        values: [2, 3, 4]\n"),
+              std::string::npos)
+        << yaml;
+    EXPECT_NE(yaml.find("type: optimum_vs_parameter"), std::string::npos) << yaml;
+    const Experiment b = parseExperiment(yaml, "b.yaml");
+    EXPECT_EQ(resolvedYaml(b), yaml);
+    ASSERT_EQ(b.pointCount(), 10);
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(b.pointLabel(k), a.pointLabel(k));
+}
+
+TEST(Loader, TheOptimumPlotNeedsAWholeAxisAndSomethingToOptimise) {
+    const std::string angles = "sweep: [{parameter: hopper.angle, values: [30, 40]}, ";
+    EXPECT_EQ(errorOf(angles + "{parameter: particles.count, values: [100, 200]}]\n"
+                               "outputs: {plots: [{type: optimum_vs_parameter, x: hopper.angle}]}\n"),
+              "bad.yaml:2:19: outputs.plots[0].type: optimum_vs_parameter needs an obstacle.diameter or "
+              "obstacle.height axis (or union member) besides x to take the best flowrate over");
+    EXPECT_EQ(errorOf(angles + "{union: [{parameter: obstacle.diameter, values: [1.5, 2]}, "
+                               "{parameter: obstacle.height, values: [2, 3]}]}]\n"
+                               "outputs: {plots: [{type: optimum_vs_parameter, x: obstacle.height}]}\n"),
+              "bad.yaml:2:19: outputs.plots[0].x: 'obstacle.height' is swept by a union member; plot the optimum "
+              "against a whole axis such as hopper.angle");
+    EXPECT_EQ(errorOf(angles + "{parameter: obstacle.diameter, values: [1.5, 2]}]\n"
+                               "outputs: {plots: [{type: optimum_vs_parameter}]}\n"),
+              "bad.yaml:2:19: outputs.plots[0].x: missing: the swept parameter to plot against");
+    // Optimising D against H (both plain axes) is allowed.
+    EXPECT_EQ(errorOf("sweep: [{parameter: obstacle.height, values: [2, 3]}, {parameter: obstacle.diameter, values: [1.5, 2]}]\n"
+                      "outputs: {plots: [{type: optimum_vs_parameter, x: obstacle.height}]}\n"),
+              "");
+}
+
+TEST(Loader, TheStudyFilesLoad) {
+    const std::string dir = std::string(HOPPERLAB_SOURCE_DIR) + "/experiments/study/";
+    for (const char* name : {"flowrate_vs_diameter.yaml", "flowrate_vs_height.yaml", "flowrate_vs_count.yaml",
+                             "velocity_density.yaml", "snapshot_panel.yaml"})
+        EXPECT_NO_THROW(loadExperiment(dir + name)) << name;
+    const Experiment e = loadExperiment(dir + "optimum_vs_angle.yaml");
+    EXPECT_EQ(e.run.samples, 32);
+    EXPECT_DOUBLE_EQ(e.run.duration, 60.0);
+    ASSERT_EQ(e.sweep.size(), 2u);
+    ASSERT_TRUE(e.sweep[1].isUnion());
+    EXPECT_EQ(e.pointCount(), 7 * e.sweep[1].size());
+    EXPECT_FALSE(e.sceneAt(0).hopper.obstacle);  // theta = 26 deg without obstacle
+}
+
 TEST(Loader, TheShippedExperimentsLoad) {
     const Experiment e = loadExperiment(std::string(HOPPERLAB_SOURCE_DIR) + "/experiments/default.yaml");
     EXPECT_EQ(e.pointCount(), 2);

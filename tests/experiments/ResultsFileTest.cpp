@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "ResultsFile.h"
+#include "RunReport.h"
 #include "Statistics.h"
 #include "TinyExperiment.h"
 
@@ -98,6 +100,157 @@ TEST_F(ResultsFileTest, AFailedWriteLeavesTheEarlierFileIntact) {
     std::string text;
     std::getline(in, text);
     EXPECT_EQ(text, "earlier results");
+}
+
+std::vector<std::string> readStrings(hid_t file, const std::string& path) {
+    const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    EXPECT_GE(set, 0) << path;
+    const hid_t space = H5Dget_space(set);
+    std::vector<char*> raw(H5Sget_simple_extent_npoints(space));
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data());
+    std::vector<std::string> out(raw.begin(), raw.end());
+    H5Dvlen_reclaim(type, space, H5P_DEFAULT, raw.data());
+    H5Tclose(type);
+    H5Sclose(space);
+    H5Dclose(set);
+    return out;
+}
+
+std::string format(const char* pattern, double a, double b) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, pattern, a, b);
+    return buf;
+}
+
+// D (with the no-obstacle point) at the base H, and H at the base D: real
+// runs, enough points for three-zone fits.
+const char* kTinyUnionYaml = R"(
+name: tiny-union
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep:
+  union:
+    - {parameter: obstacle.diameter, values: [none, 1.0, 1.3, 1.6, 1.9, 2.2, 2.5]}
+    - {parameter: obstacle.height, values: [2, 3, 4]}
+)";
+
+class AnalysisFileTest : public ResultsFileTest {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("hopperlab-analysis-" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        experiment = parseExperiment(kTinyUnionYaml, "tiny-union.yaml");
+        result = runExperiment(experiment, {2, false});
+    }
+};
+
+TEST_F(AnalysisFileTest, RecordsEachPointsUnionMemberAndValues) {
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, experiment, result);
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const std::vector<std::string> member = readStrings(f, "/points/member");
+    ASSERT_EQ(member.size(), 10u);
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(member[k], k < 7 ? "obstacle.diameter" : "obstacle.height") << k;
+    const auto D = readDoubles(f, "/sweep/obstacle.diameter"), H = readDoubles(f, "/sweep/obstacle.height");
+    EXPECT_TRUE(std::isnan(D[0]));
+    EXPECT_TRUE(std::isnan(H[0]));  // no obstacle
+    EXPECT_EQ(D[3], 1.6);
+    EXPECT_EQ(H[3], 3.0);  // the base H at D's points
+    EXPECT_EQ(D[8], 2.0);  // the base D at H's points
+    EXPECT_EQ(H[8], 3.0);
+    EXPECT_EQ(H[9], 4.0);
+    H5Fclose(f);
+}
+
+TEST_F(AnalysisFileTest, AnalysisInTheFileIsWhatTheReportShows) {
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, experiment, result);
+    const StoredResults stored = readResults(path);
+    writeRunReport(stored, {}, dir.string());
+    std::ifstream in(dir / "report.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string report = text.str();
+
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    // One optimum over D (H held at 3 m), one over H (D held at 2 m).
+    EXPECT_EQ(readStrings(f, "/analysis/optimum/parameter"),
+              (std::vector<std::string>{"obstacle.diameter", "obstacle.height"}));
+    EXPECT_EQ(readStrings(f, "/analysis/optimum/held"), (std::vector<std::string>{"H = 3 m", "D = 2 m"}));
+    const auto best = readDoubles(f, "/analysis/optimum/flowrate"), bestErr = readDoubles(f, "/analysis/optimum/flowrate_stderr");
+    const auto at = readDoubles(f, "/analysis/optimum/value"), atErr = readDoubles(f, "/analysis/optimum/value_stderr");
+    const auto ad = readDoubles(f, "/analysis/optimum/aperture_over_d");
+    const auto adErr = readDoubles(f, "/analysis/optimum/aperture_over_d_stderr");
+    const auto none = readDoubles(f, "/analysis/optimum/none_flowrate");
+    const auto noneErr = readDoubles(f, "/analysis/optimum/none_flowrate_stderr");
+    const auto heldH = readDoubles(f, "/analysis/optimum/sweep/obstacle.height");
+    ASSERT_EQ(best.size(), 2u);
+    EXPECT_EQ(heldH[0], 3.0);
+    EXPECT_TRUE(std::isnan(heldH[1]));  // the optimised one
+    const auto mean = readDoubles(f, "/flowrate/mean"), err = readDoubles(f, "/flowrate/stderr");
+    for (int g = 0; g < 2; ++g) {
+        EXPECT_TRUE(std::isfinite(best[g]) && bestErr[g] > 0.0) << g;
+        EXPECT_EQ(none[g], mean[0]);  // the no-obstacle point of D's scan serves both
+        EXPECT_EQ(noneErr[g], err[0]);
+        for (const std::string& shown : {format("%.2f +- %.2f", best[g], bestErr[g]),
+                                         format("%.3f +- %.3f", at[g], atErr[g]),
+                                         format("%.2f +- %.2f", ad[g], adErr[g]),
+                                         format("%.2f +- %.2f", none[g], noneErr[g])})
+            EXPECT_NE(report.find(shown), std::string::npos) << shown << "\n" << report;
+    }
+    // Zone breakpoints against D (six obstacle points) and the critical density.
+    const auto breaks = readDoubles(f, "/analysis/zones/obstacle.diameter/velocity/breakpoints");
+    const auto breakErr = readDoubles(f, "/analysis/zones/obstacle.diameter/velocity/breakpoint_stderr");
+    ASSERT_EQ(breaks.size(), 2u);
+    EXPECT_LT(breaks[0], breaks[1]);
+    for (int j = 0; j < 2; ++j) {
+        const std::string shown = format("%.3f +- %.3f", breaks[j], breakErr[j]);
+        EXPECT_NE(report.find(shown), std::string::npos) << shown << "\n" << report;
+    }
+    const auto rhoC = readDoubles(f, "/analysis/velocity_density/critical_density");
+    const auto rhoCErr = readDoubles(f, "/analysis/velocity_density/critical_density_stderr");
+    ASSERT_EQ(rhoC.size(), 1u);
+    EXPECT_NE(report.find("rho_c = " + format("%.3f +- %.3f", rhoC[0], rhoCErr[0])), std::string::npos) << report;
+    H5Fclose(f);
+
+    // The same numbers as the analysis made afresh from the file.
+    const ResultsAnalysis fresh = analyzeResults(stored);
+    ASSERT_EQ(fresh.optima.size(), 2u);
+    EXPECT_EQ(fresh.optima[0].best, best[0]);
+    EXPECT_EQ(fresh.optima[1].locationError, atErr[1]);
+    EXPECT_EQ(fresh.velocityDensity.fit.breakpoints[0], rhoC[0]);
+}
+
+TEST_F(AnalysisFileTest, WriteAnalysisReplacesItAndLeavesTheRest) {
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, experiment, result);
+    ResultsAnalysis changed = analyzeResults(readResults(path));
+    changed.optima.resize(1);
+    changed.optima[0].best = 123.0;
+    changed.zones.clear();
+    writeAnalysis(path, changed);
+    EXPECT_FALSE(fs::exists(path + ".analysis"));
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_EQ(readDoubles(f, "/analysis/optimum/flowrate"), std::vector<double>{123.0});
+    EXPECT_LE(H5Lexists(f, "/analysis/zones", H5P_DEFAULT), 0);
+    H5Fclose(f);
+    const StoredResults back = readResults(path);  // still complete, same data
+    EXPECT_EQ(back.flowrateSamples[3], result.points[1].samples[1].flowrate);
+
+    // A copy that cannot be made: an error, and the file as it was.
+    fs::create_directories(path + ".analysis/x");
+    EXPECT_THROW(writeAnalysis(path, analyzeResults(back)), std::runtime_error);
+    const hid_t g = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_EQ(readDoubles(g, "/analysis/optimum/flowrate"), std::vector<double>{123.0});
+    H5Fclose(g);
 }
 
 }  // namespace

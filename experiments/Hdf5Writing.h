@@ -1,0 +1,114 @@
+#pragma once
+// Writing HDF5 files: the handful of helpers results.h5 (ResultsFile.cpp)
+// and optimize.h5 (OptimizeCommand.cpp) share. Include only from those two:
+// everything else in hopperlab stays free of HDF5.
+#include <hdf5.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hopperlab::hdf5 {
+
+// Once per process, before any other HDF5 call: errors become exceptions
+// with our text, and HDF5 does not close files at exit. A write that failed
+// (a full disk) can leave a dataset HDF5 cannot close; its exit-time
+// cleanup then crashes (HDF5 1.10), turning exit code 1 into a segfault.
+inline void initHdf5() {
+    static const bool done = [] {
+        H5dont_atexit();
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        return true;
+    }();
+    (void)done;
+}
+
+// The system's reason for the HDF5 call that just failed ("File too large",
+// "No space left on device"), which HDF5 keeps on its error stack as
+// "... error message = '...'"; empty when it failed for another reason.
+inline std::string systemReason() {
+    std::string reason;
+    H5Ewalk2(
+        H5E_DEFAULT, H5E_WALK_DOWNWARD,
+        [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+            const std::string desc = e->desc ? e->desc : "";
+            const std::string key = "error message = '";
+            const auto at = desc.find(key);
+            auto& found = *static_cast<std::string*>(data);
+            if (at != std::string::npos && found.empty())
+                found = desc.substr(at + key.size(), desc.find('\'', at + key.size()) - at - key.size());
+            return 0;
+        },
+        &reason);
+    return reason.empty() ? "" : " (" + reason + ")";
+}
+
+// Closes an HDF5 handle on scope exit.
+struct Handle {
+    hid_t id;
+    herr_t (*close)(hid_t);
+    Handle(hid_t i, herr_t (*c)(hid_t), const char* what) : id(i), close(c) {
+        if (id < 0) throw std::runtime_error(std::string("HDF5: cannot create ") + what + systemReason());
+    }
+    ~Handle() {
+        if (id >= 0) close(id);
+    }
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+};
+
+inline void check(herr_t status, const std::string& what) {
+    if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
+}
+
+inline void stringAttribute(hid_t object, const char* name, const std::string& value) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name);
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, type.id, value.empty() ? "" : value.c_str()), name);
+}
+
+inline void numberAttribute(hid_t object, const char* name, double value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name, H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, H5T_NATIVE_DOUBLE, &value), name);
+}
+
+// A dataset of doubles with the given shape, created with intermediate groups.
+inline void doubles(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
+             const std::vector<double>& data, const char* units, const char* description) {
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
+    // No shape: a scalar.
+    Handle space(shape.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(shape.size()), shape.data(), nullptr),
+                 H5Sclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose, path.c_str());
+    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
+    stringAttribute(set.id, "units", units);
+    stringAttribute(set.id, "description", description);
+}
+
+inline void strings(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
+             const std::vector<std::string>& values, const char* description) {
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.id, H5T_VARIABLE), path);
+    check(H5Tset_cset(type.id, H5T_CSET_UTF8), path);
+    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), type.id, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose, path.c_str());
+    std::vector<const char*> ptrs;
+    for (const std::string& s : values) ptrs.push_back(s.c_str());
+    if (!ptrs.empty()) check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), path);
+    stringAttribute(set.id, "description", description);
+}
+
+inline void groupDescription(hid_t file, const std::string& path, const std::string& description) {
+    Handle group(H5Gopen2(file, path.c_str(), H5P_DEFAULT), H5Gclose, path.c_str());
+    stringAttribute(group.id, "description", description);
+}
+
+}  // namespace hopperlab::hdf5

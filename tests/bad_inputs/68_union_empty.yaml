@@ -1,0 +1,3 @@
+sweep:
+  - {parameter: hopper.angle, values: [30, 40]}
+  - union: []

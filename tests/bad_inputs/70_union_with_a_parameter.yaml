@@ -1,0 +1,4 @@
+sweep:
+  - union:
+      - {parameter: obstacle.diameter, values: [1.5, 2]}
+    parameter: hopper.angle
