@@ -21,6 +21,7 @@
 #include "Hdf5Writing.h"
 #include "Hopper.h"
 #include "Optimize.h"
+#include "Runner.h"
 #include "Random.h"
 #include "Sample.h"
 #include "SceneParameters.h"
@@ -494,18 +495,6 @@ std::optional<int> checkTime(const Experiment& proxy, int jobs, const OptimizeCo
     return kExitBadInput;
 }
 
-std::string clock(double seconds) {
-    char buf[32];
-    const long s = long(seconds + 0.5);
-    if (s >= 3600)
-        std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-    else if (s >= 60)
-        std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-    else
-        std::snprintf(buf, sizeof buf, "%lds", s);
-    return buf;
-}
-
 }  // namespace
 
 int optimizeCommand(const OptimizeCommandArgs& args) {
@@ -700,7 +689,7 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
                 if (!quiet && (tty || wall >= lastLine + 10.0)) {
                     lastLine = wall;
                     std::fprintf(stderr, "%ssamples %d/%d, %s, ETA %s%s", tty ? "\r" : "", done, st.settings.budget,
-                                 clock(wall).c_str(), clock(wall / done * (st.settings.budget - done)).c_str(),
+                                 formatClock(wall).c_str(), formatClock(wall / done * (st.settings.budget - done)).c_str(),
                                  tty ? "   " : "\n");
                 }
             }
@@ -728,7 +717,7 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         seen.clear();
         for (const EvaluatedPoint& p : r.points) seen.push_back(p.flowrates.size());
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-        line << " " << r.samplesUsed << "/" << r.budget << " samples, " << clock(wall);
+        line << " " << r.samplesUsed << "/" << r.budget << " samples, " << formatClock(wall);
         std::fprintf(stderr, "%s\n", line.str().c_str());
     };
     OptimizeResult result;

@@ -16,9 +16,7 @@
 
 namespace hopperlab {
 
-namespace {
-
-std::string formatDuration(double seconds) {
+std::string formatClock(double seconds) {
     if (!std::isfinite(seconds)) return "?";
     char buf[32];
     const long s = long(seconds + 0.5);
@@ -30,6 +28,8 @@ std::string formatDuration(double seconds) {
         std::snprintf(buf, sizeof buf, "%lds", s);
     return buf;
 }
+
+namespace {
 
 // Prints "points a/b, samples c/d, x sim s per wall s, ETA" on stderr: in
 // place on a terminal, one line every 10 s otherwise (logs of cluster jobs).
@@ -83,7 +83,7 @@ private:
         const double eta = rate > 0 ? (total_ - sim) / rate : INFINITY;
         std::fprintf(stderr, "%spoints %d/%d, samples %d/%d, %.1f sim s per wall s, %s %s%s",
                      tty_ ? "\r" : "", pointsDone_, points_, samplesDone_, points_ * samplesPerPoint_,
-                     rate, last ? "took" : "ETA", formatDuration(last ? wall : eta).c_str(),
+                     rate, last ? "took" : "ETA", formatClock(last ? wall : eta).c_str(),
                      tty_ && !last ? "   " : "\n");
         std::fflush(stderr);
     }
