@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 add_library(hopperlab_experiments STATIC
   Accuracy.cpp
   Analysis.cpp
+  CostEstimate.cpp
   Experiment.cpp
   ExperimentLoader.cpp
   Fits.cpp
@@ -29,7 +30,7 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
-  CostEstimate.cpp OptimizeCommand.cpp)
+  OptimizeCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 # optimize.h5 (OptimizeCommand.cpp) has its own layout.
 target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 
 #include "Commands.h"
@@ -23,13 +24,15 @@ int checkCommand(const CheckCommandArgs& args) {
         return kExitBadInput;
     }
     std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
-    std::printf("%-40s %8s %7s %11s %11s %11s %9s\n", "point", "A (m)", "A/d", "t_c (s)", "dt (s)",
+    int labelWidth = 40;
+    for (int k = 0; k < e.pointCount(); ++k) labelWidth = std::max(labelWidth, int(e.pointLabel(k).size()));
+    std::printf("%-*s %8s %7s %11s %11s %11s %9s\n", labelWidth, "point", "A (m)", "A/d", "t_c (s)", "dt (s)",
                 "steps", "capacity");
     for (int k = 0; k < e.pointCount(); ++k) {
         const SceneDef s = e.sceneAt(k);
         const Hopper hopper(s.hopper);
         const double dt = resolveTimeStep(s, e.run);
-        std::printf("%-40s %8.4f %7.3f %11.4g %11.4g %11lld %9d\n", e.pointLabel(k).c_str(),
+        std::printf("%-*s %8.4f %7.3f %11.4g %11.4g %11lld %9d\n", labelWidth, e.pointLabel(k).c_str(),
                     hopper.aperture(), hopper.aperture() / s.particles.diameter, sceneCollisionTime(s),
                     dt, stepsFor(e.run.duration, dt), placementCapacity(hopper, s.particles));
     }
@@ -47,6 +50,33 @@ int checkCommand(const CheckCommandArgs& args) {
                 "costs up to ~1.6x the calibration\n",
                 seconds, workers, seconds * workers);
 
+    double measured = seconds;
+    if (args.probes > 0) {
+        std::printf("\nprobing: sample 0 of %d point(s), %g s each, on %d thread(s)...\n",
+                    int(probePoints(e.pointCount(), args.probes).size()), e.run.duration, jobs);
+        std::fflush(stdout);
+        const ProbeEstimate p = probeCost(e, args.probes, jobs);
+        const int width = labelWidth;
+        std::printf("%-*s %10s %12s %10s\n", width, "probe point", "wall (s)", "ns/p-step", "Q (1/s)");
+        for (const ProbeSample& s : p.probes) {
+            if (!s.failure.empty())
+                std::printf("%-*s failed: %s\n", width, e.pointLabel(s.point).c_str(), s.failure.c_str());
+            else
+                std::printf("%-*s %10.2f %12.2f %10.2f\n", width, e.pointLabel(s.point).c_str(), s.wallSeconds,
+                            1e9 * s.wallSeconds / s.particleSteps, s.flowrate);
+        }
+        if (p.coreSeconds > 0.0) {
+            measured = p.coreSeconds / workers;
+            std::printf("measured cost: %.3g +- %.2g ns per particle-step (the probes' wall over their particle-steps, standard error) "
+                        "-> %s +- %s on %d thread(s) (%.3g +- %.2g core-hours); the probes took %.0f s wall\n",
+                        p.nsPerParticleStep, p.nsError, formatDuration(measured).c_str(),
+                        formatDuration(p.coreSecondsError / workers).c_str(), workers, p.coreSeconds / 3600.0,
+                        p.coreSecondsError / 3600.0, p.wallSeconds);
+        } else {
+            std::printf("measured cost: none, every probe failed; the calibration floor above stands\n");
+        }
+    }
+
     const MemoryEstimate m = estimateMemory(e, jobs);
     const double available = availableMemoryBytes();
     std::printf("estimated memory: about %s: discs and neighbour lists %s (%d sample(s) at once), band "
@@ -56,7 +86,7 @@ int checkCommand(const CheckCommandArgs& args) {
                 formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
                 m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
                 available > 0.0 ? formatBytes(available).c_str() : "unknown");
-    const bool overTime = seconds > budget * 3600.0;
+    const bool overTime = measured > budget * 3600.0;
     const bool overMemory = available > 0.0 && m.total() > available;
     std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS): %s\n", budget,
                 overTime || overMemory ? "exceeded; 'hopperlab run' needs --yes to start it"

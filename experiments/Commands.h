@@ -28,6 +28,7 @@ struct CheckCommandArgs {
     std::optional<double> duration;
     int jobs = 0;
     std::optional<double> budgetHours;
+    int probes = 0;  // --probe K: measure the cost on K full samples (0: calibration only)
 };
 int checkCommand(const CheckCommandArgs& args);
 

@@ -1,6 +1,7 @@
 #include "CostEstimate.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -8,9 +9,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include "Hopper.h"
+#include "ParallelFor.h"
 #include "Random.h"
 #include "Sample.h"
 #include "TimeStep.h"
@@ -103,6 +106,62 @@ double calibrateRate(const Experiment& e, double maxWallSeconds, double& wallUse
     return double(steps) * scene.particles.count / std::max(wallUsed, 1e-9);
 }
 
+std::vector<int> probePoints(int points, int probes) {
+    // One probe per block of P/K consecutive points, at an offset inside the
+    // block that moves on by the golden ratio from block to block: with a
+    // fixed offset, a block as long as the inner axis (or a divisor of it)
+    // would probe the same inner value every time.
+    std::vector<int> picked;
+    const int k = std::min(points, probes);
+    for (int i = 0; i < k; ++i) {
+        const long long begin = (long long)i * points / k, end = (long long)(i + 1) * points / k;
+        const double offset = std::fmod(0.5 + 0.6180339887498949 * i, 1.0);
+        picked.push_back(int(begin + std::min<long long>(end - begin - 1, (long long)(offset * double(end - begin)))));
+    }
+    return picked;
+}
+
+ProbeEstimate probeCost(const Experiment& e, int probes, int jobs) {
+    ProbeEstimate est;
+    for (int point : probePoints(e.pointCount(), probes)) est.probes.push_back({point});
+    const auto start = std::chrono::steady_clock::now();
+    parallelFor(int(est.probes.size()), jobs, [&](int k) {
+        ProbeSample& probe = est.probes[k];
+        const SceneDef scene = e.sceneAt(probe.point);
+        probe.particleSteps =
+            double(stepsFor(e.run.duration, resolveTimeStep(scene, e.run))) * scene.particles.count;
+        try {
+            const SampleResult r = runSample(scene, e.run, sampleSeed(e.run.seed, std::uint64_t(probe.point), 0));
+            probe.wallSeconds = r.wallSeconds;
+            probe.flowrate = r.flowrate;
+            if (r.failed) probe.failure = r.failure;
+        } catch (const std::exception& ex) {
+            probe.failure = ex.what();
+        }
+    });
+    est.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // A failed sample stopped early, so its cost says nothing of a full one.
+    // The ratio of the probes' total wall to their total particle-steps
+    // weighs each probe by its size, as the experiment's own points will be
+    // (a sweep over the particle count is mostly its largest counts); its
+    // standard error is the usual one of a ratio estimator.
+    std::vector<const ProbeSample*> ran;
+    for (const ProbeSample& p : est.probes)
+        if (p.failure.empty() && p.particleSteps > 0.0) ran.push_back(&p);
+    if (ran.empty()) return est;
+    double wall = 0.0, size = 0.0;
+    for (const ProbeSample* p : ran) wall += p->wallSeconds, size += p->particleSteps;
+    const double ratio = wall / size, n = double(ran.size());
+    double squares = 0.0;
+    for (const ProbeSample* p : ran) squares += std::pow(p->wallSeconds - ratio * p->particleSteps, 2);
+    est.nsPerParticleStep = 1e9 * ratio;
+    est.nsError = n > 1 ? 1e9 * std::sqrt(squares / (n * (n - 1))) / (size / n) : 0.0;
+    const double steps = totalParticleSteps(e);
+    est.coreSeconds = steps * est.nsPerParticleStep * 1e-9;
+    est.coreSecondsError = steps * est.nsError * 1e-9;
+    return est;
+}
+
 double availableMemoryBytes() {
     double available = 0.0;
     std::ifstream meminfo("/proc/meminfo");
@@ -132,6 +191,18 @@ double budgetHours(const std::optional<double>& flag) {
         throw InputError("environment", {}, "HOPPERLAB_BUDGET_HOURS",
                          "expected a positive number of hours, got '" + std::string(text) + "'");
     return hours;
+}
+
+bool askToStartAnyway(const std::string& what, const std::string& howToLower) {
+    if (isatty(STDIN_FILENO) && isatty(STDERR_FILENO)) {
+        std::fprintf(stderr, "%s.\nStart it anyway? [y/N] ", what.c_str());
+        std::string answer;
+        std::getline(std::cin, answer);
+        return answer == "y" || answer == "Y" || answer == "yes";
+    }
+    std::fprintf(stderr, "error: %s; not started. Pass --yes to start it anyway, or %s.\n", what.c_str(),
+                 howToLower.c_str());
+    return false;
 }
 
 std::string formatBytes(double bytes) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "Experiment.h"
 
@@ -34,6 +35,32 @@ int concurrentTasks(const Experiment& experiment, int jobs);
 // default scene: about 1.6x), so a time from it is a floor.
 double calibrateRate(const Experiment& experiment, double maxWallSeconds, double& wallUsed);
 
+// The cost of the whole experiment measured, not extrapolated from a
+// falling start: sample 0 of `probes` points spread over the sweep (one in
+// each block of P/probes consecutive points, so each value of an outer axis
+// gets its share, at offsets that vary from block to block, so the inner
+// axis is covered too), each run in full on `jobs` threads as `run` would. The
+// cost of a particle-step differs between points (denser heaps have more
+// contacts), so the estimate is the particle-steps of every point and
+// sample times the probes' cost of one (their wall over their particle-
+// steps), with the standard error of that ratio over the probes.
+struct ProbeSample {
+    int point = 0;
+    double wallSeconds = 0.0;
+    double particleSteps = 0.0;
+    double flowrate = 0.0;
+    std::string failure;  // empty when the sample ran
+};
+struct ProbeEstimate {
+    std::vector<ProbeSample> probes;
+    double nsPerParticleStep = 0.0, nsError = 0.0;  // probes' wall / particle-steps, standard error
+    double coreSeconds = 0.0, coreSecondsError = 0.0;  // the whole experiment, one thread
+    double wallSeconds = 0.0;                          // the probes themselves
+};
+ProbeEstimate probeCost(const Experiment& experiment, int probes, int jobs);
+// The points probeCost picks: `probes` of `points`, one per block, distinct, increasing.
+std::vector<int> probePoints(int points, int probes);
+
 // Slower than any machine this runs on (the default scene does ~1e7 per
 // second per thread): a run that fits the budget even at this rate needs no
 // calibration.
@@ -47,6 +74,12 @@ double availableMemoryBytes();
 // else 24. Throws InputError for a malformed environment value.
 constexpr double kDefaultBudgetHours = 24.0;
 double budgetHours(const std::optional<double>& flag);
+
+// A run over its time or memory budget: on a terminal, asks "Start it
+// anyway?" and returns the answer; in a script or batch job, prints
+// "error: <what>; not started" with --yes and `howToLower` as the ways on,
+// and returns false.
+bool askToStartAnyway(const std::string& what, const std::string& howToLower);
 
 std::string formatBytes(double bytes);      // "12.3 MiB"
 std::string formatDuration(double seconds); // "3.2 h", "12 min", "40 s"

@@ -1,7 +1,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +11,6 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "Commands.h"
 #include "CostEstimate.h"
@@ -21,6 +19,7 @@
 #include "Hdf5Writing.h"
 #include "Hopper.h"
 #include "Optimize.h"
+#include "ParallelFor.h"
 #include "Runner.h"
 #include "Random.h"
 #include "Sample.h"
@@ -483,15 +482,7 @@ std::optional<int> checkTime(const Experiment& proxy, int jobs, const OptimizeCo
     const std::string what = "this search is estimated to take at least " + formatDuration(seconds) +
                              ", more than the budget of " + formatDuration(budget * 3600.0) +
                              " (--max-hours, HOPPERLAB_BUDGET_HOURS)";
-    if (isatty(STDIN_FILENO) && isatty(STDERR_FILENO)) {
-        std::fprintf(stderr, "%s.\nStart it anyway? [y/N] ", what.c_str());
-        std::string answer;
-        std::getline(std::cin, answer);
-        if (answer == "y" || answer == "Y" || answer == "yes") return std::nullopt;
-        return kExitBadInput;
-    }
-    std::fprintf(stderr, "error: %s; not started. Pass --yes to start it anyway, or lower --budget or --duration.\n",
-                 what.c_str());
+    if (askToStartAnyway(what, "lower --budget or --duration")) return std::nullopt;
     return kExitBadInput;
 }
 
@@ -661,44 +652,36 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
             out[i].assign(requests[i].count, NAN);
             for (int s = 0; s < requests[i].count; ++s) tasks.push_back({i, requests[i].firstSample + s});
         }
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-            for (std::size_t t; (t = next.fetch_add(1)) < tasks.size();) {
-                const EvaluationRequest& q = requests[tasks[t].request];
-                const int sample = tasks[t].sample;
-                SampleRecord rec;
-                double flowrate = NAN;
-                const auto t0 = Clock::now();
-                try {
-                    const SampleResult r =
-                        runSample(st.sceneAt(q.value), e.run, sampleSeed(e.run.seed, std::uint64_t(q.point), sample));
-                    rec.failed = r.failed;
-                    rec.failure = r.failure;
-                    if (!r.failed) flowrate = r.flowrate;
-                } catch (const std::exception& ex) {
-                    rec.failed = true;
-                    rec.failure = ex.what();
-                }
-                rec.wallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-                std::lock_guard<std::mutex> lock(mutex);
-                out[tasks[t].request][sample - q.firstSample] = flowrate;
-                st.records[{q.point, sample}] = rec;
-                ++done;
-                // In place on a terminal; in a log, a line every 10 s at most.
-                const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-                if (!quiet && (tty || wall >= lastLine + 10.0)) {
-                    lastLine = wall;
-                    std::fprintf(stderr, "%ssamples %d/%d, %s, ETA %s%s", tty ? "\r" : "", done, st.settings.budget,
-                                 formatClock(wall).c_str(), formatClock(wall / done * (st.settings.budget - done)).c_str(),
-                                 tty ? "   " : "\n");
-                }
+        parallelFor(int(tasks.size()), st.jobs, [&](int t) {
+            const EvaluationRequest& q = requests[tasks[t].request];
+            const int sample = tasks[t].sample;
+            SampleRecord rec;
+            double flowrate = NAN;
+            const auto t0 = Clock::now();
+            try {
+                const SampleResult r =
+                    runSample(st.sceneAt(q.value), e.run, sampleSeed(e.run.seed, std::uint64_t(q.point), sample));
+                rec.failed = r.failed;
+                rec.failure = r.failure;
+                if (!r.failed) flowrate = r.flowrate;
+            } catch (const std::exception& ex) {
+                rec.failed = true;
+                rec.failure = ex.what();
             }
-        };
-        std::vector<std::thread> threads;
-        const int n = std::max(1, std::min<int>(st.jobs, int(tasks.size())));
-        for (int k = 1; k < n; ++k) threads.emplace_back(worker);
-        worker();
-        for (std::thread& t : threads) t.join();
+            rec.wallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            std::lock_guard<std::mutex> lock(mutex);
+            out[tasks[t].request][sample - q.firstSample] = flowrate;
+            st.records[{q.point, sample}] = rec;
+            ++done;
+            // In place on a terminal; in a log, a line every 10 s at most.
+            const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+            if (!quiet && (tty || wall >= lastLine + 10.0)) {
+                lastLine = wall;
+                std::fprintf(stderr, "%ssamples %d/%d, %s, ETA %s%s", tty ? "\r" : "", done, st.settings.budget,
+                             formatClock(wall).c_str(), formatClock(wall / done * (st.settings.budget - done)).c_str(),
+                             tty ? "   " : "\n");
+            }
+        });
         return out;
     };
     // One line per round: the points that got samples in it.

@@ -8,7 +8,6 @@
 #include <set>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <thread>
 
 #include "Commands.h"
@@ -83,17 +82,9 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
     if (problems.empty()) return std::nullopt;
     std::string what = "this run";
     for (std::size_t k = 0; k < problems.size(); ++k) what += (k ? ", and " : " ") + problems[k];
-    if (isatty(STDIN_FILENO) && isatty(STDERR_FILENO)) {
-        std::fprintf(stderr, "%s.\nStart it anyway? [y/N] ", what.c_str());
-        std::string answer;
-        std::getline(std::cin, answer);
-        if (answer == "y" || answer == "Y" || answer == "yes") return std::nullopt;
-        return kExitBadInput;
-    }
-    std::fprintf(stderr,
-                 "error: %s; not started. Pass --yes to start it anyway, or lower run.samples, "
-                 "run.duration, run.band.snapshots or the sweep ('hopperlab check' shows the estimates).\n",
-                 what.c_str());
+    if (askToStartAnyway(what, "lower run.samples, run.duration, run.band.snapshots or the sweep "
+                               "('hopperlab check' shows the estimates)"))
+        return std::nullopt;
     return kExitBadInput;
 }
 

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(CLI::PositiveNumber);
     checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
         ->check(CLI::PositiveNumber);
+    checkCmd->add_option("--probe", check.probes,
+                         "Measure the cost: run sample 0 of K points spread over the sweep in full, on --jobs "
+                         "threads, and scale their cost per particle-step to every point and sample")
+        ->check(CLI::Range(1, 100000));
 
     PlotCommandArgs plot;
     auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");

@@ -201,41 +201,56 @@ double World::potentialEnergy() const {
     return e;
 }
 
-double World::contactEnergy() const {
+template <class PairVisit, class FeatureVisit>
+void World::forEachClosedContact(PairVisit pair, FeatureVisit feature) const {
     const Particles& p = particles_;
-    const double kn = law_.kn, kt = law_.kt;
-    double e = 0.0;
     const PairContacts& pc = neighbors_.pairs;
     for (int k = 0; k < pc.size(); ++k) {
         const int i = pc.first[k], j = pc.second[k];
         const double dx = p.x[i] - p.x[j];
         const double dy = minimumImage(p.y[i] - p.y[j], def_.periodY);
         const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
-        if (overlap > 0.0) {
-            e += 0.5 * kn * overlap * overlap;
-            if (law_.friction) e += 0.5 * kt * pc.xi[k] * pc.xi[k];
-        }
+        if (overlap > 0.0) pair(k, overlap);
     }
-    auto featureSprings = [&](const FeatureContacts& c) {
-        if (law_.friction)
-            for (double xi : c.xi) e += 0.5 * kt * xi * xi;
-    };
-    featureSprings(neighbors_.segments);
-    featureSprings(neighbors_.corners);
-    featureSprings(neighbors_.obstacle);
-    auto featureNormalSprings = [&](const FeatureContacts& c, const auto* features, auto touch) {
+    auto features = [&](const FeatureContacts& c, const auto* shapes, auto touch) {
         for (int k = 0; k < c.size(); ++k) {
             const int i = c.particle[k];
-            const FeatureTouch t =
-                touch(Vec2{p.x[i], p.y[i] + c.shiftY[k]}, p.radius[i], features[c.feature[k]]);
-            if (t.touching) e += 0.5 * kn * t.overlap * t.overlap;
+            const FeatureTouch t = touch(Vec2{p.x[i], p.y[i] + c.shiftY[k]}, p.radius[i], shapes[c.feature[k]]);
+            if (t.touching) feature(c, k, t.overlap);
         }
     };
-    featureNormalSprings(neighbors_.segments, boundary_.segments.data(), touchSegment);
-    featureNormalSprings(neighbors_.corners, boundary_.corners.data(), touchCorner);
-    if (boundary_.obstacle)
-        featureNormalSprings(neighbors_.obstacle, &*boundary_.obstacle, touchObstacle);
-    return e;
+    features(neighbors_.segments, boundary_.segments.data(), touchSegment);
+    features(neighbors_.corners, boundary_.corners.data(), touchCorner);
+    if (boundary_.obstacle) features(neighbors_.obstacle, &*boundary_.obstacle, touchObstacle);
+}
+
+double World::contactEnergy() const {
+    const double kn = law_.kn, kt = law_.kt;
+    double e = 0.0;
+    const PairContacts& pc = neighbors_.pairs;
+    // A wall spring is stored only while its contact is closed (or just
+    // opened, before the next force evaluation drops it): all of them count.
+    double wallSprings = 0.0;
+    if (law_.friction)
+        for (const FeatureContacts* c : {&neighbors_.segments, &neighbors_.corners, &neighbors_.obstacle})
+            for (double xi : c->xi) wallSprings += 0.5 * kt * xi * xi;
+    forEachClosedContact(
+        [&](int k, double overlap) {
+            e += 0.5 * kn * overlap * overlap;
+            if (law_.friction) e += 0.5 * kt * pc.xi[k] * pc.xi[k];
+        },
+        [&](const FeatureContacts&, int, double overlap) { e += 0.5 * kn * overlap * overlap; });
+    return e + wallSprings;
+}
+
+ContactCensus World::census() const {
+    ContactCensus c;
+    c.discs = particles_.size();
+    c.candidatePairs = neighbors_.pairs.size();
+    c.wallCandidates = neighbors_.segments.size() + neighbors_.corners.size() + neighbors_.obstacle.size();
+    forEachClosedContact([&](int, double) { ++c.touchingPairs; },
+                         [&](const FeatureContacts&, int, double) { ++c.touchingWalls; });
+    return c;
 }
 
 }  // namespace hopperlab

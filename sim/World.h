@@ -43,6 +43,18 @@ struct WorldDef {
 //
 // With Integrator::Gear5 the first line is Gear's predictor and the last
 // its corrector (GearIntegrator.h); refilling, neighbours and forces are the same.
+// The contacts closed at this moment (overlap > 0) among the candidates:
+// the force work of a step grows with these, not with the disc count alone,
+// so a cost per particle-step is only comparable at the same coordination.
+struct ContactCensus {
+    int discs = 0;
+    int candidatePairs = 0, touchingPairs = 0;
+    int wallCandidates = 0, touchingWalls = 0;  // segments, corners and the obstacle
+    // Mean closed contacts per disc (the coordination number Z): a pair
+    // counts for both its discs, a wall contact for its one.
+    double perDisc() const { return discs ? (2.0 * touchingPairs + touchingWalls) / discs : 0.0; }
+};
+
 class World {
 public:
     World(const WorldDef& def, Boundary boundary, Particles particles);
@@ -80,8 +92,13 @@ public:
     // Elastic energy stored in the normal springs (1/2 kn delta^2) and the
     // tangential springs (1/2 kt xi^2) of the contacts now closed.
     double contactEnergy() const;
+    ContactCensus census() const;
 
 private:
+    // Calls pair(k, overlap) for each closed disc pair k and
+    // feature(list, k, overlap) for each closed wall, corner or obstacle entry.
+    template <class PairVisit, class FeatureVisit>
+    void forEachClosedContact(PairVisit pair, FeatureVisit feature) const;
     void computeForces();
     void halfKick();
     // The first half-kick, the drift and the refill in one pass over the

@@ -15,7 +15,8 @@ add_executable(sim_tests
   physics/PlacementTest.cpp
   physics/DefaultSampleTest.cpp
   physics/ExtremeScenesTest.cpp
-  physics/SpatialOrderTest.cpp)
+  physics/SpatialOrderTest.cpp
+  physics/ContactCensusTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -32,6 +33,7 @@ add_executable(experiment_tests
   experiments/ResumeTest.cpp
   experiments/MpiTest.cpp
   experiments/OptimizeTest.cpp
+  experiments/CostProbeTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -1,6 +1,7 @@
 # The hopperlab-vs-LAMMPS benchmark's helpers (see README.md here):
 #   lammps_scene   writes LAMMPS variables and hopperlab's initial positions
 #   stages_bench   Google Benchmark of the stages of one step
+#   scaling_probe  steady-flow cost per particle-step with the contact census
 #
 # Two ways in:
 #  - as part of the main build: add `add_subdirectory(compare)` to
@@ -20,6 +21,9 @@ endif()
 
 add_executable(lammps_scene lammps_scene.cpp)
 target_link_libraries(lammps_scene PRIVATE hopperlab_experiments)
+
+add_executable(scaling_probe scaling_probe.cpp)
+target_link_libraries(scaling_probe PRIVATE hopperlab_experiments)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

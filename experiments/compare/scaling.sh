@@ -2,19 +2,26 @@
 # Cost per particle-step against the particle count, and --jobs 1 against
 # --jobs 2 (README.md in this folder):
 #
-#   bash experiments/compare/scaling.sh [--counts "207 414 ..."] [--duration T] [--samples S]
+#   bash experiments/compare/scaling.sh [--counts "207 414 ..."] [--duration T] [--fill study|F]
 #                                       [--jobs-samples S2] [--jobs-duration T2] [--cpu C] [--out DIR]
 #
-# Part 1, one core (taskset -c C, --jobs 1): the default scene (theta 30,
-# W 2, D 2, H 3) with N discs, in the 32 m box up to N = 2185 (the study's
-# dense case, 84% of the placement capacity) and, above that, a box tall
-# enough that N is at most 80% of the capacity `hopperlab check` reports, so
-# the large counts are as dense as the 2185 case. Cost = wall / (N * steps),
-# wall = /timing/wall_seconds of each sample (warm-up included), and the same
-# from the process's CPU seconds (user + sys; with one sample, placement and
-# HDF5 included), which a shared machine disturbs less.
+# Part 1, one core (taskset -c C): the default scene (theta 30, W 2, D 2,
+# H 3) with N discs, timed by scaling_probe (scaling_probe.cpp) over the
+# measured window [5 s, T] of point 0 sample 0, with a census of the closed
+# contacts every 0.1 s (Z = closed contacts per disc). The box:
+#   --fill study (default): the study's 32 m box up to N = 2185 (its dense
+#     case, 84% of the placement capacity) and, above that, a box tall enough
+#     that N is at most 80% of the capacity `hopperlab check` reports;
+#   --fill F (a fraction, e.g. 0.8): every N in the box whose height (in 1 m
+#     steps from 32 m) first brings N to F of the capacity, so every count is
+#     about equally dense.
+# Then a least-squares fit over the rows of CPU ns per particle-step =
+# a + b Z: the cost of a disc and of each of its closed contacts. If the
+# engine's cost per unit of work did not depend on N, every row is on that
+# line; "measured / fit" says how far each one is.
 # Part 2: the default scene, S2 samples of T2 s, with --jobs 1 and --jobs 2
-# (no pinning): samples per hour = S2 * 3600 / wall of the whole run.
+# (no pinning): samples per hour = S2 * 3600 / wall of the whole run;
+# --jobs-samples 0 skips it.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -22,26 +29,31 @@ cd "$root"
 
 counts="207 414 1000 2185 5000 10000 20000"
 duration=10
-samples=1
 jobs_samples=4
 jobs_duration=20
 cpu=0
+fill=study
 out="$root/build/compare/scaling"
 while (($#)); do
   case "$1" in
     --counts) counts="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
-    --samples) samples="$2"; shift 2 ;;
     --jobs-samples) jobs_samples="$2"; shift 2 ;;
     --jobs-duration) jobs_duration="$2"; shift 2 ;;
     --cpu) cpu="$2"; shift 2 ;;
+    --fill) fill="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,24p "$0"; exit 0 ;;
     *) echo "unknown option: $1" >&2; exit 2 ;;
   esac
 done
 hopperlab="${HOPPERLAB:-$root/build/experiments/hopperlab}"
 [[ -x "$hopperlab" ]] || bash "$root/.ci/setup"
+probe="$root/build/compare/scaling_probe"
+if [[ ! -x "$probe" || "$probe" -ot "$here/scaling_probe.cpp" ]]; then
+  cmake -S "$here" -B "$root/build/compare" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$root/build/compare" -j"$(nproc --all)" --target scaling_probe >/dev/null
+fi
 mkdir -p "$out"
 
 scene_yaml() {  # name height count duration samples
@@ -65,34 +77,65 @@ capacity() {  # height
   "$hopperlab" check "$out/probe.yaml" | awk '$1 == "base" {print $NF}'
 }
 
-h5val() {  # file dataset -> values, one a line
-  h5dump -y -m %.10g -d "$2" "$1" | awk '/DATA \{/ {on = 1; next} on && /\}/ {exit} on {gsub(/,/, " "); for (i = 1; i <= NF; i++) print $i}'
+box_height() {  # count -> "Ly capacity" for the chosen --fill
+  local n=$1 ly=32 cap
+  cap=$(capacity $ly)
+  if [[ "$fill" == study ]]; then
+    if ((n > 2185)); then
+      while ((n * 5 > cap * 4)); do ly=$((ly + 4)); cap=$(capacity $ly); done
+    fi
+  else
+    # capacity grows with Ly: walk 1 m at a time towards fill F and stop at
+    # the first height past it (never at one that cannot hold N).
+    local want
+    want=$(awk -v n="$n" -v f="$fill" 'BEGIN {printf "%d", n / f}')
+    if ((cap > want)); then
+      while ((ly > 9)); do
+        local c2; c2=$(capacity $((ly - 1)))
+        ((c2 < n)) && break
+        ly=$((ly - 1)); cap=$c2
+        ((cap <= want)) && break
+      done
+    else
+      while ((cap < want)); do ly=$((ly + 1)); cap=$(capacity $ly); done
+    fi
+  fi
+  echo "$ly $cap"
 }
 
-echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg)" | tee "$out/machine.txt"
-printf "%7s %7s %9s %5s %9s %17s %10s %14s %6s\n" N "Ly (m)" capacity fill steps "particle-steps/s" "ns/p-step" "ns/p-step CPU" load1 | tee "$out/scaling.txt"
+echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fill $fill" | tee "$out/machine.txt"
+rows="$out/rows.txt"
+: >"$rows"
 for n in $counts; do
-  ly=32
-  cap=$(capacity $ly)
-  if ((n > 2185)); then
-    while ((n * 5 > cap * 4)); do ly=$((ly + 4)); cap=$(capacity $ly); done
-  fi
+  read -r ly cap < <(box_height "$n")
   if ((n > cap)); then echo "N = $n does not fit (capacity $cap)" >&2; continue; fi
   d="$out/n$n"
   mkdir -p "$d"
-  scene_yaml "scaling_n$n" "$ly" "$n" "$duration" "$samples" >"$d/scene.yaml"
+  scene_yaml "scaling_n$n" "$ly" "$n" "$duration" 1 >"$d/scene.yaml"
   load=$(cut -d' ' -f1 /proc/loadavg)
-  /usr/bin/time -f "%U %S" -o "$d/time.txt" \
-    taskset -c "$cpu" "$hopperlab" run "$d/scene.yaml" --out "$d" --jobs 1 --quiet >"$d/run.log" 2>&1
-  cpu_s=$(awk '{print $1 + $2}' "$d/time.txt")
-  dt=$(h5val "$d/results.h5" /dt | head -1)
-  steps=$(awk -v T="$duration" -v dt="$dt" 'BEGIN {printf "%d", T / dt + 0.5}')
-  h5val "$d/results.h5" /timing/wall_seconds | while read -r wall; do
-    awk -v n="$n" -v ly="$ly" -v cap="$cap" -v s="$steps" -v w="$wall" -v c="$cpu_s" -v k="$samples" -v l="$load" \
-      'BEGIN {printf "%7d %7d %9d %4.0f%% %9d %17.4g %10.2f %14.2f %6s\n", n, ly, cap, 100 * n / cap, s, n * s / w, 1e9 * w / (n * s), 1e9 * c / (k * n * s), l}'
-  done | tee -a "$out/scaling.txt"
+  taskset -c "$cpu" "$probe" "$d/scene.yaml" >"$d/probe.txt"
+  # N dt steps wall cpu ns_wall ns_cpu Z cand/disc steps/rebuild refills
+  echo "$ly $cap $load $(tail -1 "$d/probe.txt")" >>"$rows"
 done
+# Fit ns_cpu = a + b Z over the rows, then print the table with measured / fit.
+[[ -s "$rows" ]] && awk '
+  {ly[NR] = $1; cap[NR] = $2; load[NR] = $3; n[NR] = $4; steps[NR] = $6; nsw[NR] = $9; nsc[NR] = $10
+   z[NR] = $11; cand[NR] = $12; spr[NR] = $13
+   sz += $11; sy += $10; szz += $11 * $11; szy += $11 * $10}
+  END {
+    k = NR; den = k * szz - sz * sz
+    b = den > 0 ? (k * szy - sz * sy) / den : 0; a = (sy - b * sz) / k
+    printf "%7s %7s %9s %5s %9s %6s %8s %8s %10s %10s %8s %8s %6s\n", "N", "Ly (m)", "capacity", "fill", "steps",
+           "Z", "cand/disc", "steps/rb", "ns (wall)", "ns (CPU)", "fit", "meas/fit", "load1"
+    for (i = 1; i <= k; i++) {
+      f = a + b * z[i]
+      printf "%7d %7d %9d %4.0f%% %9d %6.2f %8.2f %8.1f %10.2f %10.2f %8.2f %8.2f %6s\n", n[i], ly[i], cap[i],
+             100 * n[i] / cap[i], steps[i], z[i], cand[i], spr[i], nsw[i], nsc[i], f, nsc[i] / f, load[i]
+    }
+    printf "fit over %d rows: CPU ns per particle-step = %.2f + %.2f Z (Z = closed contacts per disc)\n", k, a, b
+  }' "$rows" | tee "$out/scaling.txt"
 
+((jobs_samples > 0)) || exit 0  # --jobs-samples 0: part 1 only
 echo
 echo "# --jobs 1 vs --jobs 2: default scene, $jobs_samples samples of $jobs_duration s" | tee "$out/jobs.txt"
 scene_yaml jobs 32 414 "$jobs_duration" "$jobs_samples" >"$out/jobs.yaml"

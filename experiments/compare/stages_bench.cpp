@@ -146,17 +146,6 @@ void BM_IntegrateCopyOverhead(benchmark::State& st) {
     }
 }
 
-int touching(const PairContacts& pc, const Particles& p, double Ly) {
-    int c = 0;
-    for (int k = 0; k < pc.size(); ++k) {
-        const int i = pc.first[k], j = pc.second[k];
-        const double dx = p.x[i] - p.x[j], dy = minimumImage(p.y[i] - p.y[j], Ly);
-        const double reach = p.radius[i] + p.radius[j];
-        c += dx * dx + dy * dy < reach * reach;
-    }
-    return c;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,10 +178,11 @@ int main(int argc, char** argv) {
     }
     const NeighborList& nl = g.world->neighbors();
     const int n = g.world->particles().size();
-    std::printf("# candidates: %d pairs (%.2f per disc, %d touching = %.2f per disc), %d segment, %d corner, %d obstacle\n",
-                nl.pairs.size(), double(nl.pairs.size()) / n, touching(nl.pairs, g.world->particles(), g.world->def().periodY),
-                2.0 * touching(nl.pairs, g.world->particles(), g.world->def().periodY) / n, nl.segments.size(),
-                nl.corners.size(), nl.obstacle.size());
+    const ContactCensus census = g.world->census();
+    std::printf("# candidates: %d pairs (%.2f per disc, %d touching), %d segment, %d corner, %d obstacle "
+                "(%d touching); Z = %.2f closed contacts per disc\n",
+                census.candidatePairs, double(census.candidatePairs) / n, census.touchingPairs, nl.segments.size(),
+                nl.corners.size(), nl.obstacle.size(), census.touchingWalls, census.perDisc());
     std::fflush(stdout);
 
     benchmark::RegisterBenchmark("step", BM_Step);

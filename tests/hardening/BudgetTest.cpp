@@ -56,6 +56,17 @@ TEST_F(Budget, CheckStatesMemoryAndTimeAndTheBudget) {
     EXPECT_NE(huge.out.find("exceeded; 'hopperlab run' needs --yes"), std::string::npos) << huge.out;
 }
 
+TEST_F(Budget, CheckProbeMeasuresTheCostOnFullSamplesAndJudgesTheBudgetByIt) {
+    const Outcome o = runHopperlab({"check", write(kTiny), "--probe", "3", "--jobs", "1", "--budget", "1e-9"});
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    // One point, so one probe however many are asked for; it ran the whole 2.5 s sample.
+    for (const char* s : {"probing: sample 0 of 1 point(s), 2.5 s each, on 1 thread(s)", "probe point",
+                          "measured cost: ", "ns per particle-step", "core-hours", "the probes took",
+                          "exceeded; 'hopperlab run' needs --yes"})
+        EXPECT_NE(o.out.find(s), std::string::npos) << s << "\n" << o.out;
+    EXPECT_NE(runHopperlab({"check", write(kTiny), "--probe", "0"}).exitCode, 0);  // K >= 1
+}
+
 TEST_F(Budget, ARunLongerThanTheBudgetDoesNotStartWithoutYes) {
     const Outcome o = runHopperlab({"run", write(kTiny), "--out", out.string(), "--budget", "1e-6"});
     EXPECT_EQ(o.exitCode, 2) << o.err;
