@@ -57,6 +57,14 @@ struct Handle {
     Handle& operator=(const Handle&) = delete;
 };
 
+// Closes `handle` now and throws if closing failed: closing a file is
+// HDF5's last write, whose failure the destructor would swallow.
+inline void closeChecked(Handle& handle) {
+    const herr_t closed = handle.close(handle.id);
+    handle.id = -1;
+    if (closed < 0) throw std::runtime_error("HDF5: cannot close the file" + systemReason());
+}
+
 inline void check(herr_t status, const std::string& what) {
     if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
 }

@@ -338,20 +338,13 @@ std::string writeResultsPartial(const std::string& path, const Experiment& e, co
     initHdf5();
     const std::string untouched = "; " + path + " is left as it was";
     try {
+        // On a throw, `file` is closed while unwinding, before the handler removes it.
         Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                     partial.c_str());
-        try {
-            writeAll(file.id, e, r);
-            numberAttribute(file.id, "complete", 1.0);
-            check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
-        } catch (...) {
-            H5Fclose(file.id);
-            file.id = -1;
-            throw;
-        }
-        const herr_t closed = H5Fclose(file.id);
-        file.id = -1;
-        if (closed < 0) throw std::runtime_error("HDF5: cannot close the file" + systemReason());
+        writeAll(file.id, e, r);
+        numberAttribute(file.id, "complete", 1.0);
+        check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
+        closeChecked(file);
         syncFile(partial, O_RDONLY);
     } catch (const std::exception& ex) {
         std::remove(partial.c_str());
@@ -392,19 +385,11 @@ void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {
     }
     try {
         Handle file(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary.c_str());
-        try {
-            if (H5Lexists(file.id, "/analysis", H5P_DEFAULT) > 0)
-                check(H5Ldelete(file.id, "/analysis", H5P_DEFAULT), "/analysis");
-            writeAnalysisGroup(file.id, analysis);
-            check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
-        } catch (...) {
-            H5Fclose(file.id);
-            file.id = -1;
-            throw;
-        }
-        const herr_t closed = H5Fclose(file.id);
-        file.id = -1;
-        if (closed < 0) throw std::runtime_error("HDF5: cannot close the file" + systemReason());
+        if (H5Lexists(file.id, "/analysis", H5P_DEFAULT) > 0)
+            check(H5Ldelete(file.id, "/analysis", H5P_DEFAULT), "/analysis");
+        writeAnalysisGroup(file.id, analysis);
+        check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
+        closeChecked(file);
         syncFile(temporary, O_RDONLY);
     } catch (const std::exception& ex) {
         std::remove(temporary.c_str());
