@@ -22,6 +22,7 @@
 #include "ParallelFor.h"
 #include "Runner.h"
 #include "Random.h"
+#include "ResultsFile.h"
 #include "Sample.h"
 #include "SceneParameters.h"
 
@@ -237,11 +238,15 @@ void printSummary(std::FILE* out, const Study& st, const OptimizeResult& r) {
 
 using namespace hdf5;  // the helpers results.h5 is written with
 
-// Written as optimize.h5.partial and renamed when complete.
+// Written as optimize.h5.partial, closed with its last write checked, synced
+// to disk and renamed when complete, as results.h5 is: a failure removes the
+// partial file and leaves an earlier optimize.h5 as it was.
 void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeResult& r) {
     initHdf5();
     const std::string partial = path + ".partial";
-    {
+    std::remove(partial.c_str());
+    try {
+        // On a throw, `file` is closed while unwinding, before the handler removes it.
         Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, partial.c_str());
         const Experiment& e = st.experiment;
         stringAttribute(file.id, "experiment", resolvedYaml(e));
@@ -320,10 +325,13 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         strings(file.id, "/samples/failure", {P, S}, failure, "the guard's message where a sample failed");
         numberAttribute(file.id, "complete", 1);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
+        closeChecked(file);
+        syncFinishedFile(partial);
+    } catch (const std::exception& ex) {
+        std::remove(partial.c_str());
+        throw std::runtime_error("cannot write " + path + ": " + ex.what() + "; " + path + " is left as it was");
     }
-    std::error_code ec;
-    fs::rename(partial, path, ec);
-    if (ec) throw std::runtime_error(path + ": cannot move the finished file into place: " + ec.message());
+    commitResults(partial, path);
 }
 
 // ---- optimize.md and the plot ----------------------------------------------

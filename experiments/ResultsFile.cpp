@@ -332,6 +332,8 @@ std::string folderOf(const std::string& path) {
 
 }  // namespace
 
+void syncFinishedFile(const std::string& path) { syncFile(path, O_RDONLY); }
+
 std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     const std::string partial = path + ".partial";
     std::remove(partial.c_str());
@@ -345,7 +347,7 @@ std::string writeResultsPartial(const std::string& path, const Experiment& e, co
         numberAttribute(file.id, "complete", 1.0);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
         closeChecked(file);
-        syncFile(partial, O_RDONLY);
+        syncFinishedFile(partial);
     } catch (const std::exception& ex) {
         std::remove(partial.c_str());
         throw std::runtime_error("cannot write " + path + ": " + ex.what() + untouched);
@@ -390,7 +392,7 @@ void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {
         writeAnalysisGroup(file.id, analysis);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
         closeChecked(file);
-        syncFile(temporary, O_RDONLY);
+        syncFinishedFile(temporary);
     } catch (const std::exception& ex) {
         std::remove(temporary.c_str());
         throw std::runtime_error("cannot write /analysis into " + path + ": " + ex.what() + untouched);

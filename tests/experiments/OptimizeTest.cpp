@@ -295,6 +295,31 @@ TEST_F(OptimizeCommand, WritesResultsReportAndVerdictAndRepeatsEveryNumber) {
     EXPECT_EQ(verdict(a.output), verdict(b.output));
 }
 
+// optimize.h5 is written beside itself and renamed, as results.h5 is: a
+// write that fails says so, names the file, removes what it wrote and
+// leaves the earlier optimize.h5 byte for byte.
+TEST_F(OptimizeCommand, AFailedWriteLeavesTheEarlierFileAsItWas) {
+    const std::string args = "optimize " + tiny + " --budget 10 --samples-per-point 2 --duration 2 --quiet --out " +
+                             (dir / "a").string();
+    ASSERT_EQ(hopperlab(args).exitCode, 0);
+    auto bytes = [](const fs::path& f) {
+        std::ifstream in(f, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    const fs::path h5 = dir / "a" / "optimize.h5";
+    const std::string before = bytes(h5);
+    ASSERT_FALSE(before.empty());
+    // A directory with something in it where the partial file must go: HDF5
+    // cannot create the file, and nothing can remove the directory.
+    const fs::path blocker = dir / "a" / "optimize.h5.partial";
+    fs::create_directories(blocker / "inside");
+    const Outcome o = hopperlab(args);
+    EXPECT_EQ(o.exitCode, 1) << o.output;
+    EXPECT_NE(o.output.find("cannot write " + h5.string()), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find("is left as it was"), std::string::npos) << o.output;
+    EXPECT_EQ(bytes(h5), before);
+}
+
 TEST_F(OptimizeCommand, BadFlagsAndSweepsExitWithTwo) {
     const std::string out = " --out " + (dir / "bad").string();
     const Outcome help = hopperlab("optimize --help");
