@@ -34,6 +34,26 @@ void carrySprings(const std::vector<double>& oldXi, const OldKey& oldKey, int ol
     }
 }
 
+// Sorts keys first * n + second (first < second < n) in O(P): a counting
+// sort by `first`, then each disc's few partners (about three in a dense
+// heap) by insertion. std::sort's P log P was 45% of a rebuild at 2185 discs
+// (perf, session 4), the only part of a step that grew faster than N.
+void sortPairKeys(std::vector<std::uint64_t>& keys, int n) {
+    const std::uint64_t un = std::uint64_t(n);
+    std::vector<int> start(n + 1, 0);
+    for (std::uint64_t key : keys) ++start[key / un + 1];
+    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::uint64_t> sorted(keys.size());
+    {
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (std::uint64_t key : keys) sorted[fill[key / un]++] = key;
+    }
+    for (int i = 0; i < n; ++i)
+        for (int a = start[i] + 1; a < start[i + 1]; ++a)
+            for (int b = a; b > start[i] && sorted[b - 1] > sorted[b]; --b) std::swap(sorted[b - 1], sorted[b]);
+    keys.swap(sorted);
+}
+
 }  // namespace
 
 NeighborList::NeighborList(double boxWidth, double periodY, double skin)
@@ -162,7 +182,7 @@ void NeighborList::buildPairs(const Particles& p, std::vector<std::uint64_t>& ke
             }
         }
     }
-    std::sort(keys.begin(), keys.end());
+    sortPairKeys(keys, n);
 }
 
 void NeighborList::buildFeatures(const Particles& p, const Boundary& boundary) {

@@ -2,13 +2,17 @@
 # Cost per particle-step against the particle count, and --jobs 1 against
 # --jobs 2 (README.md in this folder):
 #
-#   bash experiments/compare/scaling.sh [--counts "207 414 ..."] [--duration T] [--fill study|F]
-#                                       [--jobs-samples S2] [--jobs-duration T2] [--cpu C] [--out DIR]
+#   bash experiments/compare/scaling.sh [--counts "207 414 ..."] [--warmup W] [--duration T]
+#                                       [--fill study|F] [--jobs-samples S2] [--jobs-duration T2]
+#                                       [--cpu C] [--out DIR] [--refit]
 #
 # Part 1, one core (taskset -c C): the default scene (theta 30, W 2, D 2,
 # H 3) with N discs, timed by scaling_probe (scaling_probe.cpp) over the
-# measured window [5 s, T] of point 0 sample 0, with a census of the closed
-# contacts every 0.1 s (Z = closed contacts per disc). The box:
+# measured window [W, T] of point 0 sample 0 (W = 5 s by default, the
+# study's warm-up; a tall box needs longer to reach steady flow: its discs
+# fall far before the heap forms), with a census of the closed contacts every
+# 0.1 s (Z = closed contacts per disc). Z and the cost in the window's two
+# halves are printed too: if they differ, the flow was not steady. The box:
 #   --fill study (default): the study's 32 m box up to N = 2185 (its dense
 #     case, 84% of the placement capacity) and, above that, a box tall enough
 #     that N is at most 80% of the capacity `hopperlab check` reports;
@@ -19,6 +23,8 @@
 # a + b Z: the cost of a disc and of each of its closed contacts. If the
 # engine's cost per unit of work did not depend on N, every row is on that
 # line; "measured / fit" says how far each one is.
+# --refit: measure nothing, fit and print the rows already in DIR/rows.txt
+# (rows measured by several runs, e.g. one per core, concatenated there).
 # Part 2: the default scene, S2 samples of T2 s, with --jobs 1 and --jobs 2
 # (no pinning): samples per hour = S2 * 3600 / wall of the whole run;
 # --jobs-samples 0 skips it.
@@ -29,6 +35,8 @@ cd "$root"
 
 counts="207 414 1000 2185 5000 10000 20000"
 duration=10
+warmup=5
+refit=0
 jobs_samples=4
 jobs_duration=20
 cpu=0
@@ -38,12 +46,14 @@ while (($#)); do
   case "$1" in
     --counts) counts="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
+    --warmup) warmup="$2"; shift 2 ;;
+    --refit) refit=1; shift ;;
     --jobs-samples) jobs_samples="$2"; shift 2 ;;
     --jobs-duration) jobs_duration="$2"; shift 2 ;;
     --cpu) cpu="$2"; shift 2 ;;
     --fill) fill="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n 2,24p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,32p "$0"; exit 0 ;;
     *) echo "unknown option: $1" >&2; exit 2 ;;
   esac
 done
@@ -56,7 +66,7 @@ if [[ ! -x "$probe" || "$probe" -ot "$here/scaling_probe.cpp" ]]; then
 fi
 mkdir -p "$out"
 
-scene_yaml() {  # name height count duration samples
+scene_yaml() {  # name height count duration samples [warmup]
   cat <<EOF
 name: $1
 scene:
@@ -67,7 +77,7 @@ scene:
   contact: {kn: 1.0e8, kt_over_kn: 0.1, friction: 0.2, gamma_n: 800, gamma_t: 80}
   gravity: 10
   refill: keep
-run: {duration: $4, warmup: 5, dt: auto, samples: $5, seed: 1}
+run: {duration: $4, warmup: ${6:-5}, dt: auto, samples: $5, seed: 1}
 outputs: {results: results.h5}
 EOF
 }
@@ -103,39 +113,43 @@ box_height() {  # count -> "Ly capacity" for the chosen --fill
   echo "$ly $cap"
 }
 
-echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fill $fill" | tee "$out/machine.txt"
 rows="$out/rows.txt"
-: >"$rows"
-for n in $counts; do
-  read -r ly cap < <(box_height "$n")
-  if ((n > cap)); then echo "N = $n does not fit (capacity $cap)" >&2; continue; fi
-  d="$out/n$n"
-  mkdir -p "$d"
-  scene_yaml "scaling_n$n" "$ly" "$n" "$duration" 1 >"$d/scene.yaml"
-  load=$(cut -d' ' -f1 /proc/loadavg)
-  taskset -c "$cpu" "$probe" "$d/scene.yaml" >"$d/probe.txt"
-  # N dt steps wall cpu ns_wall ns_cpu Z cand/disc steps/rebuild refills
-  echo "$ly $cap $load $(tail -1 "$d/probe.txt")" >>"$rows"
-done
+if ((refit == 0)); then
+  echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fill $fill; window [$warmup, $duration] s" | tee "$out/machine.txt"
+  : >"$rows"
+  for n in $counts; do
+    read -r ly cap < <(box_height "$n")
+    if ((n > cap)); then echo "N = $n does not fit (capacity $cap)" >&2; continue; fi
+    d="$out/n$n"
+    mkdir -p "$d"
+    scene_yaml "scaling_n$n" "$ly" "$n" "$duration" 1 "$warmup" >"$d/scene.yaml"
+    load=$(cut -d' ' -f1 /proc/loadavg)
+    taskset -c "$cpu" "$probe" "$d/scene.yaml" >"$d/probe.txt"
+    # N dt steps wall cpu ns_wall ns_cpu Z cand/disc steps/rebuild refills
+    echo "$ly $cap $load $(tail -1 "$d/probe.txt")" >>"$rows"
+  done
+fi
 # Fit ns_cpu = a + b Z over the rows, then print the table with measured / fit.
 [[ -s "$rows" ]] && awk '
   {ly[NR] = $1; cap[NR] = $2; load[NR] = $3; n[NR] = $4; steps[NR] = $6; nsw[NR] = $9; nsc[NR] = $10
-   z[NR] = $11; cand[NR] = $12; spr[NR] = $13
+   z[NR] = $11; cand[NR] = $12; spr[NR] = $13; z1[NR] = $15; z2[NR] = $16; ns1[NR] = $17; ns2[NR] = $18
    sz += $11; sy += $10; szz += $11 * $11; szy += $11 * $10}
   END {
     k = NR; den = k * szz - sz * sz
     b = den > 0 ? (k * szy - sz * sy) / den : 0; a = (sy - b * sz) / k
-    printf "%7s %7s %9s %5s %9s %6s %8s %8s %10s %10s %8s %8s %6s\n", "N", "Ly (m)", "capacity", "fill", "steps",
-           "Z", "cand/disc", "steps/rb", "ns (wall)", "ns (CPU)", "fit", "meas/fit", "load1"
+    printf "%7s %7s %9s %5s %9s %6s %8s %8s %10s %10s %8s %8s %6s %13s %15s\n", "N", "Ly (m)", "capacity", "fill",
+           "steps", "Z", "cand/disc", "steps/rb", "ns (wall)", "ns (CPU)", "fit", "meas/fit", "load1",
+           "Z 1st|2nd", "ns 1st|2nd"
     for (i = 1; i <= k; i++) {
       f = a + b * z[i]
-      printf "%7d %7d %9d %4.0f%% %9d %6.2f %8.2f %8.1f %10.2f %10.2f %8.2f %8.2f %6s\n", n[i], ly[i], cap[i],
-             100 * n[i] / cap[i], steps[i], z[i], cand[i], spr[i], nsw[i], nsc[i], f, nsc[i] / f, load[i]
+      printf "%7d %7d %9d %4.0f%% %9d %6.2f %8.2f %8.1f %10.2f %10.2f %8.2f %8.2f %6s %6.2f|%-6.2f %7.2f|%-7.2f\n",
+             n[i], ly[i], cap[i], 100 * n[i] / cap[i], steps[i], z[i], cand[i], spr[i], nsw[i], nsc[i], f,
+             nsc[i] / f, load[i], z1[i], z2[i], ns1[i], ns2[i]
     }
     printf "fit over %d rows: CPU ns per particle-step = %.2f + %.2f Z (Z = closed contacts per disc)\n", k, a, b
   }' "$rows" | tee "$out/scaling.txt"
 
-((jobs_samples > 0)) || exit 0  # --jobs-samples 0: part 1 only
+((jobs_samples > 0 && refit == 0)) || exit 0  # --jobs-samples 0 or --refit: part 1 only
 echo
 echo "# --jobs 1 vs --jobs 2: default scene, $jobs_samples samples of $jobs_duration s" | tee "$out/jobs.txt"
 scene_yaml jobs 32 414 "$jobs_duration" "$jobs_samples" >"$out/jobs.yaml"

@@ -12,7 +12,10 @@
 // on a '#' line above:
 //   N dt steps wall_s cpu_s ns_per_particle_step(wall) ns_per_particle_step(cpu)
 //   Z candidates_per_disc steps_per_rebuild refills
+//   Z_first_half Z_second_half ns_cpu_first_half ns_cpu_second_half
 // CPU is this thread's CPU time, which load from other processes disturbs less.
+// The two halves of the window say whether the flow was steady: a heap
+// still forming shows up as Z and cost moving between them.
 #include <time.h>
 
 #include <chrono>
@@ -71,9 +74,17 @@ int main(int argc, char** argv) {
     const long long rebuilds0 = world.neighbors().rebuilds(), refills0 = world.refills();
     double wall = 0.0, cpu = 0.0, z = 0.0, candidates = 0.0;
     int censuses = 0;
+    struct Half {
+        double z = 0.0, cpu = 0.0;
+        long long steps = 0;
+        int censuses = 0;
+    } halves[2];
     for (long long done = 0; done < window;) {
         const ContactCensus c = world.census();
+        Half& half = halves[2 * done < window ? 0 : 1];
         z += c.perDisc();
+        half.z += c.perDisc();
+        ++half.censuses;
         candidates += double(c.candidatePairs) / c.discs;
         ++censuses;
         const long long n = std::min(chunk, window - done);
@@ -81,14 +92,23 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         world.run(n);
         wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        cpu += threadCpuSeconds() - cpu0;
+        const double spent = threadCpuSeconds() - cpu0;
+        cpu += spent;
+        half.cpu += spent;
+        half.steps += n;
         done += n;
     }
+    auto halfZ = [&](const Half& h) { return h.censuses ? h.z / h.censuses : 0.0; };
+    auto halfNs = [&](const Half& h) {
+        return h.steps ? 1e9 * h.cpu / (double(h.steps) * world.particles().size()) : 0.0;
+    };
     const double particleSteps = double(window) * world.particles().size();
-    std::printf("# N dt steps wall_s cpu_s ns/p-step(wall) ns/p-step(cpu) Z candidates/disc steps/rebuild refills\n");
-    std::printf("%d %.6g %lld %.4f %.4f %.4f %.4f %.4f %.4f %.2f %lld\n", world.particles().size(), dt, window,
-                wall, cpu, 1e9 * wall / particleSteps, 1e9 * cpu / particleSteps, z / censuses,
-                candidates / censuses, double(window) / double(world.neighbors().rebuilds() - rebuilds0),
-                world.refills() - refills0);
+    std::printf("# N dt steps wall_s cpu_s ns/p-step(wall) ns/p-step(cpu) Z candidates/disc steps/rebuild refills"
+                " Z(1st half) Z(2nd half) ns/p-step(cpu, 1st half) ns/p-step(cpu, 2nd half)\n");
+    std::printf("%d %.6g %lld %.4f %.4f %.4f %.4f %.4f %.4f %.2f %lld %.4f %.4f %.4f %.4f\n",
+                world.particles().size(), dt, window, wall, cpu, 1e9 * wall / particleSteps,
+                1e9 * cpu / particleSteps, z / censuses, candidates / censuses,
+                double(window) / double(world.neighbors().rebuilds() - rebuilds0), world.refills() - refills0,
+                halfZ(halves[0]), halfZ(halves[1]), halfNs(halves[0]), halfNs(halves[1]));
     return 0;
 }
