@@ -25,6 +25,10 @@
 # line; "measured / fit" says how far each one is.
 # --refit: measure nothing, fit and print the rows already in DIR/rows.txt
 # (rows measured by several runs, e.g. one per core, concatenated there).
+# Where rows.txt holds the same N more than once, the fastest row is kept
+# and "runs" says how many there were: on a shared host other tenants only
+# ever slow a run down, by up to 30% for minutes at a time (session 4), so
+# the fastest of repeated runs is the engine's cost.
 # Part 2: the default scene, S2 samples of T2 s, with --jobs 1 and --jobs 2
 # (no pinning): samples per hour = S2 * 3600 / wall of the whole run;
 # --jobs-samples 0 skips it.
@@ -131,20 +135,24 @@ if ((refit == 0)); then
 fi
 # Fit ns_cpu = a + b Z over the rows, then print the table with measured / fit.
 [[ -s "$rows" ]] && awk '
-  {ly[NR] = $1; cap[NR] = $2; load[NR] = $3; n[NR] = $4; steps[NR] = $6; nsw[NR] = $9; nsc[NR] = $10
-   z[NR] = $11; cand[NR] = $12; spr[NR] = $13; z1[NR] = $15; z2[NR] = $16; ns1[NR] = $17; ns2[NR] = $18
-   sz += $11; sy += $10; szz += $11 * $11; szy += $11 * $10}
+  {i = ($4 in row) ? row[$4] : 0
+   if (i == 0) {i = row[$4] = ++k; runs[i] = 0}
+   ++runs[i]
+   if (runs[i] > 1 && $10 >= nsc[i]) next  # keep the fastest run of this N
+   ly[i] = $1; cap[i] = $2; load[i] = $3; n[i] = $4; steps[i] = $6; nsw[i] = $9; nsc[i] = $10
+   z[i] = $11; cand[i] = $12; spr[i] = $13; z1[i] = $15; z2[i] = $16; ns1[i] = $17; ns2[i] = $18}
   END {
-    k = NR; den = k * szz - sz * sz
+    for (i = 1; i <= k; i++) {sz += z[i]; sy += nsc[i]; szz += z[i] * z[i]; szy += z[i] * nsc[i]}
+    den = k * szz - sz * sz
     b = den > 0 ? (k * szy - sz * sy) / den : 0; a = (sy - b * sz) / k
-    printf "%7s %7s %9s %5s %9s %6s %8s %8s %10s %10s %8s %8s %6s %13s %15s\n", "N", "Ly (m)", "capacity", "fill",
+    printf "%7s %7s %9s %5s %9s %6s %8s %8s %10s %10s %8s %8s %6s %13s %15s %4s\n", "N", "Ly (m)", "capacity", "fill",
            "steps", "Z", "cand/disc", "steps/rb", "ns (wall)", "ns (CPU)", "fit", "meas/fit", "load1",
-           "Z 1st|2nd", "ns 1st|2nd"
+           "Z 1st|2nd", "ns 1st|2nd", "runs"
     for (i = 1; i <= k; i++) {
       f = a + b * z[i]
-      printf "%7d %7d %9d %4.0f%% %9d %6.2f %8.2f %8.1f %10.2f %10.2f %8.2f %8.2f %6s %6.2f|%-6.2f %7.2f|%-7.2f\n",
+      printf "%7d %7d %9d %4.0f%% %9d %6.2f %8.2f %8.1f %10.2f %10.2f %8.2f %8.2f %6s %6.2f|%-6.2f %7.2f|%-7.2f %4d\n",
              n[i], ly[i], cap[i], 100 * n[i] / cap[i], steps[i], z[i], cand[i], spr[i], nsw[i], nsc[i], f,
-             nsc[i] / f, load[i], z1[i], z2[i], ns1[i], ns2[i]
+             nsc[i] / f, load[i], z1[i], z2[i], ns1[i], ns2[i], runs[i]
     }
     printf "fit over %d rows: CPU ns per particle-step = %.2f + %.2f Z (Z = closed contacts per disc)\n", k, a, b
   }' "$rows" | tee "$out/scaling.txt"
