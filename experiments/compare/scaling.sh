@@ -4,7 +4,7 @@
 #
 #   bash experiments/compare/scaling.sh [--counts "207 414 ..."] [--warmup W] [--duration T]
 #                                       [--fill study|F] [--jobs-samples S2] [--jobs-duration T2]
-#                                       [--cpu C] [--out DIR] [--refit]
+#                                       [--neck W] [--cpu C] [--out DIR] [--refit]
 #
 # Part 1, one core (taskset -c C): the default scene (theta 30, W 2, D 2,
 # H 3) with N discs, timed by scaling_probe (scaling_probe.cpp) over the
@@ -23,6 +23,10 @@
 # a + b Z: the cost of a disc and of each of its closed contacts. If the
 # engine's cost per unit of work did not depend on N, every row is on that
 # line; "measured / fit" says how far each one is.
+# --neck W: the neck width (default 2 m, the study's). --neck 0.6 (under two
+# disc diameters) clogs at once: every count settles into a static packing of
+# the same density (Z ~4, no refills, no rebuilds), which separates the
+# engine's cost per particle-step from the flowing scene's changing density.
 # --refit: measure nothing, fit and print the rows already in DIR/rows.txt
 # (rows measured by several runs, e.g. one per core, concatenated there).
 # Where rows.txt holds the same N more than once, the fastest row is kept
@@ -40,6 +44,7 @@ cd "$root"
 counts="207 414 1000 2185 5000 10000 20000"
 duration=10
 warmup=5
+neck=2
 refit=0
 jobs_samples=4
 jobs_duration=20
@@ -51,13 +56,14 @@ while (($#)); do
     --counts) counts="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
     --warmup) warmup="$2"; shift 2 ;;
+    --neck) neck="$2"; shift 2 ;;
     --refit) refit=1; shift ;;
     --jobs-samples) jobs_samples="$2"; shift 2 ;;
     --jobs-duration) jobs_duration="$2"; shift 2 ;;
     --cpu) cpu="$2"; shift 2 ;;
     --fill) fill="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n 2,32p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,36p "$0"; exit 0 ;;
     *) echo "unknown option: $1" >&2; exit 2 ;;
   esac
 done
@@ -75,7 +81,7 @@ scene_yaml() {  # name height count duration samples [warmup]
 name: $1
 scene:
   box: {width: 12, height: $2}
-  hopper: {neck_width: 2, angle: 30}
+  hopper: {neck_width: $neck, angle: 30}
   obstacle: {diameter: 2, height: 3}
   particles: {count: $3, diameter: 0.317, mass: 7.89}
   contact: {kn: 1.0e8, kt_over_kn: 0.1, friction: 0.2, gamma_n: 800, gamma_t: 80}
@@ -119,7 +125,7 @@ box_height() {  # count -> "Ly capacity" for the chosen --fill
 
 rows="$out/rows.txt"
 if ((refit == 0)); then
-  echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fill $fill; window [$warmup, $duration] s" | tee "$out/machine.txt"
+  echo "# $(date -Is) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc --all) cores; load $(cut -d' ' -f1-3 /proc/loadavg); fill $fill; neck $neck m; window [$warmup, $duration] s" | tee "$out/machine.txt"
   : >"$rows"
   for n in $counts; do
     read -r ly cap < <(box_height "$n")
