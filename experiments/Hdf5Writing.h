@@ -4,6 +4,7 @@
 // everything else in hopperlab stays free of HDF5.
 #include <hdf5.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -118,5 +119,13 @@ inline void groupDescription(hid_t file, const std::string& path, const std::str
     Handle group(H5Gopen2(file, path.c_str(), H5P_DEFAULT), H5Gclose, path.c_str());
     stringAttribute(group.id, "description", description);
 }
+
+// Writes a whole HDF5 file through `write` into path + ".partial",
+// closes it with its last write checked, syncs it to disk and returns the
+// partial file's name, for commitResults (ResultsFile.h) to rename into
+// place. On any failure the partial file is removed and the error reads
+// "cannot write PATH: reason; PATH is left as it was". Defined in
+// ResultsFile.cpp; results.h5 and optimize.h5 are both written through it.
+std::string writePartialFile(const std::string& path, const std::function<void(hid_t file)>& write);
 
 }  // namespace hopperlab::hdf5

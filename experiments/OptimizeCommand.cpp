@@ -238,49 +238,43 @@ void printSummary(std::FILE* out, const Study& st, const OptimizeResult& r) {
 
 using namespace hdf5;  // the helpers results.h5 is written with
 
-// Written as optimize.h5.partial, closed with its last write checked, synced
-// to disk and renamed when complete, as results.h5 is: a failure removes the
-// partial file and leaves an earlier optimize.h5 as it was.
+// Written as results.h5 is (writePartialFile, then commitResults): a failure
+// removes the partial file and leaves an earlier optimize.h5 as it was.
 void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeResult& r) {
-    initHdf5();
-    const std::string partial = path + ".partial";
-    std::remove(partial.c_str());
-    try {
-        // On a throw, `file` is closed while unwinding, before the handler removes it.
-        Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, partial.c_str());
+    commitResults(writePartialFile(path, [&](hid_t file) {
         const Experiment& e = st.experiment;
-        stringAttribute(file.id, "experiment", resolvedYaml(e));
-        stringAttribute(file.id, "experiment_source", e.sourceText);
-        stringAttribute(file.id, "experiment_file", e.sourcePath);
-        stringAttribute(file.id, "name", e.name);
-        stringAttribute(file.id, "parameter", st.parameter->path);
-        stringAttribute(file.id, "command", st.commandLine);
-        numberAttribute(file.id, "range_lo", st.settings.lo);
-        numberAttribute(file.id, "range_hi", st.settings.hi);
-        numberAttribute(file.id, "resolution", r.plan.resolution);
-        numberAttribute(file.id, "budget", r.budget);
-        numberAttribute(file.id, "samples_used", r.samplesUsed);
-        numberAttribute(file.id, "samples_per_point", st.settings.samplesPerPoint);
-        numberAttribute(file.id, "duration", e.run.duration);
-        numberAttribute(file.id, "warmup", e.run.warmup);
-        numberAttribute(file.id, "seed", double(e.run.seed));
-        numberAttribute(file.id, "jobs", st.jobs);
-        numberAttribute(file.id, "wall_seconds", st.wallSeconds);
-        numberAttribute(file.id, "best_value", *r.points[r.best].value);
-        numberAttribute(file.id, "fitted_optimum", r.peak.ok ? r.peak.location : NAN);
-        numberAttribute(file.id, "fitted_optimum_error", r.peak.ok ? r.peak.locationError : NAN);
-        numberAttribute(file.id, "fitted_peak_flowrate", r.peak.ok ? r.peak.value : NAN);
-        numberAttribute(file.id, "fitted_peak_flowrate_error", r.peak.ok ? r.peak.valueError : NAN);
-        numberAttribute(file.id, "interior", r.interior ? 1 : 0);
-        numberAttribute(file.id, "q_best", r.bestFlowrate.mean);
-        numberAttribute(file.id, "q_best_stderr", r.bestFlowrate.stderror);
-        numberAttribute(file.id, "q_none", r.referenceFlowrate.mean);
-        numberAttribute(file.id, "q_none_stderr", r.referenceFlowrate.stderror);
-        numberAttribute(file.id, "difference", r.verdict.difference);
-        numberAttribute(file.id, "combined_stderr", r.verdict.combinedError);
-        numberAttribute(file.id, "sigmas", r.verdict.sigmas);
-        numberAttribute(file.id, "beats_no_obstacle", r.verdict.beats ? 1 : 0);
-        stringAttribute(file.id, "verdict", verdictLine(st, r));
+        stringAttribute(file, "experiment", resolvedYaml(e));
+        stringAttribute(file, "experiment_source", e.sourceText);
+        stringAttribute(file, "experiment_file", e.sourcePath);
+        stringAttribute(file, "name", e.name);
+        stringAttribute(file, "parameter", st.parameter->path);
+        stringAttribute(file, "command", st.commandLine);
+        numberAttribute(file, "range_lo", st.settings.lo);
+        numberAttribute(file, "range_hi", st.settings.hi);
+        numberAttribute(file, "resolution", r.plan.resolution);
+        numberAttribute(file, "budget", r.budget);
+        numberAttribute(file, "samples_used", r.samplesUsed);
+        numberAttribute(file, "samples_per_point", st.settings.samplesPerPoint);
+        numberAttribute(file, "duration", e.run.duration);
+        numberAttribute(file, "warmup", e.run.warmup);
+        numberAttribute(file, "seed", double(e.run.seed));
+        numberAttribute(file, "jobs", st.jobs);
+        numberAttribute(file, "wall_seconds", st.wallSeconds);
+        numberAttribute(file, "best_value", *r.points[r.best].value);
+        numberAttribute(file, "fitted_optimum", r.peak.ok ? r.peak.location : NAN);
+        numberAttribute(file, "fitted_optimum_error", r.peak.ok ? r.peak.locationError : NAN);
+        numberAttribute(file, "fitted_peak_flowrate", r.peak.ok ? r.peak.value : NAN);
+        numberAttribute(file, "fitted_peak_flowrate_error", r.peak.ok ? r.peak.valueError : NAN);
+        numberAttribute(file, "interior", r.interior ? 1 : 0);
+        numberAttribute(file, "q_best", r.bestFlowrate.mean);
+        numberAttribute(file, "q_best_stderr", r.bestFlowrate.stderror);
+        numberAttribute(file, "q_none", r.referenceFlowrate.mean);
+        numberAttribute(file, "q_none_stderr", r.referenceFlowrate.stderror);
+        numberAttribute(file, "difference", r.verdict.difference);
+        numberAttribute(file, "combined_stderr", r.verdict.combinedError);
+        numberAttribute(file, "sigmas", r.verdict.sigmas);
+        numberAttribute(file, "beats_no_obstacle", r.verdict.beats ? 1 : 0);
+        stringAttribute(file, "verdict", verdictLine(st, r));
 
         const hsize_t P = r.points.size();
         hsize_t S = 0;
@@ -308,30 +302,23 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
                 failure[k * S + s] = it->second.failure;
             }
         }
-        doubles(file.id, "/points/value", {P}, value, "m",
+        doubles(file, "/points/value", {P}, value, "m",
                   "the searched parameter at each evaluated point, in the order evaluated; NaN = no obstacle");
-        strings(file.id, "/points/stage", {P}, stage, "grid, refine k, sharpen k, confirm or reference");
-        doubles(file.id, "/points/seed_index", {P}, seedIndex, "1",
+        strings(file, "/points/stage", {P}, stage, "grid, refine k, sharpen k, confirm or reference");
+        doubles(file, "/points/seed_index", {P}, seedIndex, "1",
                   "sample s of the point has the seed sampleSeed(run.seed, seed_index, s)");
-        doubles(file.id, "/points/aperture_over_d", {P}, aperture, "1", "smallest obstacle-wall gap A over d");
-        doubles(file.id, "/points/best", {P}, best, "1", "1 for the confirmed best obstacle");
-        doubles(file.id, "/flowrate/samples", {P, S}, samples, "1/s",
+        doubles(file, "/points/aperture_over_d", {P}, aperture, "1", "smallest obstacle-wall gap A over d");
+        doubles(file, "/points/best", {P}, best, "1", "1 for the confirmed best obstacle");
+        doubles(file, "/flowrate/samples", {P, S}, samples, "1/s",
                   "refills per second over [warmup, duration]; NaN for a failed sample or past the point's count");
-        doubles(file.id, "/flowrate/mean", {P}, mean, "1/s", "mean over the valid samples");
-        doubles(file.id, "/flowrate/stderr", {P}, stderror, "1/s", "sigma / sqrt(valid samples)");
-        doubles(file.id, "/flowrate/count", {P}, count, "1", "samples simulated at this point");
-        doubles(file.id, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on its thread");
-        doubles(file.id, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
-        strings(file.id, "/samples/failure", {P, S}, failure, "the guard's message where a sample failed");
-        numberAttribute(file.id, "complete", 1);
-        check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
-        closeChecked(file);
-        syncFinishedFile(partial);
-    } catch (const std::exception& ex) {
-        std::remove(partial.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + ex.what() + "; " + path + " is left as it was");
-    }
-    commitResults(partial, path);
+        doubles(file, "/flowrate/mean", {P}, mean, "1/s", "mean over the valid samples");
+        doubles(file, "/flowrate/stderr", {P}, stderror, "1/s", "sigma / sqrt(valid samples)");
+        doubles(file, "/flowrate/count", {P}, count, "1", "samples simulated at this point");
+        doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on its thread");
+        doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
+        strings(file, "/samples/failure", {P, S}, failure, "the guard's message where a sample failed");
+        numberAttribute(file, "complete", 1);
+    }), path);
 }
 
 // ---- optimize.md and the plot ----------------------------------------------

@@ -332,27 +332,30 @@ std::string folderOf(const std::string& path) {
 
 }  // namespace
 
-void syncFinishedFile(const std::string& path) { syncFile(path, O_RDONLY); }
-
-std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
+std::string hdf5::writePartialFile(const std::string& path, const std::function<void(hid_t file)>& write) {
     const std::string partial = path + ".partial";
     std::remove(partial.c_str());
     initHdf5();
-    const std::string untouched = "; " + path + " is left as it was";
     try {
         // On a throw, `file` is closed while unwinding, before the handler removes it.
         Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                     partial.c_str());
-        writeAll(file.id, e, r);
-        numberAttribute(file.id, "complete", 1.0);
+        write(file.id);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
         closeChecked(file);
-        syncFinishedFile(partial);
+        syncFile(partial, O_RDONLY);
     } catch (const std::exception& ex) {
         std::remove(partial.c_str());
-        throw std::runtime_error("cannot write " + path + ": " + ex.what() + untouched);
+        throw std::runtime_error("cannot write " + path + ": " + ex.what() + "; " + path + " is left as it was");
     }
     return partial;
+}
+
+std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
+    return writePartialFile(path, [&](hid_t file) {
+        writeAll(file, e, r);
+        numberAttribute(file, "complete", 1.0);
+    });
 }
 
 void commitResults(const std::string& partial, const std::string& path) {
@@ -392,7 +395,7 @@ void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {
         writeAnalysisGroup(file.id, analysis);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
         closeChecked(file);
-        syncFinishedFile(temporary);
+        syncFile(temporary, O_RDONLY);
     } catch (const std::exception& ex) {
         std::remove(temporary.c_str());
         throw std::runtime_error("cannot write /analysis into " + path + ": " + ex.what() + untouched);

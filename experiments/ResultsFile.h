@@ -26,9 +26,6 @@ void writeResults(const std::string& path, const Experiment& experiment,
 std::string writeResultsPartial(const std::string& path, const Experiment& experiment,
                                 const ExperimentResult& result);
 void commitResults(const std::string& partial, const std::string& path);
-// The finished, closed file at `path` onto the disk (fsync) before a rename
-// points at it. Throws std::runtime_error naming the file and the reason.
-void syncFinishedFile(const std::string& path);
 
 // Replaces /analysis in a complete results file (`hopperlab plot`): into a
 // copy beside it, synced and renamed over it, so a failure leaves the file
