@@ -26,14 +26,17 @@ int checkCommand(const CheckCommandArgs& args) {
     std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
     int labelWidth = 40;
     for (int k = 0; k < e.pointCount(); ++k) labelWidth = std::max(labelWidth, int(e.pointLabel(k).size()));
-    std::printf("%-*s %8s %7s %11s %11s %11s %9s\n", labelWidth, "point", "A (m)", "A/d", "t_c (s)", "dt (s)",
-                "steps", "capacity");
+    // A is the nominal aperture (to the walls' core lines), A_clear the gap
+    // to their surface; they differ by the wall thickness.
+    std::printf("%-*s %8s %7s %11s %11s %11s %11s %9s\n", labelWidth, "point", "A (m)", "A/d", "A_clear (m)",
+                "t_c (s)", "dt (s)", "steps", "capacity");
     for (int k = 0; k < e.pointCount(); ++k) {
         const SceneDef s = e.sceneAt(k);
         const Hopper hopper(s.hopper);
         const double dt = resolveTimeStep(s, e.run);
-        std::printf("%-*s %8.4f %7.3f %11.4g %11.4g %11lld %9d\n", labelWidth, e.pointLabel(k).c_str(),
-                    hopper.aperture(), hopper.aperture() / s.particles.diameter, sceneCollisionTime(s),
+        std::printf("%-*s %8.4f %7.3f %11.4f %11.4g %11.4g %11lld %9d\n", labelWidth, e.pointLabel(k).c_str(),
+                    hopper.aperture(), hopper.aperture() / s.particles.diameter, hopper.clearAperture(),
+                    sceneCollisionTime(s),
                     dt, stepsFor(e.run.duration, dt), placementCapacity(hopper, s.particles));
     }
     const double particleSteps = totalParticleSteps(e);

@@ -114,10 +114,13 @@ std::string Experiment::pointLabel(int index) const {
         if (!first) s << ", ";
         first = false;
         s << setting.parameter << " = ";
-        if (setting.value)
-            s << *setting.value;
-        else
+        const SceneParameter* p = findSceneParameter(setting.parameter);
+        if (!setting.value)
             s << "none";
+        else if (p && !p->word(*setting.value).empty())
+            s << p->word(*setting.value);
+        else
+            s << *setting.value;
     }
     return s.str();
 }

@@ -247,6 +247,26 @@ public:
         return v;
     }
 
+    // A scene parameter's value: a number checked by its rule, the index of
+    // one of its choices, or NaN for its unset word.
+    double parameter(const YAML::Node& n, const std::string& path, const SceneParameter& p) const {
+        if (p.rule == ValueRule::Choice) {
+            const std::string v = text(n, path);
+            std::string expected;
+            for (std::size_t k = 0; k < p.choices.size(); ++k) {
+                if (v == p.choices[k]) return double(k);
+                expected += std::string(k == 0 ? "" : k + 1 == p.choices.size() ? " or " : ", ") + "'" +
+                            p.choices[k] + "'";
+            }
+            fail(n, path, "expected " + expected + ", got '" + v + "'");
+        }
+        if (p.unsetWord && n.IsScalar() && n.Scalar() == p.unsetWord) {
+            marks[path] = markOf(n);
+            return NAN;
+        }
+        return checked(n, path, p.rule);
+    }
+
     long long integer(const YAML::Node& n, const std::string& path, long long lo,
                       long long hi) const {
         const double v = number(n, path);
@@ -294,7 +314,7 @@ void readSceneSection(const Reader& r, const YAML::Node& node, const std::string
     for (const auto& kv : node) {
         const std::string path = section + "." + kv.first.Scalar();
         const SceneParameter* p = findSceneParameter(path);
-        p->set(scene, r.checked(kv.second, "scene." + path, p->rule));
+        p->set(scene, r.parameter(kv.second, "scene." + path, *p));
     }
 }
 
@@ -307,13 +327,8 @@ void readScene(const Reader& r, const YAML::Node& node, SceneDef& scene) {
         if (key == "gravity") {
             scene.gravity = r.checked(kv.second, "scene.gravity", ValueRule::NonNegative);
         } else if (key == "refill") {
-            const std::string v = r.text(kv.second, "scene.refill");
-            if (v == "keep")
-                scene.refill = RefillMode::Keep;
-            else if (v == "rest")
-                scene.refill = RefillMode::Rest;
-            else
-                r.fail(kv.second, "scene.refill", "expected 'keep' or 'rest', got '" + v + "'");
+            const SceneParameter& p = *findSceneParameter("refill");
+            p.set(scene, r.parameter(kv.second, "scene.refill", p));
         } else if (key == "obstacle") {
             if (isNone(kv.second)) continue;
             scene.hopper.obstacle = ObstacleDef{};
@@ -394,12 +409,17 @@ SweepAxis readAxis(const Reader& r, const YAML::Node& node, const std::string& p
     const bool obstacleAxis = axis.parameter.rfind("obstacle.", 0) == 0;
     auto value = [&](const YAML::Node& v, const std::string& vpath) -> SweepValue {
         if (obstacleAxis && isNone(v)) return std::nullopt;
-        return r.checked(v, vpath, p->rule);
+        const double x = r.parameter(v, vpath, *p);
+        // A NaN value would read as "no obstacle" or a failed sample downstream.
+        if (std::isnan(x)) r.fail(v, vpath, "a sweep takes values, not '" + std::string(p->unsetWord) + "'");
+        return x;
     };
     const bool hasValues = bool(node["values"]);
     const bool hasRange = node["from"] || node["to"] || node["step"];
     if (hasValues == hasRange)
         r.fail(node, path, "give either 'values: [...]' or 'from', 'to' and 'step'");
+    if (hasRange && p->rule == ValueRule::Choice)
+        r.fail(node, path, "'" + axis.parameter + "' is a choice: give 'values: [...]' with its words");
     if (hasValues) {
         const YAML::Node& list = node["values"];
         if (!list.IsSequence()) r.fail(list, path + ".values", "expected a list of values");
@@ -869,12 +889,23 @@ void validatePoints(const Experiment& e) {
             auto [m, path] = blame({"hopper.neck_width", "box.width"}, k);
             r.fail(m, path, "the neck (" + std::to_string(h.neckWidth) + " m) must be narrower than the box");
         }
-        if (s.particles.diameter * (1.0 + s.particles.polydispersity) >= h.neckWidth) {
+        const double widest = s.particles.diameter * (1.0 + s.particles.polydispersity);
+        if (widest >= h.neckWidth) {
             auto [m, path] = blame({"particles.diameter", "hopper.neck_width"}, k);
             r.fail(m, path, "a disc of diameter " + std::to_string(s.particles.diameter) +
                                 " m cannot pass a neck of " + std::to_string(h.neckWidth) + " m");
         }
         const Hopper hopper(h);
+        // Thick walls narrow every gap by their radius: the clear gap must
+        // still pass the widest disc.
+        if (h.wallThickness > 0.0 && hopper.clearAperture() < widest) {
+            auto [m, path] = blame({"hopper.wall_thickness"}, k);
+            std::ostringstream msg;
+            msg << "walls of thickness r_w = " << h.wallThickness << " m leave a clear "
+                << (h.obstacle ? "aperture" : "neck") << " of " << hopper.clearAperture()
+                << " m, narrower than a disc (" << widest << " m)";
+            r.fail(m, path, msg.str());
+        }
         if (h.obstacle) {
             if (h.obstacle->height + 0.5 * h.obstacle->diameter >= 0.5 * h.boxHeight) {
                 auto [m, path] = blame({"obstacle.height", "obstacle.diameter", "obstacle"}, k);
@@ -948,12 +979,15 @@ std::string resolvedYaml(const Experiment& e) {
             open = true;
         }
         section = sec;
-        out << YAML::Key << (sec.empty() ? path : path.substr(dot + 1)) << YAML::Value
-            << YAML::Precision(12) << p.get(e.scene);
+        out << YAML::Key << (sec.empty() ? path : path.substr(dot + 1)) << YAML::Value;
+        const double v = p.get(e.scene);
+        if (!p.word(v).empty())
+            out << p.word(v);
+        else
+            out << YAML::Precision(12) << v;
     }
     if (open) out << YAML::EndMap;
     if (!e.scene.hopper.obstacle) out << YAML::Key << "obstacle" << YAML::Value << "none";
-    out << YAML::Key << "refill" << YAML::Value << (e.scene.refill == RefillMode::Keep ? "keep" : "rest");
     out << YAML::EndMap;
     out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "duration" << YAML::Value << e.run.duration;
@@ -974,11 +1008,14 @@ std::string resolvedYaml(const Experiment& e) {
         auto axis = [&](const SweepAxis& a) {
             out << YAML::BeginMap << YAML::Key << "parameter" << YAML::Value << a.parameter;
             out << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            const SceneParameter* p = findSceneParameter(a.parameter);
             for (const SweepValue& v : a.values) {
-                if (v)
-                    out << *v;
-                else
+                if (!v)
                     out << "none";
+                else if (p && !p->word(*v).empty())
+                    out << p->word(*v);
+                else
+                    out << *v;
             }
             out << YAML::EndSeq << YAML::EndMap;
         };

@@ -37,6 +37,7 @@ render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const st
             if (std::max(y0, y1) < 0.0 || std::min(y0, y1) > Ly) continue;
             f.walls.push_back({s.a.x, y0, s.b.x, y1});
         }
+    f.wallRadius = hopper.def().wallThickness;
     if (const auto& o = hopper.boundary().obstacle) f.obstacles.push_back({o->centre.x, o->centre.y, o->radius});
     const Particles& p = world.particles();
     f.x = p.x;

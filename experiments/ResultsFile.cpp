@@ -180,7 +180,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
         members.push_back(m);
     }
     std::vector<std::string> labels;
-    std::vector<double> dt, aperture, apertureOverD, mean, stderror, valid, density, velocity, J;
+    std::vector<double> dt, aperture, clearAperture, apertureOverD, mean, stderror, valid, density, velocity, J;
     std::vector<double> qs(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
     std::vector<double> bandRho(P * S * K, NAN), bandV(P * S * K, NAN);
     std::vector<std::string> failure(P * S);
@@ -190,6 +190,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
         labels.push_back(p.label);
         dt.push_back(p.dt);
         aperture.push_back(p.aperture);
+        clearAperture.push_back(p.clearAperture);
         apertureOverD.push_back(p.aperture / p.scene.particles.diameter);
         mean.push_back(s.flowrate.mean);
         stderror.push_back(s.flowrate.stderror);
@@ -214,7 +215,10 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     strings(file, "/points/member", {P}, members,
             "the parameter of the union member each point belongs to (several: comma-separated; empty without union)");
     doubles(file, "/dt", {P}, dt, "s", "time step of each point");
-    doubles(file, "/aperture", {P}, aperture, "m", "smallest gap between obstacle and wall (neck width without obstacle)");
+    doubles(file, "/aperture", {P}, aperture, "m",
+            "nominal aperture A: smallest gap between the obstacle's surface and a wall's core line (neck width W without obstacle)");
+    doubles(file, "/aperture_clear", {P}, clearAperture, "m",
+            "clear aperture: the same gap to the walls' surface, A - r_w (W - 2 r_w without obstacle)");
     doubles(file, "/aperture_over_d", {P}, apertureOverD, "1", "aperture divided by the particle diameter");
     doubles(file, "/flowrate/samples", {P, S}, qs, "1/s", "refills per second over the measured window; NaN for a failed sample");
     doubles(file, "/flowrate/mean", {P}, mean, "1/s", "mean flowrate over the valid samples");

@@ -112,7 +112,9 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
         PointResult p;
         p.scene = e.sceneAt(k);
         p.label = e.pointLabel(k);
-        p.aperture = Hopper(p.scene.hopper).aperture();
+        const Hopper hopper(p.scene.hopper);
+        p.aperture = hopper.aperture();
+        p.clearAperture = hopper.clearAperture();
         p.dt = resolveTimeStep(p.scene, e.run);
         p.samples.resize(samples);
         result.points.push_back(std::move(p));

@@ -10,7 +10,8 @@ namespace hopperlab {
 struct PointResult {
     SceneDef scene;
     std::string label;
-    double aperture = 0.0;  // m
+    double aperture = 0.0;       // nominal A (to the walls' core lines), m
+    double clearAperture = 0.0;  // to the walls' surface (A - r_w), m
     double dt = 0.0;        // s
     std::vector<SampleResult> samples;
 };

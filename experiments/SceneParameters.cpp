@@ -32,6 +32,9 @@ const std::vector<SceneParameter>& sceneParameters() {
         {"hopper.angle", "hopper angle θ", "θ", "deg", ValueRule::Angle,
          [](SceneDef& s, double v) { s.hopper.angleDeg = v; },
          [](const SceneDef& s) { return s.hopper.angleDeg; }},
+        {"hopper.wall_thickness", "wall thickness r_w", "r_w", "m", ValueRule::NonNegative,
+         [](SceneDef& s, double v) { s.hopper.wallThickness = v; },
+         [](const SceneDef& s) { return s.hopper.wallThickness; }},
         {"obstacle.diameter", "obstacle diameter D", "D", "m", ValueRule::Positive,
          [](SceneDef& s, double v) { obstacleOf(s).diameter = v; },
          [](const SceneDef& s) { return obstacleValue(s, &ObstacleDef::diameter); }},
@@ -65,9 +68,25 @@ const std::vector<SceneParameter>& sceneParameters() {
         {"contact.gamma_t", "tangential damping γt", "γt", "1/s", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.contact.gammaT = v; },
          [](const SceneDef& s) { return s.contact.gammaT; }},
+        {"contact.wall_friction", "wall friction coefficient μ_w", "μ_w", "", ValueRule::NonNegative,
+         [](SceneDef& s, double v) {
+             if (std::isnan(v))
+                 s.contact.wallFriction.reset();
+             else
+                 s.contact.wallFriction = v;
+         },
+         [](const SceneDef& s) { return s.contact.wallFriction.value_or(NAN); }, {}, "same"},
+        {"contact.damping_mass", "damping mass", "damping mass", "", ValueRule::Choice,
+         [](SceneDef& s, double v) { s.contact.dampingMass = v == 0.0 ? DampingMass::Effective : DampingMass::Particle; },
+         [](const SceneDef& s) { return s.contact.dampingMass == DampingMass::Effective ? 0.0 : 1.0; },
+         {"effective", "particle"}},
         {"gravity", "gravity g", "g", "m/s^2", ValueRule::NonNegative,
          [](SceneDef& s, double v) { s.gravity = v; },
          [](const SceneDef& s) { return s.gravity; }},
+        {"refill", "refill", "refill", "", ValueRule::Choice,
+         [](SceneDef& s, double v) { s.refill = v == 0.0 ? RefillMode::Keep : RefillMode::Rest; },
+         [](const SceneDef& s) { return s.refill == RefillMode::Keep ? 0.0 : 1.0; },
+         {"keep", "rest"}},
     };
     return table;
 }
@@ -78,11 +97,19 @@ const SceneParameter* findSceneParameter(const std::string& path) {
     return nullptr;
 }
 
+std::string SceneParameter::word(double value) const {
+    if (std::isnan(value) && unsetWord) return unsetWord;
+    if (rule == ValueRule::Choice && value >= 0.0 && value < double(choices.size())) return choices[std::size_t(value)];
+    return "";
+}
+
 std::string captionFor(const std::string& path, const std::optional<double>& value) {
     if (!value) return "no obstacle";
     const SceneParameter* p = findSceneParameter(path);
     std::ostringstream s;
-    s << (p ? p->symbol : path.c_str()) << " = " << *value;
+    s << (p ? p->symbol : path.c_str()) << " = ";
+    if (p && !p->word(*value).empty()) return s.str() + p->word(*value);
+    s << *value;
     const std::string unit = p ? p->unit : "";
     if (unit == "deg")
         s << "°";
@@ -113,6 +140,8 @@ std::string checkValue(ValueRule rule, double v) {
                                                                : "a whole number from 1 to 10000000";
         case ValueRule::Fraction:
             return v >= 0.0 && v < 1.0 ? "" : "a fraction in [0, 1)";
+        case ValueRule::Choice:
+            return v >= 0.0 && v == std::floor(v) ? "" : "one of the named choices";
     }
     return "a valid value";
 }

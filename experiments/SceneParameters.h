@@ -16,6 +16,7 @@ enum class ValueRule {
     Angle,             // in (0, 90) degrees
     Count,             // integer >= 1
     Fraction,          // in [0, 1)
+    Choice,            // one of SceneParameter::choices, stored as its index
 };
 
 struct SceneParameter {
@@ -26,6 +27,14 @@ struct SceneParameter {
     ValueRule rule;
     void (*set)(SceneDef&, double);
     double (*get)(const SceneDef&);
+    // ValueRule::Choice: the YAML words, in the order of their index.
+    std::vector<const char*> choices = {};
+    // A word that leaves the field unset (get() is NaN, set(NaN) unsets it),
+    // so it follows another field: `wall_friction: same` follows friction.
+    const char* unsetWord = nullptr;
+
+    // The YAML text of a value: a choice's word, the unset word, or "".
+    std::string word(double value) const;
 };
 
 const std::vector<SceneParameter>& sceneParameters();

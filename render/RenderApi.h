@@ -42,7 +42,8 @@ struct Disc {
 struct SnapshotFrame {
     double boxWidth = 12.0;
     double boxHeight = 32.0;
-    std::vector<Segment> walls;    // hopper and side walls, drawn as thick dark lines
+    std::vector<Segment> walls;    // hopper and side walls (core lines), drawn as thick dark lines
+    double wallRadius = 0.0;       // m: a thick wall is drawn as its capsule, 2 r_w wide
     std::vector<Disc> obstacles;   // drawn as grey discs
     std::vector<double> x, y, radius, speed;
     double time = 0.0;             // shown as "t = 20.0 s"

@@ -85,7 +85,7 @@ void drawScene(Canvas& canvas, const SnapshotFrame& frame, const SceneRect& scen
     }
     // Walls keep their full thickness where they run along the side edges
     // but stop at the periodic edges, where the box continues.
-    const double wallWidth = std::max(3.0, 0.1 * s);
+    const double wallWidth = std::max({3.0, 0.1 * s, 2.0 * frame.wallRadius * s});
     canvas.setClip({box.left - wallWidth, box.top, box.right + wallWidth, box.bottom});
     for (const Segment& wall : frame.walls) {
         canvas.line(toPixels(wall.x0, wall.y0), toPixels(wall.x1, wall.y1), wallWidth, kInk, Cap::Round);

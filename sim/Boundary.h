@@ -18,15 +18,22 @@ namespace hopperlab {
 // centre lies in the wedge beyond both its segments. Concave corners (the
 // hopper meeting a side wall, as seen from inside) need no corner feature,
 // because there the two segments already cover every interior point.
+//
+// A wall may have a thickness: it is then the capsule of radius `radius`
+// around its core segment, and a corner is rounded with the same radius, so a
+// disc of radius r touches it where its centre comes within r + radius of the
+// core (the walls of a spheropolygon DEM).
 struct WallSegment {
     Vec2 a;
     Vec2 b;
+    double radius = 0.0;
 };
 
 struct WallCorner {
     Vec2 point;
     Vec2 edge1;  // unit vectors from the corner along its two segments
     Vec2 edge2;
+    double radius = 0.0;
 };
 
 struct ObstacleDisc {
@@ -58,7 +65,8 @@ inline SegmentProjection projectOnSegment(Vec2 p, const WallSegment& s) {
     return {s.a + tc * ab, t};
 }
 
-// Distance from p to the nearest point of any segment or corner of the walls.
+// Distance from p to the nearest point of the walls' surface (their core
+// segments and corners, less their radius; negative inside a thick wall).
 double distanceToWalls(Vec2 p, const Boundary& boundary);
 
 }  // namespace hopperlab

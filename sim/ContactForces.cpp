@@ -9,8 +9,9 @@ namespace hopperlab {
 
 namespace {
 
-// Disc i against a fixed feature (wall, corner, obstacle): m_eff = m_i and
-// the feature does not move. n points from the feature into the disc.
+// Disc i against a fixed feature (wall, corner, obstacle): m_eff = m_i, which
+// is also the particle's own mass, so both damping-mass readings agree; the
+// feature does not move. n points from the feature into the disc.
 template <bool Friction>
 inline void featureContact(Particles& p, int i, double nx, double ny, double overlap,
                            const HookeHistoryLaw& law, double dt, double* xi) {
@@ -59,9 +60,10 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
         const double smaller = std::min(radius[i], radius[j]);
         if (overlap > worst * smaller) worst = overlap / smaller;
         const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+        const double mdamp = law.dampingMass(mass[i], mass[j], meff);
         const double rvx = vx[i] - vx[j], rvy = vy[i] - vy[j];
         const double vn = rvx * nx + rvy * ny;
-        const double fn = law.normalForce(overlap, vn, meff);
+        const double fn = law.normalForce(overlap, vn, mdamp);
         double ft = 0.0;
         const double tx = -ny, ty = nx;
         if constexpr (Friction) {
@@ -69,7 +71,7 @@ double pairLoop(Particles& p, PairContacts& pairs, const HookeHistoryLaw& law, d
             // (v_i - v_j).t - (r_i w_i + r_j w_j).
             const double vt =
                 rvx * tx + rvy * ty - (radius[i] * omega[i] + radius[j] * omega[j]);
-            ft = law.tangentialForce(fn, vt, meff, dt, xi[k]);
+            ft = law.tangentialForce(fn, vt, mdamp, dt, xi[k]);
         }
         const double cfx = fn * nx + ft * tx, cfy = fn * ny + ft * ty;
         fx[i] += cfx;

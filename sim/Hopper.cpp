@@ -41,6 +41,8 @@ Hopper::Hopper(const HopperDef& def)
     : def_(def), tanAngle_(std::tan(def.angleDeg * M_PI / 180.0)) {
     addSide(def_, tanAngle_, -1, boundary_);
     addSide(def_, tanAngle_, +1, boundary_);
+    for (WallSegment& s : boundary_.segments) s.radius = def_.wallThickness;
+    for (WallCorner& c : boundary_.corners) c.radius = def_.wallThickness;
     if (def_.obstacle) {
         boundary_.obstacle = ObstacleDisc{{centreX(), neckHeight() + def_.obstacle->height},
                                           0.5 * def_.obstacle->diameter};
@@ -57,7 +59,7 @@ double Hopper::halfWidthAt(double y) const {
 bool Hopper::inside(Vec2 p, double margin) const {
     if (std::fabs(p.x - centreX()) > halfWidthAt(p.y)) return false;
     if (insideObstacle(p, margin)) return false;
-    if (margin <= 0.0) return true;
+    if (margin <= 0.0 && def_.wallThickness <= 0.0) return true;
     const double Ly = def_.boxHeight;
     for (double shift : {0.0, Ly, -Ly})
         if (distanceToWalls({p.x, p.y + shift}, boundary_) < margin) return false;
@@ -72,7 +74,13 @@ bool Hopper::insideObstacle(Vec2 p, double margin) const {
 double Hopper::aperture() const {
     if (!boundary_.obstacle) return def_.neckWidth;
     const ObstacleDisc& o = *boundary_.obstacle;
-    return distanceToWalls(o.centre, boundary_) - o.radius;
+    // Every wall has the same radius, so the nearest core is the nearest surface.
+    return distanceToWalls(o.centre, boundary_) + def_.wallThickness - o.radius;
+}
+
+double Hopper::clearAperture() const {
+    if (!boundary_.obstacle) return def_.neckWidth - 2.0 * def_.wallThickness;
+    return aperture() - def_.wallThickness;
 }
 
 }  // namespace hopperlab

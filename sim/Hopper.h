@@ -23,13 +23,17 @@ public:
     // Half-width of the interior at height y (y taken modulo the period).
     double halfWidthAt(double y) const;
     // Is p inside the hopper and outside the obstacle, with a clearance
-    // `margin` from every wall (margin 0: the interior itself)?
+    // `margin` from every wall's surface (margin 0: the interior itself)?
     bool inside(Vec2 p, double margin = 0.0) const;
     bool insideObstacle(Vec2 p, double margin = 0.0) const;
 
-    // Aperture A: the smallest gap between the obstacle's surface and any
-    // wall (SPEC section 1). Without an obstacle, the neck width.
+    // Nominal aperture A: the smallest gap between the obstacle's surface and
+    // the core line of any wall (sim/README.md, "Geometry"); without an
+    // obstacle, the neck width W. This is the A of A/d.
     double aperture() const;
+    // Clear aperture: the same gap to the walls' surface, A - r_w (W - 2 r_w
+    // without an obstacle); equal to A for thin walls.
+    double clearAperture() const;
 
 private:
     HopperDef def_;

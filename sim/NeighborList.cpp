@@ -198,8 +198,9 @@ void NeighborList::buildFeatures(const Particles& p, const Boundary& boundary) {
         lowest = std::min(lowest, y0);
         highest = std::max(highest, y1);
     };
-    for (const WallSegment& w : boundary.segments) cover(std::min(w.a.y, w.b.y), std::max(w.a.y, w.b.y));
-    for (const WallCorner& c : boundary.corners) cover(c.point.y, c.point.y);
+    for (const WallSegment& w : boundary.segments)
+        cover(std::min(w.a.y, w.b.y) - w.radius, std::max(w.a.y, w.b.y) + w.radius);
+    for (const WallCorner& c : boundary.corners) cover(c.point.y - c.radius, c.point.y + c.radius);
     if (boundary.obstacle)
         cover(boundary.obstacle->centre.y - boundary.obstacle->radius,
               boundary.obstacle->centre.y + boundary.obstacle->radius);
@@ -215,10 +216,11 @@ void NeighborList::buildFeatures(const Particles& p, const Boundary& boundary) {
                 list.shiftY.push_back(shift);
             };
             for (int f = 0; f < int(boundary.segments.size()); ++f)
-                if (norm(c - projectOnSegment(c, boundary.segments[f]).closest) < reach)
+                if (norm(c - projectOnSegment(c, boundary.segments[f]).closest) <
+                    reach + boundary.segments[f].radius)
                     add(segments, f);
             for (int f = 0; f < int(boundary.corners.size()); ++f)
-                if (norm(c - boundary.corners[f].point) < reach) add(corners, f);
+                if (norm(c - boundary.corners[f].point) < reach + boundary.corners[f].radius) add(corners, f);
             if (boundary.obstacle &&
                 norm(c - boundary.obstacle->centre) < reach + boundary.obstacle->radius)
                 add(obstacle, 0);

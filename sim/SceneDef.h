@@ -18,6 +18,10 @@ struct HopperDef {
     double boxHeight = 32.0;  // Ly, m (the y-period)
     double neckWidth = 2.0;   // W, m
     double angleDeg = 30.0;   // theta, from the vertical
+    // r_w, m: every wall is a capsule of this radius around its core segment
+    // (the walls of a spheropolygon DEM). The neck width W and the hopper
+    // angle describe the core lines; the clear neck is W - 2 r_w.
+    double wallThickness = 0.0;
     std::optional<ObstacleDef> obstacle = ObstacleDef{};
 };
 
@@ -30,14 +34,26 @@ struct ParticleDef {
     double polydispersity = 0.0;
 };
 
+// Which mass multiplies the damping rates in a disc-disc dashpot.
+enum class DampingMass {
+    Effective,  // m_eff = m_i m_j / (m_i + m_j), as LAMMPS gran/hooke/history
+    Particle,   // the disc's own mass: (m_i + m_j) / 2, so the pair forces stay
+                // equal and opposite; = m for equal discs, twice m_eff
+};
+
 // Linear spring-dashpot normal force plus Cundall-Strack tangential spring
 // with Coulomb cap: LAMMPS gran/hooke/history with the same symbols.
 struct ContactDef {
     double kn = 1e8;          // N/m
     double ktOverKn = 0.1;    // kt = ktOverKn * kn
-    double friction = 0.2;    // mu
+    double friction = 0.2;    // mu, between discs (and with the walls unless wallFriction is set)
     double gammaN = 800.0;    // 1/s, normal damping rate
     double gammaT = 80.0;     // 1/s, tangential damping rate
+    // mu between a disc and a wall, corner or the obstacle; unset: friction.
+    std::optional<double> wallFriction;
+    DampingMass dampingMass = DampingMass::Effective;
+
+    double wallFrictionValue() const { return wallFriction.value_or(friction); }
 };
 
 enum class RefillMode {

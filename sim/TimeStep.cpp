@@ -1,5 +1,7 @@
 #include "TimeStep.h"
 
+#include <algorithm>
+
 #include "ContactLaw.h"
 
 namespace hopperlab {
@@ -8,7 +10,12 @@ double sceneCollisionTime(const SceneDef& scene) {
     const ParticleDef& p = scene.particles;
     const double shrink = 1.0 - p.polydispersity;
     const double lightest = p.mass * shrink * shrink;
-    return collisionTime(scene.contact, 0.5 * lightest);
+    const double meff = 0.5 * lightest;
+    if (scene.contact.dampingMass == DampingMass::Effective) return collisionTime(scene.contact, meff);
+    // The particle's mass damps the pair twice as hard as m_eff does, which
+    // lengthens its collision; a disc on a wall (m_eff = m_damp = m) may then be
+    // the shorter one.
+    return std::min(collisionTime(scene.contact, meff, lightest), collisionTime(scene.contact, lightest));
 }
 
 double resolveTimeStep(const SceneDef& scene, const RunDef& run) {

@@ -5,7 +5,7 @@ namespace hopperlab {
 
 // The binary collision time of the stiffest contact in the scene: the pair of
 // the two lightest discs (m_eff = m_min / 2) is stiffer than any disc-wall
-// contact (m_eff = m).
+// contact (m_eff = m); with the particle damping mass, the shorter of the two.
 double sceneCollisionTime(const SceneDef& scene);
 
 // dt: the explicit value, or dtFraction * t_c for `dt: auto`.

@@ -22,6 +22,8 @@ World::World(const WorldDef& def, Boundary boundary, Particles particles)
       boundary_(std::move(boundary)),
       particles_(std::move(particles)),
       law_(HookeHistoryLaw::fromDef(def.contact)),
+      wallLaw_(HookeHistoryLaw::wallFromDef(def.contact)),
+      rotates_(law_.friction || wallLaw_.friction),
       neighbors_(def.boxWidth, def.periodY, def.skinOverRadius * largestRadius(particles_)),
       wraps_(particles_.size(), 0.0) {
     resetForces();
@@ -42,11 +44,11 @@ void World::computeForces() {
         p.fx[i] = p.mass[i] * def_.gravityX;
         p.fy[i] = p.mass[i] * def_.gravityY;
     }
-    if (law_.friction) std::fill(p.torque.begin(), p.torque.end(), 0.0);
+    if (rotates_) std::fill(p.torque.begin(), p.torque.end(), 0.0);
     double worst = addPairForces(p, neighbors_.pairs, law_, def_.periodY, def_.dt);
-    worst = std::max(worst, addSegmentForces(p, neighbors_.segments, boundary_, law_, def_.dt));
-    worst = std::max(worst, addCornerForces(p, neighbors_.corners, boundary_, law_, def_.dt));
-    worst = std::max(worst, addObstacleForces(p, neighbors_.obstacle, boundary_, law_, def_.dt));
+    worst = std::max(worst, addSegmentForces(p, neighbors_.segments, boundary_, wallLaw_, def_.dt));
+    worst = std::max(worst, addCornerForces(p, neighbors_.corners, boundary_, wallLaw_, def_.dt));
+    worst = std::max(worst, addObstacleForces(p, neighbors_.obstacle, boundary_, wallLaw_, def_.dt));
     maxOverlapFraction_ = worst;
 }
 
@@ -59,7 +61,7 @@ void World::halfKick() {
     const double* __restrict fx = p.fx.data();
     const double* __restrict fy = p.fy.data();
     const double* __restrict invMass = p.invMass.data();
-    if (law_.friction) {
+    if (rotates_) {
         double* __restrict omega = p.omega.data();
         const double* __restrict torque = p.torque.data();
         const double* __restrict invInertia = p.invInertia.data();
@@ -100,7 +102,7 @@ double World::kickDriftRefill() {
         lowest = std::min(lowest, y[i]);
         highest = std::max(highest, y[i]);
     }
-    if (law_.friction) {
+    if (rotates_) {
         double* __restrict omega = p.omega.data();
         const double* __restrict torque = p.torque.data();
         const double* __restrict invInertia = p.invInertia.data();
@@ -143,7 +145,7 @@ void World::rebuildNeighbors() {
                          rebuildsSinceSort_ % def_.sortEveryRebuilds == 0;
     if (sortNow) sortSpatially();
     ++rebuildsSinceSort_;
-    neighbors_.rebuild(particles_, boundary_, law_.friction);
+    neighbors_.rebuild(particles_, boundary_, rotates_);
     travelBound_ = 0.0;
 }
 
@@ -231,7 +233,7 @@ double World::contactEnergy() const {
     // A wall spring is stored only while its contact is closed (or just
     // opened, before the next force evaluation drops it): all of them count.
     double wallSprings = 0.0;
-    if (law_.friction)
+    if (wallLaw_.friction)
         for (const FeatureContacts* c : {&neighbors_.segments, &neighbors_.corners, &neighbors_.obstacle})
             for (double xi : c->xi) wallSprings += 0.5 * kt * xi * xi;
     forEachClosedContact(

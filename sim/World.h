@@ -111,7 +111,9 @@ private:
     WorldDef def_;
     Boundary boundary_;
     Particles particles_;
-    HookeHistoryLaw law_;
+    HookeHistoryLaw law_;      // between discs
+    HookeHistoryLaw wallLaw_;  // between a disc and the walls, corners and obstacle
+    bool rotates_;             // either law has friction: torques, spins and springs are kept
     NeighborList neighbors_;
     std::unique_ptr<GearIntegrator> gear_;
     long long steps_ = 0;

@@ -16,7 +16,9 @@ add_executable(sim_tests
   physics/DefaultSampleTest.cpp
   physics/ExtremeScenesTest.cpp
   physics/SpatialOrderTest.cpp
-  physics/ContactCensusTest.cpp)
+  physics/ContactCensusTest.cpp
+  physics/ThickWallTest.cpp
+  physics/ContactOptionsTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -34,6 +36,7 @@ add_executable(experiment_tests
   experiments/MpiTest.cpp
   experiments/OptimizeTest.cpp
   experiments/CostProbeTest.cpp
+  experiments/SceneOptionsTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -61,7 +61,7 @@ run: {duration: 20, warmup: 2, dt: 1e-5, samples: 4, seed: 7, band: {half_height
 
 TEST(Loader, UnknownKeyNamesFileLineColumnAndPath) {
     EXPECT_EQ(errorOf("scene:\n  hopper:\n    angel: 30\n"),
-              "bad.yaml:3:5: scene.hopper.angel: unknown key; expected one of neck_width, angle");
+              "bad.yaml:3:5: scene.hopper.angel: unknown key; expected one of neck_width, angle, wall_thickness");
 }
 
 TEST(Loader, WrongTypeIsRejected) {
