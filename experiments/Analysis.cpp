@@ -86,6 +86,12 @@ bool OptimumSummary::beatsNoObstacle() const {
                                           std::isfinite(noObstacleError) ? noObstacleError : 0.0);
 }
 
+bool OptimumSummary::peakBeatsNoObstacle(const LocalPeak& peak) const {
+    return std::isfinite(noObstacle) &&
+           peak.value - noObstacle > std::hypot(std::isfinite(peak.valueError) ? peak.valueError : 0.0,
+                                                std::isfinite(noObstacleError) ? noObstacleError : 0.0);
+}
+
 std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
     const Experiment& e = r.experiment;
     const std::vector<std::string> parameters = e.sweptParameters();
@@ -142,6 +148,7 @@ std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
                     q.emplace_back(r.flowrateSamples.begin() + std::size_t(k) * r.samples,
                                    r.flowrateSamples.begin() + std::size_t(k + 1) * r.samples);
                 }
+                s.localPeaks = findLocalPeaks(x, q, kOptimumResamples);
                 const PeakEstimate peak = estimatePeak(x, q, kOptimumResamples);
                 if (peak.ok) {
                     s.best = peak.value;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Fits.h"
+#include "LocalPeaks.h"
 #include "Statistics.h"
 #include "StoredResults.h"
 
@@ -54,6 +55,11 @@ struct OptimumSummary {
     bool interior = false;    // false: the best value sits at an end of the range
     // Does the best obstacle beat no obstacle by more than the combined error?
     bool beatsNoObstacle() const;
+    // Every local maximum of the curve's means (findLocalPeaks), ascending in x.
+    std::vector<LocalPeak> localPeaks;
+    // Does this peak's flowrate beat no obstacle by more than the combined
+    // standard error sqrt(se_peak^2 + se_none^2)?
+    bool peakBeatsNoObstacle(const LocalPeak& peak) const;
 };
 
 // Continuous three-zone linear fits with fitted breakpoints of the band's

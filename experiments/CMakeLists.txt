@@ -13,6 +13,7 @@ add_library(hopperlab_experiments STATIC
   Experiment.cpp
   ExperimentLoader.cpp
   Fits.cpp
+  LocalPeaks.cpp
   FrameCapture.cpp
   Optimize.cpp
   PlotFigures.cpp

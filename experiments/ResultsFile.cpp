@@ -31,6 +31,39 @@ std::string perUnitOf(const std::string& quantityUnit, const std::string& parame
     return unit.empty() ? quantityUnit : quantityUnit + " per " + unit;
 }
 
+// /analysis/local_peaks: one row per local maximum of every optimum curve,
+// the row of /analysis/optimum it belongs to in `optimum`.
+void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
+    std::vector<double> row, location, locationError, value, valueError, prominence, prominenceError, significant,
+        beats;
+    for (std::size_t k = 0; k < a.optima.size(); ++k)
+        for (const LocalPeak& p : a.optima[k].localPeaks) {
+            row.push_back(double(k));
+            location.push_back(p.location);
+            locationError.push_back(p.locationError);
+            value.push_back(p.value);
+            valueError.push_back(p.valueError);
+            prominence.push_back(p.prominence);
+            prominenceError.push_back(p.prominenceError);
+            significant.push_back(p.significant() ? 1.0 : 0.0);
+            beats.push_back(a.optima[k].peakBeatsNoObstacle(p) ? 1.0 : 0.0);
+        }
+    const std::string at = "/analysis/local_peaks";
+    const hsize_t L = row.size();
+    doubles(file, at + "/optimum", {L}, row, "1", "the row of /analysis/optimum (the curve) this peak lies on");
+    doubles(file, at + "/value", {L}, location, "m", "where the peak lies: the vertex of the parabola through it and its two neighbours");
+    doubles(file, at + "/value_stderr", {L}, locationError, "m", "its spread over bootstrap resamples of the samples");
+    doubles(file, at + "/flowrate", {L}, value, "1/s", "the peak point's mean flowrate");
+    doubles(file, at + "/flowrate_stderr", {L}, valueError, "1/s", "its spread over bootstrap resamples");
+    doubles(file, at + "/prominence", {L}, prominence, "1/s", "height above the higher of its two neighbours");
+    doubles(file, at + "/prominence_stderr", {L}, prominenceError, "1/s", "its spread over bootstrap resamples");
+    doubles(file, at + "/significant", {L}, significant, "1", "1: prominence above twice its error");
+    doubles(file, at + "/beats_none", {L}, beats, "1",
+            "1: the peak's flowrate exceeds the no-obstacle one by more than the combined standard error");
+    groupDescription(file, at, "every local maximum of the flowrate along each optimum curve (a point above both "
+                               "neighbours; the ends are never peaks), chosen from the same samples that measure it");
+}
+
 // /analysis: the fits and optima of analyzeResults (README, "Results
 // file"), as tables: one row per fitted group, its swept values under
 // sweep/<parameter>.
@@ -96,6 +129,7 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
         doubles(file, at + "/points", {G}, points, "1", "obstacle points the optimum is taken over");
         groupDescription(file, at, "the best flowrate over an obstacle dimension, one row per group of points; "
                                    "errors from " + std::to_string(kOptimumResamples) + " bootstrap resamples of the samples");
+        writeLocalPeaks(file, a);
     }
     for (const ZoneAnalysis& z : a.zones)
         for (const auto& [fits, name, unit] : {std::tuple{&z.velocity, "velocity", "m/s"}, std::tuple{&z.density, "density", "1/m^2"}}) {

@@ -45,6 +45,29 @@ std::string symbolOf(const std::string& parameter) {
     return p ? p->symbol : parameter;
 }
 
+// Every local flowrate peak of every optimum curve, beside the global best.
+void writeLocalPeaks(std::ofstream& md, const std::vector<OptimumSummary>& optima) {
+    bool any = false;
+    for (const OptimumSummary& s : optima) any = any || !s.localPeaks.empty();
+    if (!any) return;
+    md << "\n## Local flowrate peaks\n\n"
+          "Every point whose mean flowrate is above both its neighbours' (the ends of a scan are never peaks). "
+          "Where: the vertex of the parabola through the three points; prominence: the height above the higher "
+          "neighbour; errors: spread over "
+       << kOptimumResamples
+       << " bootstrap resamples. \"significant\": prominence above twice its error. \"beats\": the peak's "
+          "flowrate exceeds no obstacle by more than the combined standard error. The peak is chosen from the "
+          "samples that measure it, so its height is biased upward; re-measure it with fresh seeds.\n\n"
+          "| group | over | held | where | Q at the peak (1/s) | prominence (1/s) | significant? | beats no obstacle? |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const OptimumSummary& s : optima)
+        for (const LocalPeak& p : s.localPeaks)
+            md << "| " << s.group << " | " << symbolOf(s.parameter) << " | " << (s.held.empty() ? "-" : s.held)
+               << " | " << withError(p.location, p.locationError, "%.3f") << " " << unitOf(s.parameter) << " | "
+               << withError(p.value, p.valueError) << " | " << withError(p.prominence, p.prominenceError) << " | "
+               << (p.significant() ? "yes" : "no") << " | " << (s.peakBeatsNoObstacle(p) ? "yes" : "no") << " |\n";
+}
+
 void writeOptima(std::ofstream& md, const std::vector<OptimumSummary>& optima) {
     if (optima.empty()) return;
     md << "\n## Optimum obstacle\n\n"
@@ -190,6 +213,7 @@ std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, con
        << ", seed " << e.run.seed << ". Errors are standard errors over samples unless said. The numbers below are "
           "also in results.h5 under /analysis.\n";
     writeOptima(md, a.optima);
+    writeLocalPeaks(md, a.optima);
     writeZones(md, a.zones);
     writeCriticalDensity(md, a.velocityDensity);
     writeFigures(md, e, figures, outDir);

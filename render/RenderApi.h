@@ -3,7 +3,7 @@
 //
 // The renderer lives in a separately loaded module (libhopperlab_render.so)
 // so that a run which asks for no figure loads no GL library and creates no
-// GL context (SPEC section 5). Callers get the function table below through
+// GL context (sim/README.md; only figures need it). Callers get the function table below through
 // loadRenderModule() in RenderModule.h; this header therefore carries no GL,
 // FreeType or libpng type, only standard C++ values.
 //

@@ -7,7 +7,7 @@
 
 namespace hopperlab {
 
-// Blow-up detection (SPEC section 5). A sample that trips a guard is stopped
+// Blow-up detection (sim/README.md, "Guards"). A sample that trips a guard is stopped
 // and recorded as failed; its numbers are never written out as data.
 struct GuardLimits {
     // An overlap beyond this fraction of the radius means the contact is not

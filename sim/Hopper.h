@@ -4,7 +4,7 @@
 
 namespace hopperlab {
 
-// The hourglass of SPEC section 1: four straight walls through the neck
+// The hourglass of sim/README.md, "Geometry": four straight walls through the neck
 // edges (Lx/2 +- W/2, y0) at angle theta from the vertical, running until
 // they meet the side walls x = 0 and x = Lx, which continue through the
 // periodic top/bottom edge. With a steep hopper the walls reach y = 0 and

@@ -7,7 +7,7 @@
 
 namespace hopperlab {
 
-// Initial positions (SPEC section 3): discs at rest at random, non-overlapping
+// Initial positions (sim/README.md, "Particles"): discs at rest at random, non-overlapping
 // positions above the neck. The candidate sites are a hexagonal lattice with
 // a 10% gap, fixed by the scene alone so the capacity is too; the seed picks
 // which sites are used and jitters each disc inside its gap. A count larger

@@ -7,7 +7,7 @@
 
 namespace hopperlab {
 
-// One look at the velocity-density band at the neck (SPEC section 3): the
+// One look at the velocity-density band at the neck (sim/README.md, "Measurements"): the
 // rectangle |y - y0| <= halfHeight, |x - Lx/2| <= W/2.
 struct BandSnapshot {
     double density = 0.0;   // particle centres inside / band area, 1/m^2

@@ -10,7 +10,7 @@
 
 namespace hopperlab {
 
-// What one sample measured (SPEC section 3). A failed sample keeps only its
+// What one sample measured (sim/README.md, "Measurements"). A failed sample keeps only its
 // failure message and cost; its measurements are not data.
 struct SampleResult {
     bool failed = false;

@@ -3,7 +3,7 @@
 #include <optional>
 
 // The physical description of one scene and of one sample's run, as plain
-// structs whose defaults are the published study's values (SPEC sections 1-3).
+// structs whose defaults are the published study's values (sim/README.md).
 // The experiment loader fills these in from YAML and validates them; the
 // engine takes them as given.
 namespace hopperlab {

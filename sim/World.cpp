@@ -113,7 +113,7 @@ double World::kickDriftRefill() {
     return std::sqrt(fastest2) * dt;
 }
 
-// Refilling (SPEC section 1): a centre leaving through y = 0 re-enters at
+// Refilling (sim/README.md, "Refilling"): a centre leaving through y = 0 re-enters at
 // y + Ly, with its velocity or at rest; each crossing is one refill.
 void World::refill() {
     Particles& p = particles_;

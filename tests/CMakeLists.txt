@@ -37,6 +37,7 @@ add_executable(experiment_tests
   experiments/OptimizeTest.cpp
   experiments/CostProbeTest.cpp
   experiments/SceneOptionsTest.cpp
+  experiments/LocalPeaksTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
