@@ -14,6 +14,8 @@ add_library(hopperlab_experiments STATIC
   ExperimentLoader.cpp
   Fits.cpp
   LocalPeaks.cpp
+  Factorial.cpp
+  VerdictFactorial.cpp
   FrameCapture.cpp
   Optimize.cpp
   PlotFigures.cpp
@@ -31,7 +33,7 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
-  OptimizeCommand.cpp)
+  OptimizeCommand.cpp FactorialCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 # optimize.h5 (OptimizeCommand.cpp) has its own layout.
 target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -2,6 +2,7 @@
 
 #include "AccuracyCommand.h"
 #include "Commands.h"
+#include "FactorialCommand.h"
 
 // The command line (CLI11: subcommands, --help on each, typed options and
 // their validation come for free and read the same as every other CLI11 tool).
@@ -89,6 +90,14 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--duration", bench.duration, "Simulated seconds (default 60)")
         ->check(CLI::PositiveNumber);
 
+    FactorialCommandArgs factorial;
+    auto* factorialCmd = app.add_subcommand(
+        "factorial", "The verdict factorial from finished scans: per cell the gain of the best obstacle over none, "
+                     "the confirmation files to re-measure it with fresh seeds, and the effects of each detail");
+    factorialCmd->add_option("scans", factorial.scans, "results.h5 of the scan files")->required();
+    factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
+    factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -100,5 +109,6 @@ int main(int argc, char** argv) {
     if (*plotCmd) return plotCommand(plot);
     if (*accuracyCmd) return accuracyCommand(accuracy);
     if (*optimizeCmd) return optimizeCommand(optimize);
+    if (*factorialCmd) return factorialCommand(factorial);
     return benchCommand(bench);
 }

@@ -38,6 +38,8 @@ add_executable(experiment_tests
   experiments/CostProbeTest.cpp
   experiments/SceneOptionsTest.cpp
   experiments/LocalPeaksTest.cpp
+  experiments/FactorialTest.cpp
+  experiments/VerdictFactorialTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})

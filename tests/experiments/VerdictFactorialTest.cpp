@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ExperimentLoader.h"
+#include "Statistics.h"
+#include "VerdictFactorial.h"
+
+// The verdict factorial end to end on synthetic results with known effects:
+// scans whose best points are known, confirmations written by
+// confirmationYaml and filled with known flowrates, effects recovered.
+namespace hopperlab {
+namespace {
+
+// Levels of the five factors at one scene.
+std::vector<int> levelsOf(const SceneDef& s) {
+    return {s.hopper.wallThickness > 0 ? 1 : -1, s.contact.wallFrictionValue() > 0.45 ? 1 : -1,
+            s.refill == RefillMode::Rest ? 1 : -1, s.contact.friction > 0.25 ? 1 : -1,
+            s.contact.dampingMass == DampingMass::Particle ? 1 : -1};
+}
+
+// Open flowrate 80 + 5 x_thickness; the obstacle's gain over D is
+// 2 x_refill x_friction (an interaction alone) plus a bump at D = 1.9.
+double truth(const SceneDef& s, bool fresh) {
+    const std::vector<int> x = levelsOf(s);
+    const double open = 80.0 + 5.0 * x[0];
+    if (!s.hopper.obstacle) return open;
+    const ObstacleDef& o = *s.hopper.obstacle;
+    if (o.height == 3.0) {  // the D scan
+        const double bump = std::fabs(o.diameter - 1.9) < 1e-9 ? 0.0 : -3.0 - o.diameter;
+        // The scan's samples favour the chosen point by +1.5 (selection bias);
+        // the fresh seeds do not.
+        return open + 2.0 * x[2] * x[3] + bump + (fresh ? 0.0 : 1.5 * (bump == 0.0));
+    }
+    return open - 4.0 + (o.height == 4.0 ? 1.0 : 0.0);  // the H scan peaks at H = 4 m
+}
+
+// Each point's 4 samples: truth +- 0.5 (mean exact, standard error 0.25 / sqrt(4/3)).
+StoredResults synthetic(const Experiment& e, bool fresh) {
+    StoredResults r;
+    r.experiment = e;
+    r.points = e.pointCount();
+    r.samples = 4;
+    for (int k = 0; k < r.points; ++k) {
+        const double q = truth(e.sceneAt(k), fresh);
+        for (double d : {-0.5, 0.5, -0.5, 0.5}) r.flowrateSamples.push_back(q + d);
+        const MeanError m = meanAndError({q - 0.5, q + 0.5, q - 0.5, q + 0.5});
+        r.flowrateMean.push_back(m.mean);
+        r.flowrateStderr.push_back(m.stderror);
+    }
+    return r;
+}
+
+Experiment scanFile(const std::string& thickness) {
+    return parseExperiment(R"(
+name: scan
+scene:
+  hopper: {angle: 26, wall_thickness: )" + thickness + R"(}
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 100}
+run: {duration: 20, warmup: 5, samples: 4, seed: 1}
+sweep:
+  - {parameter: contact.wall_friction, values: [0.4, 0.5]}
+  - {parameter: refill, values: [keep, rest]}
+  - {parameter: contact.friction, values: [0.2, 0.3]}
+  - {parameter: contact.damping_mass, values: [effective, particle]}
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.8, 1.9, 2.0]}
+      - {parameter: obstacle.height, values: [3.5, 4.0, 5.0]}
+)",
+                           "scan.yaml");
+}
+
+TEST(VerdictFactorial, FindsEachCellsBestPointsAndRecoversTheEffectsFromFreshSeeds) {
+    const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
+    std::vector<GainCell> cells = gainCells(scans, {"thin.h5", "thick.h5"});
+    ASSERT_EQ(cells.size(), 32u);
+    for (const GainCell& c : cells) {
+        EXPECT_DOUBLE_EQ(c.bestD, 1.9);
+        EXPECT_DOUBLE_EQ(c.bestH, 4.0);
+        EXPECT_FALSE(c.confirmed);
+        EXPECT_TRUE(std::isnan(c.gainD));
+    }
+    // Unconfirmed: the open flowrate's effects are known, the gains' are not.
+    const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);
+    EXPECT_NEAR(open.main[0].estimate, 10.0, 1e-9);
+    EXPECT_NEAR(open.main[2].estimate, 0.0, 1e-9);
+    EXPECT_THROW(gainEffects(cells, GainResponse::GainOverD), std::invalid_argument);
+
+    // Confirm every cell from the file confirmationYaml writes for it.
+    std::vector<StoredResults> confirmations;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const Experiment e = parseExperiment(confirmationYaml(cells[k], "c" + std::to_string(k)), "c.yaml");
+        EXPECT_EQ(e.run.seed, 1001u);
+        confirmations.push_back(synthetic(e, true));
+        names.push_back("c" + std::to_string(k) + ".h5");
+    }
+    applyConfirmations(cells, confirmations, names);
+    for (const GainCell& c : cells) {
+        ASSERT_TRUE(c.confirmed);
+        const int x2 = c.levels[2], x3 = c.levels[3];
+        // Fresh seeds: no selection bias in the gain.
+        EXPECT_NEAR(c.gainD, 2.0 * x2 * x3, 1e-9) << c.label;
+        EXPECT_NEAR(c.gainH, -3.0, 1e-9);
+        EXPECT_NEAR(c.scanBestD.mean - c.open.mean, 2.0 * x2 * x3 + 1.5, 1e-9);
+    }
+    const FactorialEffects gd = gainEffects(cells, GainResponse::GainOverD);
+    for (const Effect& m : gd.main) EXPECT_NEAR(m.estimate, 0.0, 1e-9);
+    for (const Effect& x : gd.interactions) {
+        const bool refillFriction = x.factors == std::vector<int>{2, 3};
+        EXPECT_NEAR(x.estimate, refillFriction ? 4.0 : 0.0, 1e-9) << x.factors[0] << x.factors[1];
+    }
+    // Each cell's gain carries sqrt(2) point errors; an effect averages 16 against 16.
+    const double pointError = meanAndError({-0.5, 0.5, -0.5, 0.5}).stderror;
+    EXPECT_NEAR(gd.main[0].stderror, std::sqrt(2.0) * pointError / std::sqrt(8.0), 1e-12);
+}
+
+TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
+    const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false)};
+    std::vector<GainCell> cells = gainCells(scans, {"thin.h5"});
+    ASSERT_EQ(cells.size(), 16u);
+    GainCell other = cells[0];
+    other.bestD = 2.0;  // not the scan's best
+    const Experiment e = parseExperiment(confirmationYaml(other, "c"), "c.yaml");
+    try {
+        applyConfirmations(cells, {synthetic(e, true)}, {"c.h5"});
+        FAIL();
+    } catch (const std::invalid_argument& err) {
+        EXPECT_NE(std::string(err.what()).find("not the scan's best"), std::string::npos) << err.what();
+    }
+    // One scan: the wall thickness takes one value, so no effects yet.
+    try {
+        gainEffects(cells, GainResponse::OpenFlowrate);
+        FAIL();
+    } catch (const std::invalid_argument& err) {
+        EXPECT_NE(std::string(err.what()).find("hopper.wall_thickness does not take two values"), std::string::npos);
+    }
+    EXPECT_THROW(gainCells({scans[0], scans[0]}, {"a.h5", "b.h5"}), std::invalid_argument);  // a cell twice
+}
+
+}  // namespace
+}  // namespace hopperlab
