@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The verdict factorial, part by part (README, "Against the published study").
+#
+#   run.sh [--bin HOPPERLAB] [--out DIR] PART...   run each part's scan, resumable
+#   run.sh [--bin HOPPERLAB] [--out DIR] --confirm  run every confirmation file written so far
+#   run.sh [--bin HOPPERLAB] [--out DIR] --summary  the cell table and effects into record/
+#
+# A PART is a file name of this folder without .yaml (thick_wall_same_rest,
+# ...); each takes about 1.1 core-hours (35-45 min on 2 cores). Results go
+# to DIR/<part>/results.h5 (default DIR: out/verdict_factorial); a killed
+# part continues where it stopped when run again. --summary runs
+# `hopperlab factorial` over every finished part and confirmation, writes
+# DIR/factorial/ (with confirm/cell_NN.yaml for the cells still to confirm)
+# and copies factorial.md and factorial.csv into record/ beside this script,
+# the small summary that README quotes.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../../.." && pwd)"
+bin="$root/build/experiments/hopperlab"
+out="$root/out/verdict_factorial"
+parts=()
+mode=scan
+while (($#)); do
+  case "$1" in
+    --bin) bin="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --confirm) mode=confirm; shift ;;
+    --summary) mode=summary; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
+       parts+=("$1"); shift ;;
+  esac
+done
+bin="$(realpath -m "$bin")"
+[[ -x "$bin" ]] || { echo "run.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
+
+case "$mode" in
+  scan)
+    ((${#parts[@]})) || { echo "run.sh: name at least one part" >&2; exit 2; }
+    for part in "${parts[@]}"; do
+      "$bin" run "$here/$part.yaml" --out "$out/$part" --resume --yes
+    done ;;
+  confirm)
+    shopt -s nullglob
+    for f in "$out"/factorial/confirm/cell_*.yaml; do
+      name="$(basename "$f" .yaml)"
+      [[ -f "$out/confirm/$name/results.h5" ]] && continue
+      "$bin" run "$f" --out "$out/confirm/$name" --resume --yes
+    done ;;
+  summary)
+    # Paths relative to DIR, so the record names parts, not this machine's folders.
+    cd "$out"
+    shopt -s nullglob
+    scans=(*/results.h5)
+    confirmed=(confirm/*/results.h5)
+    ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
+    args=("${scans[@]}")
+    ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
+    "$bin" factorial "${args[@]}" --out factorial
+    mkdir -p "$here/record"
+    cp factorial/factorial.md factorial/factorial.csv "$here/record/" ;;
+esac
