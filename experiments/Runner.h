@@ -47,12 +47,12 @@ struct RunOptions {
     RemoteWorkers* remote = nullptr;
 };
 
-// Runs every (point, sample) task on `jobs` threads. Each task's seed is
-// sampleSeed(run.seed, point, sample) and tasks share nothing, so the
-// numbers are the same for every `jobs`.
 // A wall-clock span as a progress line shows it: "42s", "3m05s", "2h10m"; "?" if unknown.
 std::string formatClock(double seconds);
 
+// Runs every (point, sample) task on `jobs` threads. Each task's seed is
+// sampleSeed(run.seed, point, sample) and tasks share nothing, so the
+// numbers are the same for every `jobs`.
 ExperimentResult runExperiment(const Experiment& experiment, const RunOptions& options);
 
 }  // namespace hopperlab

@@ -33,16 +33,6 @@ struct WorldDef {
     int sortMinParticles = 1000;
 };
 
-// The particle state, the fixed boundary and the step loop. The default
-// integrator is velocity Verlet in the half-kick form of LAMMPS's fix
-// nve/sphere, so the damping and the tangential spring see the half-step
-// velocity, as in LAMMPS:
-//
-//   v += F dt / 2m ; w += T dt / 2I ; x += v dt ; refill ; F, T = forces(x, v, w) ;
-//   v += F dt / 2m ; w += T dt / 2I
-//
-// With Integrator::Gear5 the first line is Gear's predictor and the last
-// its corrector (GearIntegrator.h); refilling, neighbours and forces are the same.
 // The contacts closed at this moment (overlap > 0) among the candidates:
 // the force work of a step grows with these, not with the disc count alone,
 // so a cost per particle-step is only comparable at the same coordination.
@@ -55,6 +45,16 @@ struct ContactCensus {
     double perDisc() const { return discs ? (2.0 * touchingPairs + touchingWalls) / discs : 0.0; }
 };
 
+// The particle state, the fixed boundary and the step loop. The default
+// integrator is velocity Verlet in the half-kick form of LAMMPS's fix
+// nve/sphere, so the damping and the tangential spring see the half-step
+// velocity, as in LAMMPS:
+//
+//   v += F dt / 2m ; w += T dt / 2I ; x += v dt ; refill ; F, T = forces(x, v, w) ;
+//   v += F dt / 2m ; w += T dt / 2I
+//
+// With Integrator::Gear5 the first line is Gear's predictor and the last
+// its corrector (GearIntegrator.h); refilling, neighbours and forces are the same.
 class World {
 public:
     World(const WorldDef& def, Boundary boundary, Particles particles);
