@@ -49,7 +49,7 @@ std::vector<LocalPeak> findLocalPeaks(const std::vector<double>& x, const std::v
     for (int i = 1; i + 1 < int(x.size()); ++i) {
         if (!(m[i] > m[i - 1] && m[i] > m[i + 1])) continue;  // NaN neighbours never make a peak
         const Shape s = shapeAt(x, m, i);
-        peaks.push_back({i, s.location, 0.0, s.value, 0.0, s.prominence, 0.0});
+        peaks.push_back({i, x[i], s.location, 0.0, s.value, 0.0, s.prominence, 0.0});
     }
     if (peaks.empty()) return peaks;
     Random rng(seed);

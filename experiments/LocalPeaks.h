@@ -19,6 +19,7 @@ namespace hopperlab {
 // seeds before calling it a gain (verdict factorial, README).
 struct LocalPeak {
     int index = -1;                              // into x
+    double x = 0.0;                              // x[index], the peak point's own value
     double location = 0.0, locationError = 0.0;  // vertex of the parabola through the three points
     double value = 0.0, valueError = 0.0;        // the point's mean and its bootstrap spread
     // Height above the higher neighbour's mean, and its bootstrap spread.

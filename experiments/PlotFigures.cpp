@@ -44,6 +44,47 @@ struct Quantity {
     std::function<MeanError(int point)> at;
 };
 
+// The significant local flowrate peaks along x (LocalPeaks.h), as large
+// open black markers over the curves, one legend entry for all; nothing
+// when there are none, so plots without peaks are drawn as before.
+void addSignificantPeaks(PlotSpec& spec, const ResultsAnalysis& analysis, const std::string& x) {
+    render::Series peaks;
+    peaks.kind = SeriesKind::Markers;
+    peaks.fill = render::MarkerFill::Open;
+    peaks.colorIndex = 6;   // black
+    peaks.markerIndex = 3;  // diamond
+    for (const OptimumSummary& o : analysis.optima) {
+        if (o.parameter != x) continue;
+        for (const LocalPeak& lp : o.localPeaks)
+            if (lp.significant()) {
+                peaks.x.push_back(lp.x);
+                peaks.y.push_back(lp.value);
+            }
+    }
+    if (peaks.x.empty()) return;
+    peaks.label = "local peak (prominence > 2 errors)";
+    spec.series.push_back(peaks);
+}
+
+// A/d is the nominal aperture (to the walls' core lines); with thick walls
+// the label says so and gives the clear aperture's offset, which is the
+// same at every point of one wall thickness.
+std::string apertureAxisLabel(const Experiment& e) {
+    std::set<double> thickness;
+    for (int k = 0; k < e.pointCount(); ++k) {
+        const SceneDef s = e.sceneAt(k);
+        if (s.hopper.wallThickness > 0.0) thickness.insert(s.hopper.wallThickness / s.particles.diameter);
+    }
+    if (thickness.empty()) return "aperture A/d";
+    char label[160];
+    if (thickness.size() == 1)
+        std::snprintf(label, sizeof label, "nominal aperture A/d, to the walls' core lines (clear: A/d − %.3g)",
+                      *thickness.begin());
+    else
+        std::snprintf(label, sizeof label, "nominal aperture A/d, to the walls' core lines (clear: A/d − r_w/d)");
+    return label;
+}
+
 // One curve per group of `quantity` against x (an axis value or A/d); the
 // points of a group that have no obstacle give a dashed reference line.
 void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGroup>& groups,
@@ -356,13 +397,14 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 spec.yLabel = "flowrate Q (s⁻¹)";
                 addCurves(spec, r, groupPoints(e, {p.x}, p.x), sweptX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
+                addSignificantPeaks(spec, analysis, p.x);
                 save(spec, outDir, file, written);
                 break;
             }
             case PlotType::FlowrateVsAperture: {
                 PlotSpec spec = specOf(p);
                 spec.title = "Flowrate against the normalised aperture";
-                spec.xLabel = "aperture A/d";
+                spec.xLabel = apertureAxisLabel(e);
                 spec.yLabel = "flowrate Q (s⁻¹)";
                 std::set<std::string> excluded = obstacleParameters(e);
                 if (!p.curves.empty())

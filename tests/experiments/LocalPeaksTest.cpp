@@ -20,6 +20,7 @@ TEST(LocalPeaks, FindsEveryInteriorMaximumWithItsProminence) {
     const std::vector<LocalPeak> peaks = findLocalPeaks(x, exact({1, 3, 2, 2, 5, 4, 6}));
     ASSERT_EQ(peaks.size(), 2u);  // 6 at the right end is not a peak
     EXPECT_EQ(peaks[0].index, 1);
+    EXPECT_EQ(peaks[0].x, 1.0);
     EXPECT_DOUBLE_EQ(peaks[0].value, 3.0);
     EXPECT_DOUBLE_EQ(peaks[0].prominence, 1.0);  // above the higher neighbour, 2
     // The parabola through (0, 1), (1, 3), (2, 2): y = 1 + 3.5 x - 1.5 x^2, vertex 7/6.
