@@ -197,13 +197,11 @@ int factorialCommand(const FactorialCommandArgs& args) {
         for (std::size_t k = 0; k < cells.size(); ++k) {
             if (cells[k].confirmed) continue;
             ++unconfirmed;
-            char name[32];
-            std::snprintf(name, sizeof name, "cell_%02zu", k);
-            writeText(out / "confirm" / (std::string(name) + ".yaml"),
-                      confirmationYaml(cells[k], cells[k].scan.name + "_confirm_" + name));
+            writeText(out / "confirm" / (cells[k].slug + ".yaml"),
+                      confirmationYaml(cells[k], "verdict_factorial_confirm_" + cells[k].slug));
         }
         if (unconfirmed)
-            std::printf("\n%d cell(s) to confirm: hopperlab run %s/confirm/cell_NN.yaml, then pass each results.h5 "
+            std::printf("\n%d cell(s) to confirm: hopperlab run %s/confirm/CELL.yaml, then pass each results.h5 "
                         "with --confirmed\n", unconfirmed, args.outDir.c_str());
         try {
             const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);

@@ -44,6 +44,23 @@ std::string cellLabel(const std::vector<double>& values) {
     return label;
 }
 
+// A name that stays the same whichever scans are given.
+std::string cellSlug(const std::vector<double>& values) {
+    const char* prefix[] = {"rw", "wall", "", "mu", ""};
+    std::string slug;
+    for (std::size_t f = 0; f < values.size(); ++f) {
+        const std::string word = findSceneParameter(verdictFactors()[f])->word(values[f]);
+        std::ostringstream s;
+        s << prefix[f];
+        if (word.empty())
+            s << values[f];
+        else
+            s << word;
+        slug += (slug.empty() ? "" : "_") + s.str();
+    }
+    return slug;
+}
+
 std::vector<double> samplesOf(const StoredResults& r, int point) {
     return {r.flowrateSamples.begin() + std::size_t(point) * r.samples,
             r.flowrateSamples.begin() + std::size_t(point + 1) * r.samples};
@@ -104,6 +121,7 @@ std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans, const s
             GainCell c;
             c.values = values;
             c.label = cellLabel(values);
+            c.slug = cellSlug(values);
             c.source = paths[s];
             if (scan.open < 0 || scan.diameter.empty() || scan.height.empty())
                 throw std::invalid_argument(paths[s] + ": cell " + c.label +

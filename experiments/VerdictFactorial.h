@@ -30,6 +30,7 @@ struct GainCell {
     // does not take two values over the cells.
     std::vector<int> levels;
     std::string label;           // "r_w = 0.1585 m, μ_w = same, refill = rest, μ = 0.3, damping mass = particle"
+    std::string slug;            // the same as a file name: "rw0.1585_wallsame_rest_mu0.3_particle"
     std::string source;          // the scan's results file
     // From the scan (the samples that chose the best points).
     MeanError open, scanBestD, scanBestH;

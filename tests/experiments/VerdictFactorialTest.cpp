@@ -79,6 +79,7 @@ TEST(VerdictFactorial, FindsEachCellsBestPointsAndRecoversTheEffectsFromFreshSee
     for (const GainCell& c : cells) {
         EXPECT_DOUBLE_EQ(c.bestD, 1.9);
         EXPECT_DOUBLE_EQ(c.bestH, 4.0);
+        EXPECT_EQ(c.slug.rfind(c.levels[0] > 0 ? "rw0.1585_wall" : "rw0_wall", 0), 0u) << c.slug;
         EXPECT_FALSE(c.confirmed);
         EXPECT_TRUE(std::isnan(c.gainD));
     }

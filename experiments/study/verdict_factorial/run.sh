@@ -10,7 +10,7 @@
 # to DIR/<part>/results.h5 (default DIR: out/verdict_factorial); a killed
 # part continues where it stopped when run again. --summary runs
 # `hopperlab factorial` over every finished part and confirmation, writes
-# DIR/factorial/ (with confirm/cell_NN.yaml for the cells still to confirm)
+# DIR/factorial/ (with confirm/<cell>.yaml for the cells still to confirm)
 # and copies factorial.md and factorial.csv into record/ beside this script,
 # the small summary that README quotes.
 set -euo pipefail
@@ -42,7 +42,7 @@ case "$mode" in
     done ;;
   confirm)
     shopt -s nullglob
-    for f in "$out"/factorial/confirm/cell_*.yaml; do
+    for f in "$out"/factorial/confirm/*.yaml; do
       name="$(basename "$f" .yaml)"
       [[ -f "$out/confirm/$name/results.h5" ]] && continue
       "$bin" run "$f" --out "$out/confirm/$name" --resume --yes
