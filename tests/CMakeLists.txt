@@ -17,7 +17,8 @@ add_executable(sim_tests
   physics/ExtremeScenesTest.cpp
   physics/SpatialOrderTest.cpp
   physics/ContactCensusTest.cpp
-  physics/TangentialLawTest.cpp)
+  physics/TangentialLawTest.cpp
+  physics/IntegratorOrderTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -19,19 +19,23 @@ BinaryCollisionResult collide(const ContactDef& contact, double dtFraction, doub
     return simulateBinaryCollision(contact, kRadius, kMass, dt, integrator, impact);
 }
 
-TEST(BinaryCollision, HeadOnRestitutionMatchesAnalyticWithinOnePercent) {
+// Velocity Verlet at the default dt = t_c / 50, impact at the start of a
+// step: measured relative errors -1.8e-3 (restitution) and -2.7e-3 (contact
+// time); asserted at 5e-3 and 6e-3. (Over the phase of the impact within a
+// step the restitution error ranges from -2.2e-3 to +8.3e-3: Accuracy.h.)
+TEST(BinaryCollision, HeadOnRestitutionMatchesAnalytic) {
     const ContactDef c;
     const double expected = restitution(c, 0.5 * kMass);
     const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
-    EXPECT_NEAR(o.restitution, expected, 0.01 * expected);
+    EXPECT_NEAR(o.restitution, expected, 5e-3 * expected);
     EXPECT_NEAR(expected, 0.78, 0.01);  // SPEC: "restitution about 0.78"
 }
 
-TEST(BinaryCollision, HeadOnContactTimeMatchesAnalyticWithinOnePercent) {
+TEST(BinaryCollision, HeadOnContactTimeMatchesAnalytic) {
     const ContactDef c;
     const double expected = collisionTime(c, 0.5 * kMass);
     const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
-    EXPECT_NEAR(o.contactTime, expected, 0.01 * expected);
+    EXPECT_NEAR(o.contactTime, expected, 6e-3 * expected);
     EXPECT_NEAR(expected, 6.3e-4, 0.1e-4);  // SPEC: "about 6.3e-4 s"
 }
 
@@ -69,14 +73,16 @@ TEST(BinaryCollision, UndampedObliqueStickingContactConservesEnergyWhileInContac
     EXPECT_GT(o.energyAfter, 0.9 * o.energyBefore);
 }
 
-// Gear's predictor-corrector resolves the same collision as well (its
-// higher order buys nothing across the force's switch-on, see README).
+// Gear's predictor-corrector resolves the same collision far better at the
+// same dt: measured relative errors -5.7e-6 (restitution) and -9.7e-6
+// (contact time), within +-1.6e-5 over the impact's phase; asserted at 2e-5
+// and 3e-5 (the 1% used before was some 1700 times the error).
 TEST(BinaryCollision, GearPredictorCorrectorGivesTheAnalyticCollisionToo) {
     const ContactDef c;
     const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction, 0.0, Integrator::Gear5);
     const double e = restitution(c, 0.5 * kMass), tc = collisionTime(c, 0.5 * kMass);
-    EXPECT_NEAR(o.restitution, e, 0.01 * e);
-    EXPECT_NEAR(o.contactTime, tc, 0.01 * tc);
+    EXPECT_NEAR(o.restitution, e, 2e-5 * e);
+    EXPECT_NEAR(o.contactTime, tc, 3e-5 * tc);
 }
 
 TEST(BinaryCollision, ResolvedTimeStepIsTheDefaultFractionOfCollisionTime) {
