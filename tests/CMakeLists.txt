@@ -18,7 +18,8 @@ add_executable(sim_tests
   physics/SpatialOrderTest.cpp
   physics/ContactCensusTest.cpp
   physics/TangentialLawTest.cpp
-  physics/IntegratorOrderTest.cpp)
+  physics/IntegratorOrderTest.cpp
+  physics/BandProbeTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
