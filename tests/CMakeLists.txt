@@ -20,7 +20,8 @@ add_executable(sim_tests
   physics/TangentialLawTest.cpp
   physics/IntegratorOrderTest.cpp
   physics/BandProbeTest.cpp
-  physics/PolydispersityTest.cpp)
+  physics/PolydispersityTest.cpp
+  physics/NeighborCompletenessTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
