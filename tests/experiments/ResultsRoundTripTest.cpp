@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "Hopper.h"
+#include "ResultsFile.h"
+#include "Statistics.h"
+#include "TimeStep.h"
+#include "TinyExperiment.h"
+
+// readResults(writeResults(x)) against x field by field, with every number
+// made up here (no simulation) and every derived number (means, standard
+// errors, J) computed here by hand, NaNs included.
+namespace hopperlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kP = 2, kS = 3, kK = 20;
+
+double flowrateOf(int k, int j) { return 10.0 + 5.0 * k + 1.5 * j + 0.125 * j * j; }
+double densityOf(int k, int j, int b) { return 1.0 + 0.25 * b + k + 0.5 * j; }
+double velocityOf(int k, int j, int b) { return b % 7 == 3 ? NAN : 0.5 + 0.125 * b - j - 0.25 * k; }
+bool failedSample(int k, int j) { return k == 1 && j == 1; }
+
+ExperimentResult madeUpResult(const Experiment& e) {
+    ExperimentResult r;
+    r.jobs = 2;
+    r.wallSeconds = 12.5;
+    for (int k = 0; k < kP; ++k) {
+        PointResult p;
+        p.scene = e.sceneAt(k);
+        p.label = e.pointLabel(k);
+        p.aperture = Hopper(p.scene.hopper).aperture();
+        p.dt = resolveTimeStep(p.scene, e.run);
+        for (int j = 0; j < kS; ++j) {
+            SampleResult s;
+            s.wallSeconds = 1.0 + j;
+            if (failedSample(k, j)) {
+                s.failed = true;
+                s.failure = "overlap at t = 2 s";
+            } else {
+                s.flowrate = flowrateOf(k, j);
+                for (int b = 0; b < kK; ++b) {
+                    s.bandDensity.push_back(densityOf(k, j, b));
+                    s.bandVelocity.push_back(velocityOf(k, j, b));
+                }
+            }
+            p.samples.push_back(s);
+        }
+        r.points.push_back(p);
+    }
+    return r;
+}
+
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
+    const fs::path dir = fs::temp_directory_path() / ("hopperlab-roundtrip-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const Experiment e = testing::tinyExperiment();
+    ASSERT_EQ(e.pointCount(), kP);
+    ASSERT_EQ(e.run.samples, kS);
+    ASSERT_EQ(e.run.band.snapshots, kK);
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, e, madeUpResult(e));
+    const StoredResults r = readResults(path);
+    fs::remove_all(dir);
+
+    EXPECT_EQ(r.experiment.name, "tiny");
+    EXPECT_EQ(r.points, kP);
+    EXPECT_EQ(r.samples, kS);
+    EXPECT_EQ(r.snapshots, kK);
+    ASSERT_EQ(r.flowrateSamples.size(), std::size_t(kP * kS));
+    ASSERT_EQ(r.bandDensity.size(), std::size_t(kP * kS * kK));
+    ASSERT_EQ(r.bandVelocity.size(), std::size_t(kP * kS * kK));
+    ASSERT_EQ(r.flowrateMean.size(), std::size_t(kP));
+    // Aperture: the neck width (2 m) without the obstacle; with D = 2 m at
+    // H = 3 m in the 30-degree hopper, 1.3660254 m (HopperGeometryTest).
+    EXPECT_NEAR(r.apertureOverD[0], 2.0 / 0.317, 1e-12);
+    EXPECT_NEAR(r.apertureOverD[1], 1.3660254 / 0.317, 1e-6);
+    for (int k = 0; k < kP; ++k) {
+        std::vector<double> q;
+        double rhoSum = 0.0, vSum = 0.0;
+        int rhoCount = 0, vCount = 0;
+        for (int j = 0; j < kS; ++j) {
+            const bool failed = failedSample(k, j);
+            EXPECT_TRUE(same(r.flowrateSamples[k * kS + j], failed ? NAN : flowrateOf(k, j))) << k << " " << j;
+            if (!failed) q.push_back(flowrateOf(k, j));
+            for (int b = 0; b < kK; ++b) {
+                const std::size_t at = std::size_t((k * kS + j) * kK + b);
+                EXPECT_TRUE(same(r.bandDensity[at], failed ? NAN : densityOf(k, j, b))) << at;
+                EXPECT_TRUE(same(r.bandVelocity[at], failed ? NAN : velocityOf(k, j, b))) << at;
+                if (failed) continue;
+                rhoSum += densityOf(k, j, b);
+                ++rhoCount;
+                if (!std::isnan(velocityOf(k, j, b))) {
+                    vSum += velocityOf(k, j, b);
+                    ++vCount;
+                }
+            }
+        }
+        double mean = 0.0, ss = 0.0;
+        for (double v : q) mean += v / q.size();
+        for (double v : q) ss += (v - mean) * (v - mean);
+        const double stderror = std::sqrt(ss / (q.size() - 1) / q.size());
+        EXPECT_NEAR(r.flowrateMean[k], mean, 1e-12 * mean) << k;
+        EXPECT_NEAR(r.flowrateStderr[k], stderror, 1e-12 * stderror) << k;
+        const double rho = rhoSum / rhoCount, v = vSum / vCount;
+        EXPECT_NEAR(r.bandDensityMean[k], rho, 1e-12 * rho) << k;
+        EXPECT_NEAR(r.bandVelocityMean[k], v, 1e-12 * std::fabs(v)) << k;
+        EXPECT_NEAR(r.hydrodynamicFlowrate[k], rho * v * 2.0, 1e-12 * std::fabs(rho * v * 2.0)) << k;
+    }
+}
+
+// J = <rho> <V> W: the product of the time (and sample) averages, rho over
+// every snapshot and V over the snapshots with discs in the band, not the
+// mean of rho V per snapshot. The band's two fields are reported and
+// fitted separately (velocity against density), and J = rho V W is the
+// relation between those reported means; the mean of rho V would be the
+// flux itself, sum(v) / area, and differs by the covariance of rho and V
+// (BandProbeTest compares both with the counted Q).
+TEST(HydrodynamicFlowrate, IsTheProductOfTheMeanDensityAndMeanVelocity) {
+    SampleResult a, b, failed;
+    a.bandDensity = {10.0, 0.0};
+    a.bandVelocity = {1.0, NAN};  // empty band: no velocity
+    b.bandDensity = {20.0, 30.0};
+    b.bandVelocity = {2.0, 4.0};
+    failed.failed = true;
+    failed.bandDensity = {1000.0};
+    failed.bandVelocity = {1000.0};
+    const PointSummary s = summarize({a, b, failed}, 2.0);
+    EXPECT_EQ(s.bandDensity, 15.0);          // (10 + 0 + 20 + 30) / 4
+    EXPECT_EQ(s.bandVelocity, 7.0 / 3.0);    // (1 + 2 + 4) / 3
+    EXPECT_EQ(s.hydrodynamicFlowrate, 15.0 * (7.0 / 3.0) * 2.0);  // 70; the mean of rho V W would be 85
+    EXPECT_EQ(s.failed, 1);
+    const PointSummary empty = summarize({failed}, 2.0);
+    EXPECT_TRUE(std::isnan(empty.hydrodynamicFlowrate));
+}
+
+}  // namespace
+}  // namespace hopperlab
