@@ -40,6 +40,7 @@ add_executable(experiment_tests
   experiments/OptimizeTest.cpp
   experiments/CostProbeTest.cpp
   experiments/ResultsRoundTripTest.cpp
+  experiments/JournalOracleTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
