@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -30,18 +31,36 @@ std::vector<double> dataset(const fs::path& file, const char* path) {
     return v;
 }
 
-pid_t start(const std::vector<std::string>& args) {
+pid_t start(const std::vector<std::string>& args, const std::string& errorLog = "/dev/null") {
     const pid_t pid = fork();
     if (pid == 0) {
         std::vector<char*> argv;
         for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
         argv.push_back(nullptr);
         freopen("/dev/null", "w", stdout);
-        freopen("/dev/null", "w", stderr);
+        freopen(errorLog.c_str(), "w", stderr);
         execv(argv[0], argv.data());
         _exit(127);
     }
     return pid;
+}
+
+// Whole records in a journal, read with the layout of SampleJournal.h
+// (28-byte header, then [u32 point, u32 sample, u64 length, payload, u64
+// checksum]), independently of SampleJournal: a torn last one is not counted.
+int wholeRecords(const fs::path& journal) {
+    std::ifstream in(journal, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::size_t at = 28;
+    int count = 0;
+    while (at + 16 <= bytes.size()) {
+        std::uint64_t length = 0;
+        std::memcpy(&length, bytes.data() + at + 8, 8);
+        if (at + 16 + length + 8 > bytes.size()) break;
+        ++count;
+        at += 16 + length + 8;
+    }
+    return count;
 }
 
 int wait(pid_t pid) {
@@ -85,7 +104,18 @@ TEST(Resume, AKilledRunResumesToTheSameNumbers) {
     ASSERT_FALSE(fs::exists(out / "results.h5"));
     ASSERT_TRUE(fs::exists(journal));
 
-    ASSERT_EQ(wait(start(with(common, out, true))), 0);
+    // The resumed run restores exactly the journal's whole records (at
+    // least the two waited for, not all six, since no results file was
+    // written) and says so.
+    const int journalled = wholeRecords(journal);
+    EXPECT_GE(journalled, 2);
+    EXPECT_LT(journalled, 6);
+    const fs::path log = dir / "resume.log";
+    ASSERT_EQ(wait(start(with(common, out, true), log.string())), 0);
+    std::ifstream logIn(log);
+    const std::string said((std::istreambuf_iterator<char>(logIn)), {});
+    EXPECT_NE(said.find("resuming: " + std::to_string(journalled) + " sample(s) already finished"), std::string::npos)
+        << said;
     EXPECT_FALSE(fs::exists(journal));  // removed once the results are complete
     for (const char* path : {"/flowrate/samples", "/flowrate/mean", "/flowrate/stderr", "/band/density",
                              "/band/density_mean", "/band/J"}) {
