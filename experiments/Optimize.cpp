@@ -37,7 +37,7 @@ OptimizePlan planOptimize(const OptimizeSettings& s) {
     return p;
 }
 
-Verdict compareWithNoObstacle(const MeanError& best, const MeanError& none) {
+Verdict compareWithNoObstacle(const MeanError& best, const MeanError& none, double threshold) {
     Verdict v;
     if (!std::isfinite(best.mean) || !std::isfinite(none.mean)) return v;
     v.difference = best.mean - none.mean;
@@ -46,7 +46,7 @@ Verdict compareWithNoObstacle(const MeanError& best, const MeanError& none) {
     v.combinedError = std::hypot(a, b);
     v.sigmas = v.combinedError > 0.0 ? v.difference / v.combinedError : (v.difference > 0 ? INFINITY : -INFINITY);
     if (v.difference == 0.0 && v.combinedError == 0.0) v.sigmas = 0.0;
-    v.beats = v.difference > v.combinedError;
+    v.beats = v.difference > threshold * v.combinedError;
     return v;
 }
 

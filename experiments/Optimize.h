@@ -12,8 +12,8 @@ namespace hopperlab {
 
 // The search behind `hopperlab optimize` (issue 4): the obstacle diameter or
 // height with the highest flowrate, found with a fixed budget of simulated
-// samples, and whether that obstacle beats no obstacle by more than the
-// combined standard error. No simulation here: the samples come from an
+// samples, and whether that obstacle beats no obstacle by more than two
+// combined standard errors. No simulation here: the samples come from an
 // Evaluator, the real one runs the DEM (OptimizeCommand.cpp), a test's is a
 // noisy function.
 
@@ -66,14 +66,19 @@ struct EvaluatedPoint {
 
 // Best against no obstacle: difference, combined standard error
 // sqrt(se_best^2 + se_none^2), the difference in those units, and whether
-// it exceeds one combined standard error.
+// it exceeds `threshold` combined standard errors (default 2). With no true
+// difference that happens by chance at a rate of P(Z > 2) = 2.3% for
+// normal means, up to P(T > 2) = 4.6% for the t distribution of two means
+// of 4 samples each (6 degrees of freedom): the false-positive rate of the
+// "beats no obstacle" verdict. At one standard error it would be 16-18%.
 struct Verdict {
     double difference = NAN;     // 1/s
     double combinedError = NAN;  // 1/s
     double sigmas = NAN;         // difference / combinedError
     bool beats = false;
 };
-Verdict compareWithNoObstacle(const MeanError& best, const MeanError& none);
+constexpr double kVerdictSigmas = 2.0;
+Verdict compareWithNoObstacle(const MeanError& best, const MeanError& none, double threshold = kVerdictSigmas);
 
 struct OptimizeResult {
     std::vector<EvaluatedPoint> points;  // in the order first evaluated

@@ -183,7 +183,7 @@ std::string verdictLine(const Study& st, const OptimizeResult& r) {
         return "no verdict: every sample of the best obstacle or of no obstacle failed";
     if (v.beats) return "the best obstacle (" + locationText(st, r) + ") beats no obstacle by " + tail;
     return "the best obstacle (" + locationText(st, r) +
-           ") does not beat no obstacle by more than the combined standard error: it differs by " + tail;
+           ") does not beat no obstacle by more than two combined standard errors: it differs by " + tail;
 }
 
 // Rows sorted by value, the reference first.

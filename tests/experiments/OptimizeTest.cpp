@@ -150,8 +150,11 @@ TEST(Optimize, FindsThePeakOfANoisyParabolaAndBeatsALowerReference) {
 
 // The verdict uses fresh samples at the chosen point: with no obstacle
 // exactly as good as the peak, "beats" comes out about as often as a
-// one-sided 1-sigma excursion (16%), not the much higher rate the samples
-// that chose the point (the best of several noisy means) would give.
+// one-sided 2-sigma excursion (2.3% for normal means, 4.6% for t with 6
+// degrees of freedom), not the much higher rate the samples that chose the
+// point (the best of several noisy means) would give. At a true rate of 5%
+// the chance of 12 or more in 100 is 0.5%; a 1-sigma verdict (16%) would
+// give 12 or more with probability 89%.
 TEST(Optimize, DoesNotBeatAReferenceAsHighMoreOftenThanChance) {
     int beats = 0;
     for (std::uint64_t seed = 1; seed <= 100; ++seed) {
@@ -162,7 +165,7 @@ TEST(Optimize, DoesNotBeatAReferenceAsHighMoreOftenThanChance) {
         beats += r.verdict.beats;
         if (seed == 1) EXPECT_FALSE(r.verdict.beats) << r.verdict.difference << " +- " << r.verdict.combinedError;
     }
-    EXPECT_LT(beats, 25);
+    EXPECT_LT(beats, 12);
 }
 
 TEST(Optimize, BestAtTheEndOfTheRangeIsNotInterior) {
@@ -183,13 +186,18 @@ TEST(Optimize, BestAtTheEndOfTheRangeIsNotInterior) {
     EXPECT_LT(q.peak.location, 1.025);
 }
 
-TEST(Optimize, VerdictNeedsMoreThanTheCombinedError) {
-    const Verdict yes = compareWithNoObstacle({10.0, 1.0, 4}, {8.0, 1.0, 4});
-    EXPECT_DOUBLE_EQ(yes.difference, 2.0);
+TEST(Optimize, VerdictNeedsMoreThanTwoCombinedErrors) {
+    const Verdict yes = compareWithNoObstacle({10.0, 1.0, 4}, {7.0, 1.0, 4});
+    EXPECT_DOUBLE_EQ(yes.difference, 3.0);
     EXPECT_DOUBLE_EQ(yes.combinedError, std::sqrt(2.0));
-    EXPECT_DOUBLE_EQ(yes.sigmas, 2.0 / std::sqrt(2.0));
-    EXPECT_TRUE(yes.beats);
-    EXPECT_FALSE(compareWithNoObstacle({10.0, 1.0, 4}, {9.0, 1.0, 4}).beats);   // 1 < 1.41
+    EXPECT_DOUBLE_EQ(yes.sigmas, 3.0 / std::sqrt(2.0));
+    EXPECT_TRUE(yes.beats);                                                     // 3 > 2 x 1.41
+    EXPECT_EQ(kVerdictSigmas, 2.0);
+    const Verdict between = compareWithNoObstacle({10.0, 1.0, 4}, {8.0, 1.0, 4});
+    EXPECT_DOUBLE_EQ(between.sigmas, 2.0 / std::sqrt(2.0));
+    EXPECT_FALSE(between.beats);                                                // 2 < 2.83
+    EXPECT_TRUE(compareWithNoObstacle({10.0, 1.0, 4}, {8.0, 1.0, 4}, 1.0).beats);  // a 1-sigma threshold
+    EXPECT_FALSE(compareWithNoObstacle({10.0, 1.0, 4}, {9.0, 1.0, 4}).beats);   // 1 < 2.83
     EXPECT_FALSE(compareWithNoObstacle({8.0, 1.0, 4}, {10.0, 1.0, 4}).beats);   // lower
     EXPECT_FALSE(compareWithNoObstacle({NAN, NAN, 0}, {10.0, 1.0, 4}).beats);
 }
