@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "Hopper.h"
 #include "NeighborList.h"
@@ -29,12 +30,29 @@ Particles randomDiscs(int n, double Lx, double Ly, std::uint64_t seed) {
     return p;
 }
 
+// All pairs within r_i + r_j + extra, minimum image in y, by brute force
+// written here: the cell list's own fallback (bruteForcePairs) is not the
+// reference, since SmallPeriodFallsBackToBruteForce runs exactly that.
+std::vector<std::uint64_t> referencePairs(const Particles& p, double periodY, double extra) {
+    std::vector<std::uint64_t> keys;
+    const int n = p.size();
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+            double dy = std::fabs(p.y[i] - p.y[j]);
+            dy = std::min(dy, periodY - dy);
+            const double dx = p.x[i] - p.x[j], reach = p.radius[i] + p.radius[j] + extra;
+            if (dx * dx + dy * dy < reach * reach) keys.push_back(std::uint64_t(i) * n + std::uint64_t(j));
+        }
+    return keys;  // in (i, j) order, as the list sorts them
+}
+
 TEST(NeighborList, CellListFindsExactlyTheBruteForcePairs) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         const Particles p = randomDiscs(800, 12.0, 32.0, seed);
         NeighborList list(12.0, 32.0, 0.06);
         list.rebuild(p, Boundary{}, true);
-        EXPECT_EQ(keysOf(list.pairs, p.size()), bruteForcePairs(p, 32.0, 0.06));
+        EXPECT_EQ(keysOf(list.pairs, p.size()), referencePairs(p, 32.0, 0.06));
+        EXPECT_EQ(bruteForcePairs(p, 32.0, 0.06), referencePairs(p, 32.0, 0.06));
         EXPECT_GT(list.pairs.size(), 100);
     }
 }
@@ -95,7 +113,8 @@ TEST(NeighborList, SmallPeriodFallsBackToBruteForce) {
     const Particles p = randomDiscs(50, 3.0, 0.9, 7);
     NeighborList list(3.0, 0.9, 0.06);
     list.rebuild(p, Boundary{}, true);
-    EXPECT_EQ(keysOf(list.pairs, p.size()), bruteForcePairs(p, 0.9, 0.06));
+    EXPECT_EQ(keysOf(list.pairs, p.size()), referencePairs(p, 0.9, 0.06));
+    EXPECT_GT(list.pairs.size(), 10);
 }
 
 TEST(NeighborList, RebuildCarriesTheSpringOfPersistingPairs) {
