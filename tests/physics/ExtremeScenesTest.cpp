@@ -48,6 +48,14 @@ Flow flowOf(const SceneDef& scene, const RunDef& run, int samples) {
 
 // kn x 100: t_c falls tenfold, auto dt follows, and the flowrate stays within
 // the combined standard error (x3) of the default scene's.
+// Power: one 5 s window of the default scene scatters by about 2.4 1/s
+// (2.7% of Q = 89 1/s; per-second counts scatter by 5.4 1/s in
+// BandProbe.SteadyDefaultRun...), so 4 samples a side give a combined
+// standard error near 1.9% of Q and the 3-sigma check sees only a
+// difference above about 6% (half the time) or 8% (85% of the time). It
+// does not resolve 2%: that needs a combined error near 0.7%, about 30
+// samples a side or 60 s of stiff flow, some 140 s of CPU at dt / 10, too
+// long for CI (issue 17, point 7, left open).
 TEST(ExtremeScenes, HundredTimesStiffFollowsWithDtAndKeepsTheFlowrate) {
     SceneDef stiff;
     stiff.contact.kn *= 100.0;
