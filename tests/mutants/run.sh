@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# Mutation check (issue 17): each tests/mutants/*.mutant breaks one thing on
+# purpose; the tests it names must then fail ("killed"). Every mutant is
+# applied to a scratch copy of the tree, never to this working tree.
+#
+#   tests/mutants/run.sh [mutant files...]     (default: all of them)
+#
+# Environment: HOPPERLAB_MUTANT_DIR (scratch folder, default
+# /tmp/hopperlab-mutants), JOBS (build jobs, default 2), NICE (default 15).
+#
+# A mutant file has `target:` (the test binary), `tests:` (its gtest
+# filter: only those tests run, not the whole suite) and one or more edits,
+# each `file:` then the exact text between `@@ find` and `@@ replace`,
+# replaced by the text up to `@@ end`. The text must occur exactly once in
+# the file, or the mutant "did not apply" and counts as a failure (so an
+# anchor that the code moved away from is noticed, not skipped).
+set -uo pipefail
+shopt -u patsub_replacement 2>/dev/null || true
+here="$(cd "$(dirname "$0")" && pwd)"
+src="$(cd "$here/../.." && pwd)"
+scratch="${HOPPERLAB_MUTANT_DIR:-/tmp/hopperlab-mutants}"
+jobs="${JOBS:-2}"
+nice_level="${NICE:-15}"
+mutants=("$@")
+((${#mutants[@]})) || mutants=("$here"/*.mutant)
+
+start=$(date +%s)
+tree="$scratch/src" build="$scratch/build" log="$scratch/log"
+mkdir -p "$scratch" "$log"
+echo "copying $src to $tree"
+rm -rf "$tree"
+mkdir -p "$tree"
+if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
+else
+  (cd "$src" && tar --exclude='./build*' -cf - .) | tar -xf - -C "$tree"
+fi
+[[ "$tree" != "$src" ]] || { echo "refusing to mutate the working tree" >&2; exit 2; }
+
+nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
+  { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
+
+field() { sed -n "s/^$1: *//p" "$2" | head -1; }
+
+# Parses the edits of mutant $1 into the arrays files/finds/replaces.
+parse() {
+  files=() finds=() replaces=()
+  local state=none line file="" find="" repl=""
+  while IFS= read -r line || [[ -n "$line" ]]; do
+    case "$state:$line" in
+      none:file:*) file="${line#file:}"; file="${file# }" ;;
+      none:"@@ find") state=find find="" ;;
+      find:"@@ replace") state=replace repl="" ;;
+      replace:"@@ end") files+=("$file") finds+=("${find%$'\n'}") replaces+=("${repl%$'\n'}"); state=none ;;
+      find:*) find+="$line"$'\n' ;;
+      replace:*) repl+="$line"$'\n' ;;
+    esac
+  done <"$1"
+}
+
+# Applies the edits; returns 1 (and says why) if one does not apply.
+apply() {
+  local k path content rest
+  for k in "${!files[@]}"; do
+    path="$tree/${files[$k]}"
+    [[ -f "$path" ]] || { echo "    no file ${files[$k]}"; return 1; }
+    content="$(cat "$path"; printf x)"; content="${content%x}"
+    [[ -n "${finds[$k]}" && "$content" == *"${finds[$k]}"* ]] || { echo "    text not found in ${files[$k]}"; return 1; }
+    rest="${content#*"${finds[$k]}"}"
+    [[ "$rest" != *"${finds[$k]}"* ]] || { echo "    text found more than once in ${files[$k]}"; return 1; }
+    printf '%s' "${content/"${finds[$k]}"/"${replaces[$k]}"}" >"$path"
+  done
+}
+
+restore() {
+  local f
+  for f in "${files[@]}"; do cp -p "$src/$f" "$tree/$f"; touch "$tree/$f"; done
+}
+
+build_and_test() {  # target filter logfile; 0 when the tests pass
+  nice -n "$nice_level" cmake --build "$build" -j"$jobs" --target "$1" >"$3" 2>&1 || return 2
+  nice -n "$nice_level" "$build/tests/$1" --gtest_filter="$2" >>"$3" 2>&1 || return 1
+  return 0
+}
+
+# The killing tests must pass on the unmutated copy, or a kill means nothing.
+echo "baseline: the killing tests on the unmutated copy"
+declare -A baseline=()
+for m in "${mutants[@]}"; do
+  key="$(field target "$m") $(field tests "$m")"
+  [[ -n "${baseline[$key]:-}" ]] && continue
+  build_and_test "$(field target "$m")" "$(field tests "$m")" "$log/baseline.txt"
+  baseline[$key]=$?
+  if ((baseline[$key] != 0)); then
+    echo "  $key: FAILS without a mutant (see $log/baseline.txt)"
+  fi
+done
+
+killed=0 total=0 bad=()
+for m in "${mutants[@]}"; do
+  name="$(basename "$m" .mutant)" target="$(field target "$m")" filter="$(field tests "$m")"
+  ((total++))
+  parse "$m"
+  t0=$(date +%s)
+  if ! apply; then
+    echo "$name: mutant did not apply"
+    bad+=("$name (did not apply)")
+    restore
+    continue
+  fi
+  build_and_test "$target" "$filter" "$log/$name.txt"
+  rc=$?
+  restore
+  key="$target $filter"
+  if ((rc == 2)); then
+    echo "$name: mutant did not build (see $log/$name.txt)"
+    bad+=("$name (did not build)")
+  elif ((baseline[$key] != 0)); then
+    echo "$name: killing tests fail without the mutant too"
+    bad+=("$name (baseline fails)")
+  elif ((rc == 1)); then
+    ((killed++))
+    echo "$name: killed by $target --gtest_filter=$filter ($(($(date +%s) - t0)) s)"
+  else
+    echo "$name: SURVIVED $target --gtest_filter=$filter"
+    bad+=("$name (survived)")
+  fi
+done
+# Leave the scratch build unmutated for the next run.
+nice -n "$nice_level" cmake --build "$build" -j"$jobs" --target sim_tests experiment_tests >/dev/null 2>&1
+
+echo "$killed of $total killed ($(($(date +%s) - start)) s)"
+for b in "${bad[@]}"; do echo "  not killed: $b"; done
+((killed == total))
