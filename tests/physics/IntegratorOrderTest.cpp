@@ -85,14 +85,16 @@ TEST(IntegratorOrder, VelocityVerletIsSecondOrder) {
     EXPECT_NEAR(o.velocity, 2.0, 0.3);
 }
 
-// Gear, position: measured slope 4.9 (errors 1.5e-6 ... 4.0e-11 m), asserted
-// at least 4 - 0.3. Velocity: measured 3.2, tending to 3.0 (ratios 12.2,
+// Gear, position: measured slope 5.07 (errors 1.5e-6 ... 4.0e-11 m), asserted
+// at least 5 - 0.3, the fifth order GearIntegrator.h promises (the corrector
+// with the 4-value coefficients 1/6, 5/6, 1/3, 0 gives 4.0 here, which a
+// bound of 4 - 0.3 would let through). Velocity: measured 3.2, tending to 3.0 (ratios 12.2,
 // 8.0, 8.0 per halving): the start r3 = r4 = 0 (GearIntegrator.h) misses
 // the fourth derivative w^4 A at t = 0, a velocity error of O(dt^3) in the
 // first step that the undamped oscillator keeps; asserted at least 3 - 0.3.
-TEST(IntegratorOrder, GearIsAtLeastFourthOrder) {
+TEST(IntegratorOrder, GearIsFifthOrderInPosition) {
     const Orders o = measuredOrders(Integrator::Gear5, {25, 50, 100, 200});
-    EXPECT_GE(o.position, 4.0 - 0.3);
+    EXPECT_GE(o.position, 5.0 - 0.3);
     EXPECT_GE(o.velocity, 3.0 - 0.3);
 }
 
