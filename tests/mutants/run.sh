@@ -126,8 +126,10 @@ for m in "${mutants[@]}"; do
     bad+=("$name (survived)")
   fi
 done
-# Leave the scratch build unmutated for the next run.
-nice -n "$nice_level" cmake --build "$build" -j"$jobs" --target sim_tests experiment_tests >/dev/null 2>&1
+# Leave the scratch build unmutated for the next run (the targets used only).
+targets=()
+for m in "${mutants[@]}"; do targets+=("$(field target "$m")"); done
+nice -n "$nice_level" cmake --build "$build" -j"$jobs" --target $(printf '%s\n' "${targets[@]}" | sort -u) >/dev/null 2>&1
 
 echo "$killed of $total killed ($(($(date +%s) - start)) s)"
 for b in "${bad[@]}"; do echo "  not killed: $b"; done
