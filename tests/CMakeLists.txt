@@ -18,7 +18,12 @@ add_executable(sim_tests
   physics/SpatialOrderTest.cpp
   physics/ContactCensusTest.cpp
   physics/ThickWallTest.cpp
-  physics/ContactOptionsTest.cpp)
+  physics/ContactOptionsTest.cpp
+  physics/TangentialLawTest.cpp
+  physics/IntegratorOrderTest.cpp
+  physics/BandProbeTest.cpp
+  physics/PolydispersityTest.cpp
+  physics/NeighborCompletenessTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -40,6 +45,8 @@ add_executable(experiment_tests
   experiments/LocalPeaksTest.cpp
   experiments/FactorialTest.cpp
   experiments/VerdictFactorialTest.cpp
+  experiments/ResultsRoundTripTest.cpp
+  experiments/JournalOracleTest.cpp
   render/GoldenImage.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
