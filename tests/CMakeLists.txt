@@ -34,7 +34,8 @@ add_executable(experiment_tests
   experiments/MpiTest.cpp
   experiments/OptimizeTest.cpp
   experiments/CostProbeTest.cpp
-  render/GoldenImage.cpp)
+  render/GoldenImage.cpp
+  render/ImageCompare.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(experiment_tests PRIVATE ${HDF5_C_LIBRARIES})

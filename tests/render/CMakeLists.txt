@@ -12,6 +12,8 @@ target_include_directories(hopperlab_render_testdata PUBLIC ${CMAKE_CURRENT_SOUR
 
 add_executable(render_tests
   GoldenImage.cpp
+  GoldenSensitivityTest.cpp
+  ImageCompare.cpp
   GoldenTest.cpp
   InputValidationTest.cpp
   PngTest.cpp
