@@ -24,7 +24,7 @@ using render::SeriesKind;
 
 namespace {
 
-constexpr int kBlack = 6;  // palette index of black: time averages
+constexpr int kBlack = render::kBlackColor;  // fits, time averages, a lone reference
 
 bool hasObstacleAxis(const Experiment& e) {
     for (const std::string& p : e.sweptParameters())
@@ -55,7 +55,8 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGr
         Series s;
         s.kind = kind;
         s.fill = fill;
-        s.colorIndex = int(g + colorOffset) % 6;
+        s.colorIndex = render::curveColor(int(g) + colorOffset);
+        s.markerIndex = (int(g) + colorOffset) % render::kMarkerCount;
         s.label = groups[g].label.empty() ? q.name : groups[g].label;
         if (!suffix.empty()) s.label += suffix;
         std::vector<std::tuple<double, double, double>> xy;
@@ -175,8 +176,8 @@ void addOptimumSeries(PlotSpec& spec, std::vector<OptimumPoint> points, const st
     inside.kind = SeriesKind::MarkersWithLine;
     edge.kind = SeriesKind::Markers;
     edge.fill = render::MarkerFill::Open;
-    inside.colorIndex = edge.colorIndex = index % 6;
-    inside.markerIndex = edge.markerIndex = index % 5;
+    inside.colorIndex = edge.colorIndex = render::curveColor(index);
+    inside.markerIndex = edge.markerIndex = index % render::kMarkerCount;
     inside.label = label;
     edge.label = label + ", at an end of the range";
     for (const OptimumPoint& p : points) {
@@ -241,7 +242,7 @@ void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::stri
         line.lineStyle = render::LineStyle::Dashed;
         none.kind = SeriesKind::Markers;
         none.fill = render::MarkerFill::Open;
-        line.colorIndex = none.colorIndex = references.size() == 1 ? kBlack : int(curves.size() + k) % 6;
+        line.colorIndex = none.colorIndex = references.size() == 1 ? kBlack : render::curveColor(int(curves.size() + k));
         none.markerIndex = 0;
         line.label = "no obstacle" + references[k].first;
         for (const auto& [x, value] : references[k].second) {
@@ -413,23 +414,26 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 spec.title = "Velocity against density in the neck band";
                 spec.xLabel = "band density ρ (m⁻²)";
                 spec.yLabel = "band velocity V (m/s, downward)";
-                const bool colourByPoint = r.points <= 6;
-                Series averages;
-                averages.kind = SeriesKind::Markers;
-                averages.fill = render::MarkerFill::Open;
-                averages.colorIndex = kBlack;
-                averages.markerIndex = 0;
-                averages.label = "time averages";
+                // Each scene's time average in its own colour and marker
+                // (over the dots); the dots in the scene's colour while
+                // every scene has its own, else grey, and translucent so
+                // that where they pile up reads darker.
+                const bool colourByPoint = r.points <= render::kCurveColorCount;
+                std::size_t dotCount = 0;
+                for (double v : r.bandVelocity) dotCount += std::isfinite(v);
+                // About 1 / alpha dots on one spot reach full colour.
+                const double opacity = std::clamp(10.0 / std::sqrt(double(std::max<std::size_t>(dotCount, 1))), 0.08, 0.5);
                 Series all;
                 all.kind = SeriesKind::Dots;
-                all.colorIndex = 0;
+                all.colorIndex = kBlack;
+                all.opacity = opacity;
                 all.label = "snapshots";
+                std::vector<Series> averages;
                 for (int k = 0; k < r.points; ++k) {
                     Series dots;
                     dots.kind = SeriesKind::Dots;
-                    dots.colorIndex = k % 6;
-                    dots.label = pointCaption(e, k);
-                    if (dots.label.empty()) dots.label = "snapshots";
+                    dots.colorIndex = render::curveColor(k);
+                    dots.opacity = opacity;
                     for (std::size_t j = 0; j < std::size_t(r.samples) * r.snapshots; ++j) {
                         const std::size_t at = std::size_t(k) * r.samples * r.snapshots + j;
                         if (!std::isfinite(r.bandVelocity[at])) continue;
@@ -438,14 +442,23 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                     }
                     if (colourByPoint && !dots.x.empty()) spec.series.push_back(std::move(dots));
                     if (std::isfinite(r.bandDensityMean[k]) && std::isfinite(r.bandVelocityMean[k])) {
-                        averages.x.push_back(r.bandDensityMean[k]);
-                        averages.y.push_back(r.bandVelocityMean[k]);
+                        Series average;
+                        average.kind = SeriesKind::Markers;
+                        average.colorIndex = render::curveColor(k);
+                        average.markerIndex = k % render::kMarkerCount;
+                        average.label = pointCaption(e, k);
+                        if (average.label.empty()) average.label = "time average";
+                        average.x.push_back(r.bandDensityMean[k]);
+                        average.y.push_back(r.bandVelocityMean[k]);
+                        averages.push_back(std::move(average));
                     }
                 }
+                // One grey legend entry stands for the dots of every scene.
+                if (colourByPoint) all.x.clear(), all.y.clear();
+                if (colourByPoint || !all.x.empty()) spec.series.insert(spec.series.begin(), std::move(all));
                 const VelocityDensityFit& vd = analysis.velocityDensity;
                 const PiecewiseLinearFit& fit = vd.fit;
-                if (!colourByPoint && !all.x.empty()) spec.series.push_back(std::move(all));
-                if (!averages.x.empty()) spec.series.push_back(std::move(averages));
+                for (Series& average : averages) spec.series.push_back(std::move(average));
                 if (fit.ok) {
                     Series line;
                     line.kind = SeriesKind::Line;
@@ -458,7 +471,12 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                     }
                     spec.series.push_back(std::move(line));
                     char label[96];
-                    std::snprintf(label, sizeof label, "critical density ρc = %.1f m⁻²", fit.breakpoints[0]);
+                    const double error = fit.breakpointErrors.empty() ? NAN : fit.breakpointErrors[0];
+                    if (std::isfinite(error))
+                        std::snprintf(label, sizeof label, "critical density ρc = %.1f ± %.1f m⁻²", fit.breakpoints[0],
+                                      error);
+                    else
+                        std::snprintf(label, sizeof label, "critical density ρc = %.1f m⁻²", fit.breakpoints[0]);
                     spec.verticalMarkers.push_back({fit.breakpoints[0], label, kBlack});
                 }
                 save(spec, outDir, file, written);

@@ -141,11 +141,16 @@ void Canvas::marker(MarkerShape markerShape, Point centre, double radius, bool o
         break;
     }
     case MarkerShape::Triangle:
-    case MarkerShape::InvertedTriangle: {
+    case MarkerShape::InvertedTriangle:
+    case MarkerShape::RightTriangle:
+    case MarkerShape::LeftTriangle: {
         // Half side 1.2 r: the centroid sits at the marker's point and the
         // triangle reads as large as the circle of radius r.
         const double h = 1.2 * radius - 1.7320508 * shrink;
-        const Point axis = markerShape == MarkerShape::Triangle ? Point{1, 0} : Point{-1, 0};
+        const Point axis = markerShape == MarkerShape::Triangle         ? Point{1, 0}
+                         : markerShape == MarkerShape::InvertedTriangle ? Point{-1, 0}
+                         : markerShape == MarkerShape::RightTriangle    ? Point{0, 1}
+                                                                        : Point{0, -1};
         shape(centre, axis, h + pad, 1.2 * h + pad, static_cast<float>(h), 0.0f, ring, ShapeKind::Triangle, color);
         break;
     }

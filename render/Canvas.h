@@ -37,8 +37,8 @@ enum class HAlign { Left, Center, Right };
 enum class VAlign { Top, Middle, Baseline, Bottom };
 // Up reads bottom to top (a y-axis label); alignment then runs along the text.
 enum class TextDirection { Horizontal, Up };
-enum class MarkerShape { Circle, Square, Triangle, Diamond, InvertedTriangle };
-inline constexpr int kMarkerShapeCount = 5;
+enum class MarkerShape { Circle, Square, Triangle, Diamond, InvertedTriangle, RightTriangle, LeftTriangle };
+inline constexpr int kMarkerShapeCount = 7;
 
 class Canvas {
 public:

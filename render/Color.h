@@ -22,7 +22,11 @@ inline Rgba withAlpha(Rgba c, double alpha) {
 
 // Okabe & Ito's palette ("Color Universal Design", 2008): distinguishable
 // under the common colour-vision deficiencies. Ordered so the first few are
-// also distinct in greyscale print; yellow comes last, it is faint on white.
+// also distinct in greyscale print; yellow comes after black, it is faint on
+// white. Indices 8-10 are the darker colours of Paul Tol's "muted" scheme
+// (wine, indigo, olive), which stay apart from Okabe & Ito's and from each
+// other for the same viewers, so a study's nine curves never share a
+// colour (kCurveColors in RenderApi.h: 0-5, then 8-10).
 inline constexpr Rgba kPalette[] = {
     {0, 114, 178, 255},   // blue
     {213, 94, 0, 255},    // vermillion
@@ -32,6 +36,9 @@ inline constexpr Rgba kPalette[] = {
     {86, 180, 233, 255},  // sky blue
     {0, 0, 0, 255},       // black
     {240, 228, 66, 255},  // yellow
+    {136, 34, 85, 255},   // wine (Tol)
+    {51, 34, 136, 255},   // indigo (Tol)
+    {153, 153, 51, 255},  // olive (Tol)
 };
 inline constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 

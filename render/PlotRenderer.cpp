@@ -10,6 +10,8 @@
 
 namespace hopperlab::render {
 
+static_assert(kMarkerCount == kMarkerShapeCount, "RenderApi.h and Canvas.h list the same markers");
+
 namespace {
 
 struct ResolvedSeries {
@@ -71,6 +73,8 @@ void validate(const PlotSpec& spec) {
             throw RenderError(name + ": x has " + std::to_string(s.x.size()) + " values, y has " +
                               std::to_string(s.y.size()));
         }
+        if (!(s.opacity >= 0.0 && s.opacity <= 1.0))
+            throw RenderError(name + ": opacity must lie in [0, 1] (0 picks the default)");
         if (!s.yerr.empty() && s.yerr.size() != s.y.size()) {
             throw RenderError(name + ": yerr has " + std::to_string(s.yerr.size()) + " values, y has " +
                               std::to_string(s.y.size()));
@@ -93,27 +97,31 @@ void validate(const PlotSpec& spec) {
     checkLogLimit(spec.yLog, spec.yMax, "yMax");
 }
 
-// Explicit indices are honoured; the others take the lowest indices no
-// explicit series uses, in order, so two curves never share a colour by accident.
+// Explicit indices are honoured; the others take the first curve colours
+// (kCurveColors) and markers no explicit series uses, in order, so two
+// curves never share a colour by accident.
 std::vector<ResolvedSeries> resolveStyles(const PlotSpec& spec) {
     std::vector<int> usedColors, usedMarkers;
     for (const Series& s : spec.series) {
         if (s.colorIndex >= 0) usedColors.push_back(s.colorIndex % kPaletteSize);
         if (s.markerIndex >= 0) usedMarkers.push_back(s.markerIndex % kMarkerShapeCount);
     }
-    const auto nextFree = [](int& cursor, const std::vector<int>& used, int count) {
+    // The cursor walks 0 .. count-1; value() turns a step into an index.
+    const auto nextFree = [](int& cursor, const std::vector<int>& used, int count, auto value) {
         for (int tries = 0; tries < count; ++tries, ++cursor) {
-            if (std::find(used.begin(), used.end(), cursor % count) == used.end()) return cursor++ % count;
+            if (std::find(used.begin(), used.end(), value(cursor % count)) == used.end()) return value(cursor++ % count);
         }
-        return cursor++ % count;
+        return value(cursor++ % count);
     };
+    const auto same = [](int k) { return k; };
     int colorCursor = 0, markerCursor = 0;
     std::vector<ResolvedSeries> resolved;
     for (const Series& s : spec.series) {
-        const int color = s.colorIndex >= 0 ? s.colorIndex : nextFree(colorCursor, usedColors, kPaletteSize);
+        const int color = s.colorIndex >= 0 ? s.colorIndex
+                                            : nextFree(colorCursor, usedColors, kCurveColorCount, curveColor);
         const bool hasMarkers = s.kind == SeriesKind::MarkersWithLine || s.kind == SeriesKind::Markers;
         const int marker = s.markerIndex >= 0 ? s.markerIndex
-                         : hasMarkers         ? nextFree(markerCursor, usedMarkers, kMarkerShapeCount)
+                         : hasMarkers         ? nextFree(markerCursor, usedMarkers, kMarkerShapeCount, same)
                                               : 0;
         resolved.push_back({&s, paletteColor(color), static_cast<MarkerShape>(marker % kMarkerShapeCount)});
     }
@@ -367,7 +375,8 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
         const Series& s = *r.series;
         if (s.kind != SeriesKind::Dots) continue;
         for (size_t i = 0; i < s.x.size(); ++i) {
-            if (drawable(s, i, axes)) canvas.disc(axes.map(s.x[i], s.y[i]), st.dotRadius, withAlpha(r.color, 0.5));
+            if (drawable(s, i, axes))
+                canvas.disc(axes.map(s.x[i], s.y[i]), st.dotRadius, withAlpha(r.color, s.opacity > 0.0 ? s.opacity : 0.5));
         }
     }
     for (const ResolvedSeries& r : styles) {

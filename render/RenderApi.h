@@ -23,7 +23,7 @@ namespace hopperlab::render {
 
 // Bumped whenever a struct below or the Api table changes layout; the loader
 // refuses a module built against another version.
-inline constexpr std::uint32_t kRenderApiVersion = 2;
+inline constexpr std::uint32_t kRenderApiVersion = 3;
 
 // Scenes are in SI units (metres, m/s, seconds) with y pointing up.
 
@@ -35,6 +35,12 @@ struct Disc {
     double x = 0.0, y = 0.0, radius = 0.0;
 };
 
+// A rectangle of the scene, e.g. the neck band where density and velocity
+// are measured (|y - y0| <= halfHeight, |x - Lx/2| <= W/2).
+struct Region {
+    double left = 0.0, bottom = 0.0, right = 0.0, top = 0.0;
+};
+
 // One instant of one scene. The domain is [0, boxWidth] x [0, boxHeight];
 // particles are drawn where they are and clipped to the box, so a disc that
 // straddles the periodic edge y = 0 / y = boxHeight shows only its inside part.
@@ -44,6 +50,7 @@ struct SnapshotFrame {
     double boxHeight = 32.0;
     std::vector<Segment> walls;    // hopper and side walls, drawn as thick dark lines
     std::vector<Disc> obstacles;   // drawn as grey discs
+    std::optional<Region> band;    // outlined in red and labelled "band"
     std::vector<double> x, y, radius, speed;
     double time = 0.0;             // shown as "t = 20.0 s"
     std::string caption;           // shown above the scene, e.g. "D = 2 m"
@@ -54,6 +61,8 @@ struct SnapshotStyle {
     int height = 1200;
     // Speed range mapped onto the colour map; speeds outside are clamped.
     // speedMax <= speedMin picks [0, a round number above the largest speed].
+    // When a disc is faster than speedMax the colour bar ends in a triangle
+    // and its top label reads "≥ speedMax".
     double speedMin = 0.0;
     double speedMax = 0.0;
     std::string colorMap = "viridis";  // assets/colormaps/<name>.csv
@@ -88,6 +97,19 @@ enum class SeriesKind {
 };
 
 enum class MarkerFill { Filled, Open };
+
+// Palette indices (Okabe & Ito's colour-blind-safe colours, then three of
+// Paul Tol's): kCurveColors are the ones for curves, in order, nine that
+// differ from each other under the common colour-vision deficiencies (black
+// and the faint yellow left out); kBlackColor is for fits and references.
+inline constexpr int kCurveColors[] = {0, 1, 2, 3, 4, 5, 8, 9, 10};
+inline constexpr int kCurveColorCount = sizeof(kCurveColors) / sizeof(kCurveColors[0]);
+inline constexpr int kBlackColor = 6;
+inline constexpr int curveColor(int k) { return kCurveColors[((k % kCurveColorCount) + kCurveColorCount) % kCurveColorCount]; }
+// Marker shapes: circle, square, triangle, diamond, inverted triangle,
+// right- and left-pointing triangles. Curve k gets curveColor(k) and marker
+// k % kMarkerCount: 63 curves before a colour and shape pair repeats.
+inline constexpr int kMarkerCount = 7;
 enum class LineStyle { Solid, Dashed };
 
 struct Series {
@@ -95,8 +117,9 @@ struct Series {
     std::string label;          // legend text; empty keeps the series out of the legend
     std::vector<double> x, y;
     std::vector<double> yerr;   // empty, or one half-width per point (e.g. standard error)
-    int colorIndex = -1;        // into the colour-blind-safe palette; -1: next free colour
-    int markerIndex = -1;       // circle, square, triangle, diamond, inverted triangle; -1: next
+    int colorIndex = -1;        // into the palette (see kCurveColors); -1: next free curve colour
+    int markerIndex = -1;       // 0 .. kMarkerCount-1 (see kMarkerCount); -1: next free
+    double opacity = 0.0;       // Dots only: 0 < opacity <= 1, overlapping dots add up; 0: 0.5
     MarkerFill fill = MarkerFill::Filled;
     LineStyle lineStyle = LineStyle::Solid;
 };
@@ -162,8 +185,9 @@ struct Api {
     std::uint32_t version;      // == kRenderApiVersion
     std::uint32_t structSize;   // == sizeof(Api)
 
-    // One scene: discs coloured by speed, walls, obstacles, caption, time and
-    // a colour bar "speed (m/s)" beside the box. layout may be null.
+    // One scene: discs coloured by speed, walls, obstacles, the band, caption,
+    // time, a scale bar in metres under the box's left corner and a colour
+    // bar "speed (m/s)" beside the box. layout may be null.
     bool (*snapshot)(const SnapshotFrame& frame, const SnapshotStyle& style, Image* image,
                      SnapshotLayout* layout, std::string* error);
 
