@@ -40,4 +40,8 @@ std::string plotCaption(const Experiment& e, const std::string& file);
 // round number.
 double roundUp(double v);
 
+// v rounded up to a tenth of roundUp(v): 7.3 -> 8, 3.1 -> 3.5, 0.62 -> 0.7;
+// the top of a snapshot's speed scale.
+double speedScaleTop(double v);
+
 }  // namespace hopperlab

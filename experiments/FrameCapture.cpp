@@ -24,7 +24,34 @@ std::string pointCaption(const Experiment& e, int point) {
     return caption;
 }
 
-render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption) {
+namespace {
+
+// Speeds of the discs of the packing in the converging part (neck < y <
+// wallTop): those touching at least two others (centres within 1.05 times
+// the sum of radii). The refill falling onto the heap from the top is
+// dilute and left out, as is the free fall below the neck.
+std::vector<double> heapSpeeds(const render::SnapshotFrame& f, double neck, double wallTop) {
+    std::vector<std::size_t> inside;
+    for (std::size_t i = 0; i < f.speed.size(); ++i)
+        if (f.y[i] > neck && f.y[i] < wallTop && std::isfinite(f.speed[i])) inside.push_back(i);
+    std::vector<double> speeds;
+    for (std::size_t a : inside) {
+        int touching = 0;
+        for (std::size_t b : inside) {
+            if (a == b) continue;
+            const double reach = 1.05 * (f.radius[a] + f.radius[b]);
+            const double dx = f.x[a] - f.x[b], dy = f.y[a] - f.y[b];
+            if (dx * dx + dy * dy < reach * reach && ++touching == 2) break;
+        }
+        if (touching >= 2) speeds.push_back(f.speed[a]);
+    }
+    return speeds;
+}
+
+}  // namespace
+
+render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption,
+                              double bandHalfHeight) {
     render::SnapshotFrame f;
     f.boxWidth = hopper.def().boxWidth;
     f.boxHeight = hopper.def().boxHeight;
@@ -38,6 +65,11 @@ render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const st
             f.walls.push_back({s.a.x, y0, s.b.x, y1});
         }
     if (const auto& o = hopper.boundary().obstacle) f.obstacles.push_back({o->centre.x, o->centre.y, o->radius});
+    if (bandHalfHeight > 0.0) {
+        // As sim/Probes.cpp measures it.
+        const double y0 = hopper.neckHeight(), cx = hopper.centreX(), half = 0.5 * hopper.def().neckWidth;
+        f.band = render::Region{cx - half, y0 - bandHalfHeight, cx + half, y0 + bandHalfHeight};
+    }
     const Particles& p = world.particles();
     f.x = p.x;
     f.y = p.y;
@@ -67,6 +99,7 @@ FrameCapture::FrameCapture(const Experiment& e) {
         times.erase(std::unique(times.begin(), times.end()), times.end());
     }
     for (int k = 0; k < e.pointCount(); ++k) captions_.push_back(pointCaption(e, k));
+    bandHalfHeight_ = e.run.band.halfHeight;
 }
 
 void FrameCapture::configure(int point, int sample, SampleHooks& hooks) {
@@ -75,8 +108,14 @@ void FrameCapture::configure(int point, int sample, SampleHooks& hooks) {
     hooks.frameTimes = it->second;
     const std::string caption = captions_[point];
     hooks.onFrame = [this, point, sample, caption](const World& world, const Hopper& hopper) {
-        render::SnapshotFrame frame = frameOf(world, hopper, caption);
+        render::SnapshotFrame frame = frameOf(world, hopper, caption, bandHalfHeight_);
+        const double neck = hopper.neckHeight();
+        const double wallTop = hopper.tanAngle() > 0.0
+                                   ? neck + (hopper.centreX() - 0.5 * hopper.def().neckWidth) / hopper.tanAngle()
+                                   : frame.boxHeight;
+        const std::vector<double> heap = heapSpeeds(frame, neck, wallTop);
         std::lock_guard<std::mutex> lock(mutex_);
+        heapSpeeds_.insert(heapSpeeds_.end(), heap.begin(), heap.end());
         frames_[{point, sample}].push_back(std::move(frame));
     };
 }
@@ -96,13 +135,16 @@ const render::SnapshotFrame* FrameCapture::frameAt(int point, int sample, double
     return best;
 }
 
-double FrameCapture::fastestSpeed() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    double v = 0.0;
-    for (const auto& [key, list] : frames_)
-        for (const auto& f : list)
-            for (double s : f.speed) v = std::max(v, s);
-    return v;
+double FrameCapture::heapSpeedQuantile(double q) const {
+    std::vector<double> speeds;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        speeds = heapSpeeds_;
+    }
+    if (speeds.empty()) return 0.0;
+    const std::size_t k = std::min(speeds.size() - 1, static_cast<std::size_t>(q * (speeds.size() - 1) + 0.5));
+    std::nth_element(speeds.begin(), speeds.begin() + k, speeds.end());
+    return speeds[k];
 }
 
 }  // namespace hopperlab

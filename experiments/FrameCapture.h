@@ -27,18 +27,26 @@ public:
     const std::vector<render::SnapshotFrame>* frames(int point, int sample) const;
     // The frame of (point, sample) nearest to `time`, or null.
     const render::SnapshotFrame* frameAt(int point, int sample, double time) const;
-    // The fastest disc in every frame captured, m/s.
-    double fastestSpeed() const;
+    // The q-quantile (0..1), over every frame captured, of the speeds of the
+    // packed discs (touching two others) in the converging part of the
+    // hopper (above the neck, below the top of the inclined walls), m/s: the
+    // heap and the neck, not the free fall below the neck nor the refill
+    // falling onto the heap; 0 if none.
+    double heapSpeedQuantile(double q) const;
 
 private:
     std::map<std::pair<int, int>, std::vector<double>> wanted_;  // times per (point, sample)
     std::map<std::pair<int, int>, std::vector<render::SnapshotFrame>> frames_;
     std::vector<std::string> captions_;
+    double bandHalfHeight_ = 0.0;
+    std::vector<double> heapSpeeds_;
     mutable std::mutex mutex_;
 };
 
-// One instant of a world as a render frame.
-render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption);
+// One instant of a world as a render frame, with the neck band
+// |y - y0| <= bandHalfHeight, |x - Lx/2| <= W/2 (none if bandHalfHeight <= 0).
+render::SnapshotFrame frameOf(const World& world, const Hopper& hopper, const std::string& caption,
+                              double bandHalfHeight);
 
 // "D = 2 m, θ = 30°" for a sweep point; "" for an experiment without sweep.
 std::string pointCaption(const Experiment& e, int point);

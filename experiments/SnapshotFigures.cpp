@@ -17,6 +17,12 @@ const render::Api& renderer() {
     return *api;
 }
 
+double speedScaleTop(double v) {
+    if (!(v > 0.0)) return 1.0;
+    const double step = roundUp(v) / 10.0;
+    return step * std::ceil(v / step * (1.0 - 1e-12));
+}
+
 double roundUp(double v) {
     if (!(v > 0.0)) return 1.0;
     const double decade = std::pow(10.0, std::floor(std::log10(v)));
@@ -81,8 +87,13 @@ std::vector<std::string> writeSnapshotFigures(const Experiment& e, const FrameCa
     std::vector<std::string> written;
     if (!e.outputs.snapshots && e.outputs.panels.empty()) return written;
     const render::Api& api = renderer();
-    // One speed scale for every frame of the run, so frames compare and play as a film.
-    const double fastest = roundUp(capture.fastestSpeed());
+    // One speed scale for every frame of the run, so frames compare and play
+    // as a film. It tops out at the heap and the neck (99th percentile of
+    // their speeds), not at the free fall below, which would crush 0-7 m/s
+    // into the darkest colours; faster discs take the top colour and the
+    // colour bar says "≥" (render::SnapshotStyle).
+    const double heap = capture.heapSpeedQuantile(0.99);
+    const double fastest = heap > 0.0 ? speedScaleTop(heap) : 0.0;  // 0: the renderer picks
     auto allPoints = [&](const std::vector<int>& listed) {
         std::vector<int> v = listed;
         if (v.empty())

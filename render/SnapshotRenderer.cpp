@@ -25,6 +25,12 @@ void validate(const std::vector<SnapshotFrame>& frames, const SnapshotStyle& sty
               std::isfinite(frame.boxHeight))) {
             throw RenderError(which + "box must have a positive, finite width and height");
         }
+        if (const auto& b = frame.band) {
+            if (!(std::isfinite(b->left) && std::isfinite(b->right) && std::isfinite(b->bottom) &&
+                  std::isfinite(b->top) && b->left < b->right && b->bottom < b->top)) {
+                throw RenderError(which + "band must be a finite rectangle with left < right and bottom < top");
+            }
+        }
         const size_t n = frame.x.size();
         if (frame.y.size() != n || frame.radius.size() != n || frame.speed.size() != n) {
             throw RenderError(which + "x, y, radius and speed must have one entry per particle (sizes " +
@@ -57,8 +63,43 @@ std::string timeLabel(double time) {
 
 Rgba rgba(const std::array<std::uint8_t, 3>& rgb) { return {rgb[0], rgb[1], rgb[2], 255}; }
 
+// Whether a disc is faster than the top of the colour scale (drawn in the top colour).
+bool anyFaster(const std::vector<SnapshotFrame>& frames, double speedMax) {
+    for (const SnapshotFrame& frame : frames)
+        for (double speed : frame.speed)
+            if (std::isfinite(speed) && speed > speedMax * (1.0 + 1e-9)) return true;
+    return false;
+}
+
+// The neck band stands out from viridis (purple to yellow) in vermillion.
+constexpr Rgba kBandColor{213, 94, 0, 255};
+
+// A round length (1, 2 or 5 x 10^k m) near a fifth of the box width.
+double scaleBarMetres(double boxWidth) {
+    const double target = 0.2 * boxWidth;
+    const double decade = std::pow(10.0, std::floor(std::log10(target)));
+    for (double m : {5.0, 2.0, 1.0})
+        if (m * decade <= target) return m * decade;
+    return decade;
+}
+
+// A bar of `metres` with end ticks and its length beside it, left end at
+// `left`, vertically centred on `middle`.
+void drawScaleBar(Canvas& canvas, double left, double middle, double metres, double pixelsPerMetre, int fontSize) {
+    const double length = std::round(metres * pixelsPerMetre);
+    const double thick = std::max(2.0, std::round(fontSize / 10.0));
+    const double tick = std::round(0.35 * fontSize);
+    const double x0 = std::round(left), y = std::round(middle);
+    canvas.fillRect({x0, y - 0.5 * thick, x0 + length, y + 0.5 * thick}, kInk);
+    canvas.fillRect({x0, y - tick, x0 + thick, y + tick}, kInk);
+    canvas.fillRect({x0 + length - thick, y - tick, x0 + length, y + tick}, kInk);
+    char label[32];
+    std::snprintf(label, sizeof label, "%g m", metres);
+    canvas.text(label, fontSize, {x0 + length + 0.4 * fontSize, y}, HAlign::Left, VAlign::Middle, kInk);
+}
+
 void drawScene(Canvas& canvas, const SnapshotFrame& frame, const SceneRect& scene, const ColorMap& map,
-               double speedMin, double speedMax) {
+               double speedMin, double speedMax, int fontSize) {
     const double s = scene.pixelsPerMetre;
     const auto toPixels = [&](double x, double y) {
         return Point{scene.left + x * s, scene.top + (frame.boxHeight - y) * s};
@@ -91,6 +132,20 @@ void drawScene(Canvas& canvas, const SnapshotFrame& frame, const SceneRect& scen
         canvas.line(toPixels(wall.x0, wall.y0), toPixels(wall.x1, wall.y1), wallWidth, kInk, Cap::Round);
     }
     canvas.clearClip();
+    // The measuring band: its outline (the stroke's inner edge on the band's
+    // edge, so the discs inside stay visible) and "band" to its right.
+    if (const auto& band = frame.band) {
+        const double stroke = std::max(1.5, std::round(fontSize / 12.0));
+        const Point a = toPixels(band->left, band->top), b = toPixels(band->right, band->bottom);
+        const Rect r{a.x - stroke, a.y - stroke, b.x + stroke, b.y + stroke};
+        canvas.fillRect({r.left, r.top, r.right, a.y}, kBandColor);
+        canvas.fillRect({r.left, b.y, r.right, r.bottom}, kBandColor);
+        canvas.fillRect({r.left, a.y, a.x, b.y}, kBandColor);
+        canvas.fillRect({b.x, a.y, r.right, b.y}, kBandColor);
+        const double labelSize = std::max(10, static_cast<int>(std::lround(0.85 * fontSize)));
+        canvas.text("band", static_cast<int>(labelSize), {r.right + 0.4 * labelSize + wallWidth, 0.5 * (a.y + b.y)},
+                    HAlign::Left, VAlign::Middle, kBandColor);
+    }
 }
 
 }  // namespace
@@ -122,11 +177,12 @@ Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames,
     // The bar's width depends on its labels, which depend on its height:
     // size the bar for the height-limited scale, then check the width.
     double scale = availableHeight / tallest;
-    const ColorBar probe(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale);
+    const bool clipped = anyFaster(frames, speedMax);
+    const ColorBar probe(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale, clipped);
     const double fixedWidth = 2 * margin + (frames.size() - 1) * sceneGap + barGap + probe.width();
     scale = std::min(scale, (style.width - fixedWidth) / totalBoxWidth);
     if (!(scale > 0.0)) throw RenderError("snapshot: image too narrow for the scenes and the colour bar");
-    const ColorBar colorBar(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale);
+    const ColorBar colorBar(canvas, speedMin, speedMax, "speed (m/s)", fontSize, 0.6 * tallest * scale, clipped);
 
     const double groupWidth = totalBoxWidth * scale + (frames.size() - 1) * sceneGap + barGap + colorBar.width();
     const double sceneTop = std::round(margin + captionBand + 0.5 * (availableHeight - tallest * scale));
@@ -135,7 +191,7 @@ Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames,
     for (const SnapshotFrame& frame : frames) {
         // Shorter boxes share the tallest one's bottom edge.
         const SceneRect scene{left, sceneTop + (tallest - frame.boxHeight) * scale, scale};
-        drawScene(canvas, frame, scene, map, speedMin, speedMax);
+        drawScene(canvas, frame, scene, map, speedMin, speedMax, fontSize);
         const double centreX = left + 0.5 * frame.boxWidth * scale;
         if (!frame.caption.empty()) {
             canvas.text(frame.caption, captionSize, {centreX, scene.top - 0.4 * fontSize}, HAlign::Center,
@@ -154,7 +210,11 @@ Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames,
         canvas.text(timeLabel(frames[0].time), fontSize, {centreX, sceneTop + tallest * scale + 0.4 * fontSize},
                     HAlign::Center, VAlign::Top, kInk);
     }
-    colorBar.draw(canvas, map, {scenesRight + barGap, sceneTop + 0.2 * tallest * scale});
+    const Point barAt{scenesRight + barGap, sceneTop + 0.2 * tallest * scale};
+    colorBar.draw(canvas, map, barAt);
+    // One scale bar for every scene (they share the scale), under the colour bar.
+    drawScaleBar(canvas, barAt.x, barAt.y + 0.6 * tallest * scale + 2.5 * fontSize,
+                 scaleBarMetres(frames.front().boxWidth), scale, fontSize);
     if (layout != nullptr) *layout = std::move(placed);
     return canvas.finish();
 }

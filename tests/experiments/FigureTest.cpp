@@ -193,5 +193,13 @@ TEST(Figures, RoundUpGivesOneTwoTwoAndAHalfOrFive) {
     EXPECT_DOUBLE_EQ(roundUp(0.0), 1.0);
 }
 
+TEST(Figures, TheSpeedScaleTopsOutAtATenthOfTheRoundStep) {
+    EXPECT_DOUBLE_EQ(speedScaleTop(7.3), 8.0);
+    EXPECT_DOUBLE_EQ(speedScaleTop(3.1), 3.5);
+    EXPECT_NEAR(speedScaleTop(0.62), 0.7, 1e-12);
+    EXPECT_DOUBLE_EQ(speedScaleTop(8.0), 8.0);
+    EXPECT_DOUBLE_EQ(speedScaleTop(0.0), 1.0);
+}
+
 }  // namespace
 }  // namespace hopperlab

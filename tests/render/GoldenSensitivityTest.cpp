@@ -168,12 +168,12 @@ SnapshotLayout placed(const std::vector<SnapshotFrame>& frames, const SnapshotSt
     return layout;
 }
 
-SnapshotStyle goldenStyle(int width) {
+SnapshotStyle goldenStyle(int width, double speedMax) {
     SnapshotStyle style;  // as in GoldenTest.cpp
     style.width = width;
     style.height = 1200;
     style.speedMin = 0.0;
-    style.speedMax = 5.0;
+    style.speedMax = speedMax;
     return style;
 }
 
@@ -186,7 +186,7 @@ Box discBox(const SceneRect& s, double boxHeight, double x, double y, double r) 
 TEST(GoldenSensitivity, ErasedJetDiscsFail) {
     const Image reference = golden("snapshot_hopper");
     const SnapshotFrame frame = syntheticHopperFrame({.particles = 414, .caption = "D = 2 m, H = 3 m, θ = 30°"});
-    const SceneRect s = placed({frame}, goldenStyle(1600), reference).scenes.at(0);
+    const SceneRect s = placed({frame}, goldenStyle(1600, 5.0), reference).scenes.at(0);
     Image perturbed = reference;
     Box jet{reference.width, reference.height, 0, 0};
     int discs = 0;
@@ -213,7 +213,7 @@ TEST(GoldenSensitivity, ErasedJetDiscsFail) {
 TEST(GoldenSensitivity, AGroupOfHeapDiscsPaintedOverFails) {
     const Image reference = golden("snapshot_dense");
     const SnapshotFrame frame = syntheticHopperFrame({.particles = 2185, .caption = "N = 2185"});
-    const SceneRect s = placed({frame}, goldenStyle(1600), reference).scenes.at(0);
+    const SceneRect s = placed({frame}, goldenStyle(1600, 5.0), reference).scenes.at(0);
     // Seven discs around the one nearest (5 m, 21 m) painted the colour of
     // the slowest speed, as a wrong colour scale would.
     size_t centre = 0;
@@ -245,7 +245,7 @@ TEST(GoldenSensitivity, TheLargestObstacleOfAPanelErasedFails) {
         syntheticHopperFrame({.particles = 414, .obstacleDiameter = 2.0, .caption = "D = 2 m"}),
         syntheticHopperFrame({.particles = 414, .obstacleDiameter = 3.0, .caption = "D = 3 m"}),
     };
-    const SceneRect s = placed(frames, goldenStyle(2000), reference).scenes.at(3);
+    const SceneRect s = placed(frames, goldenStyle(2000, 3.5), reference).scenes.at(3);
     const Disc& o = frames[3].obstacles.at(0);
     const Box b = discBox(s, frames[3].boxHeight, o.x, o.y, o.radius);
     Image perturbed = reference;

@@ -48,6 +48,9 @@ TEST(Golden, PanelOfFourObstacleSizes) {
     SnapshotStyle style = snapshotStyle();
     style.width = 2000;
     style.height = 1200;
+    // The heap's scale: the jet's faster discs are clipped, and the colour
+    // bar ends in a triangle labelled "≥ 3.5".
+    style.speedMax = 3.5;
     Image image;
     std::string error;
     ASSERT_TRUE(api.panel(frames, style, &image, nullptr, &error)) << error;

@@ -71,6 +71,8 @@ SnapshotFrame syntheticHopperFrame(const SyntheticScene& scene) {
     const double obstacleRadius = 0.5 * scene.obstacleDiameter;
     const double obstacleY = kNeckY + scene.obstacleHeight;
     if (obstacleRadius > 0.0) frame.obstacles.push_back({kCentreX, obstacleY, obstacleRadius});
+    // The default band: |y - y0| <= 0.05 m across the neck.
+    frame.band = Region{kCentreX - kHalfNeck, kNeckY - 0.05, kCentreX + kHalfNeck, kNeckY + 0.05};
 
     Lcg random(12345);
     // A small sample leaves the periodic edge free: put a disc across it at
