@@ -83,8 +83,9 @@ double scaleBarMetres(double boxWidth) {
     return decade;
 }
 
-// A bar of `metres` with end ticks and its length beside it, left end at
-// `left`, vertically centred on `middle`.
+// A bar of `metres` with end ticks and its length above it, left end at
+// `left`, the bar's centre line at `middle`; no wider than the bar, so it
+// fits under the colour bar.
 void drawScaleBar(Canvas& canvas, double left, double middle, double metres, double pixelsPerMetre, int fontSize) {
     const double length = std::round(metres * pixelsPerMetre);
     const double thick = std::max(2.0, std::round(fontSize / 10.0));
@@ -95,7 +96,8 @@ void drawScaleBar(Canvas& canvas, double left, double middle, double metres, dou
     canvas.fillRect({x0 + length - thick, y - tick, x0 + length, y + tick}, kInk);
     char label[32];
     std::snprintf(label, sizeof label, "%g m", metres);
-    canvas.text(label, fontSize, {x0 + length + 0.4 * fontSize, y}, HAlign::Left, VAlign::Middle, kInk);
+    canvas.text(label, fontSize, {x0 + 0.5 * length, y - tick - 0.2 * fontSize}, HAlign::Center, VAlign::Bottom,
+                kInk);
 }
 
 void drawScene(Canvas& canvas, const SnapshotFrame& frame, const SceneRect& scene, const ColorMap& map,
@@ -213,7 +215,7 @@ Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames,
     const Point barAt{scenesRight + barGap, sceneTop + 0.2 * tallest * scale};
     colorBar.draw(canvas, map, barAt);
     // One scale bar for every scene (they share the scale), under the colour bar.
-    drawScaleBar(canvas, barAt.x, barAt.y + 0.6 * tallest * scale + 2.5 * fontSize,
+    drawScaleBar(canvas, barAt.x, barAt.y + 0.6 * tallest * scale + 3.5 * fontSize,
                  scaleBarMetres(frames.front().boxWidth), scale, fontSize);
     if (layout != nullptr) *layout = std::move(placed);
     return canvas.finish();
