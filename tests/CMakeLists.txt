@@ -47,7 +47,8 @@ add_executable(experiment_tests
   experiments/VerdictFactorialTest.cpp
   experiments/ResultsRoundTripTest.cpp
   experiments/JournalOracleTest.cpp
-  render/GoldenImage.cpp)
+  render/GoldenImage.cpp
+  render/ImageCompare.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(experiment_tests PRIVATE ${HDF5_C_LIBRARIES})
