@@ -361,7 +361,7 @@ void writePlot(const std::string& outDir, const Study& st, const OptimizeResult&
     spec.series.push_back(best);
     const MeanError& none = r.referenceFlowrate;
     if (std::isfinite(none.mean)) {
-        constexpr int kBlack = 6;
+        constexpr int kBlack = render::kBlackColor;
         char label[96];
         std::snprintf(label, sizeof label, "no obstacle, Q = %.2f ± %.2f s⁻¹ (%d samples)", none.mean,
                       none.stderror, none.count);

@@ -51,7 +51,7 @@ void addSignificantPeaks(PlotSpec& spec, const ResultsAnalysis& analysis, const 
     render::Series peaks;
     peaks.kind = SeriesKind::Markers;
     peaks.fill = render::MarkerFill::Open;
-    peaks.colorIndex = 6;   // black
+    peaks.colorIndex = kBlack;
     peaks.markerIndex = 3;  // diamond
     for (const OptimumSummary& o : analysis.optima) {
         if (o.parameter != x) continue;
