@@ -12,8 +12,6 @@ namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-int defaultJobs(int requested);
-
 // Runs an experiment file's `accuracy:` study and writes its report.
 int accuracyCommand(const AccuracyCommandArgs& args) {
     Experiment e;

@@ -223,6 +223,27 @@ const ZoneAnalysis* ResultsAnalysis::zonesAgainst(const std::string& parameter) 
     return nullptr;
 }
 
+std::vector<int> pointsWithoutValidSample(const StoredResults& r) {
+    std::vector<int> none;
+    for (int k = 0; k < r.points; ++k) {
+        bool any = false;
+        for (int s = 0; s < r.samples; ++s) {
+            const std::size_t at = std::size_t(k) * r.samples + s;
+            any = any || (at < r.flowrateSamples.size() && std::isfinite(r.flowrateSamples[at]));
+        }
+        if (!any) none.push_back(k);
+    }
+    return none;
+}
+
+std::string noValidSampleNote(const StoredResults& r) {
+    const std::size_t n = pointsWithoutValidSample(r).size();
+    if (n == 0) return "";
+    return "no valid sample at " + (n == std::size_t(r.points) ? std::string(r.points == 1 ? "the point" : "any point")
+                                                                : std::to_string(n) + " of " + std::to_string(r.points) +
+                                                                      " points");
+}
+
 ResultsAnalysis analyzeResults(const StoredResults& r) {
     const Experiment& e = r.experiment;
     ResultsAnalysis a;

@@ -91,6 +91,12 @@ struct ResultsAnalysis {
 
 ResultsAnalysis analyzeResults(const StoredResults& results);
 
+// The points none of whose samples gave a flowrate (every sample failed):
+// the plots and report.md say so rather than draw or fit them.
+std::vector<int> pointsWithoutValidSample(const StoredResults& results);
+// "no valid sample at 2 of 3 points" ("" when every point has one).
+std::string noValidSampleNote(const StoredResults& results);
+
 // Parts of it, for callers that need one.
 std::vector<OptimumSummary> summarizeOptima(const StoredResults& results);
 VelocityDensityFit fitVelocityDensity(const StoredResults& results);

@@ -15,6 +15,7 @@ add_library(hopperlab_experiments STATIC
   Fits.cpp
   FrameCapture.cpp
   Optimize.cpp
+  OutputFiles.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp
   Report.cpp

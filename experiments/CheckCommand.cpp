@@ -10,8 +10,6 @@
 
 namespace hopperlab {
 
-int defaultJobs(int requested);
-
 int checkCommand(const CheckCommandArgs& args) {
     Experiment e;
     double budget = 0.0;

@@ -9,6 +9,15 @@ constexpr int kExitDone = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
+// --jobs accepts 1 .. kMaxJobsFlag; more threads than kThreadsPerCore per
+// core (or than the tasks that can run at once) are not started: they would
+// only share the same cores (defaultJobs, RunCommand.cpp).
+constexpr int kMaxJobsFlag = 65536;
+constexpr int kThreadsPerCore = 4;
+// The threads a command runs: `requested` (0: every core), at most
+// kThreadsPerCore per core, with a note on stderr when capped.
+int defaultJobs(int requested);
+
 struct RunCommandArgs {
     std::string experimentFile;
     std::string outDir;          // default: out/<experiment name>

@@ -34,8 +34,6 @@ namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-int defaultJobs(int requested);
-
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -1,6 +1,7 @@
 #pragma once
 #include <algorithm>
 #include <atomic>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -17,7 +18,14 @@ void parallelFor(int count, int jobs, Task task) {
     };
     std::vector<std::thread> threads;
     const int n = std::max(1, std::min(jobs, count));
-    for (int t = 1; t < n; ++t) threads.emplace_back(worker);
+    // A thread the system will not start leaves its share to the others.
+    for (int t = 1; t < n; ++t) {
+        try {
+            threads.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
     worker();
     for (std::thread& t : threads) t.join();
 }

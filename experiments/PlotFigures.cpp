@@ -128,8 +128,13 @@ std::string withSuffix(const std::string& file, const std::string& suffix) {
     return file.substr(0, file.size() - 4) + suffix + ".png";
 }
 
-void save(const PlotSpec& spec, const std::string& outDir, const std::string& name,
+// Set by writePlots for the figures of one results file: what they cannot show.
+thread_local std::string missingNote;
+
+void save(PlotSpec spec, const std::string& outDir, const std::string& name,
           std::vector<std::string>& written) {
+    // Points without a valid sample are not drawn: the figure says so.
+    if (!missingNote.empty()) spec.title += " (" + missingNote + ")";
     render::Image image;
     std::string error;
     const render::Api& api = renderer();
@@ -334,6 +339,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
 std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysis& analysis, const std::string& outDir) {
     const Experiment& e = r.experiment;
     std::vector<std::string> written;
+    missingNote = noValidSampleNote(r);
     const Quantity flowrate{"flowrate Q", [&](int k) {
                                 return MeanError{r.flowrateMean[k], r.flowrateStderr[k], 1};
                             }};
@@ -400,7 +406,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 q.yLabel = "flowrate (s⁻¹)";
                 addCurves(q, r, groups, sweptX, flowrate, SeriesKind::MarkersWithLine, render::MarkerFill::Filled, 0,
                           groups.size() > 1 ? " (Q)" : "");
-                if (groups.size() == 1) q.series.back().label = "counted Q";
+                if (groups.size() == 1 && !q.series.empty()) q.series.back().label = "counted Q";
                 const std::size_t before = q.series.size();
                 addCurves(q, r, groups, sweptX, hydrodynamic, SeriesKind::Markers, render::MarkerFill::Open,
                           groups.size() > 1 ? 0 : 1, groups.size() > 1 ? " (J)" : "", false);

@@ -27,9 +27,14 @@ namespace hopperlab {
 namespace fs = std::filesystem;
 
 int defaultJobs(int requested) {
-    if (requested > 0) return requested;
-    const unsigned cores = std::thread::hardware_concurrency();
-    return cores ? int(cores) : 1;
+    const unsigned detected = std::thread::hardware_concurrency();
+    const int cores = detected ? int(detected) : 1;
+    if (requested <= 0) return cores;
+    const int most = kThreadsPerCore * cores;
+    if (requested <= most) return requested;
+    std::fprintf(stderr, "note: --jobs %d: running %d thread(s), at most %d per core on the %d core(s) here\n",
+                 requested, most, kThreadsPerCore, cores);
+    return most;
 }
 
 // The output folder must be writable before hours of simulation start.
@@ -86,6 +91,19 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
                                "('hopperlab check' shows the estimates)"))
         return std::nullopt;
     return kExitBadInput;
+}
+
+// "" when some sample gave a result; else the first failure, with its place.
+static std::string everySampleFailed(const ExperimentResult& r) {
+    std::string first;
+    for (const PointResult& p : r.points)
+        for (std::size_t k = 0; k < p.samples.size(); ++k) {
+            if (!p.samples[k].failed) return "";
+            if (first.empty())
+                first = (p.label.empty() ? std::string() : p.label + ", ") + "sample " + std::to_string(k) + ": " +
+                        p.samples[k].failure;
+        }
+    return first.empty() ? "no sample ran" : first;
 }
 
 // Figures are drawn into a hidden folder beside the results and moved into
@@ -222,7 +240,8 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         options.configureHooks = [&](int point, int sample, SampleHooks& hooks) {
             capture.configure(point, sample, hooks);
         };
-    options.jobs = jobs;
+    // No more threads than samples that can run at once (ranks share theirs out).
+    options.jobs = session ? jobs : std::max(1, concurrentTasks(experiment, jobs));
     options.progress = !args.quiet;
     if (session)
         std::fprintf(stderr, "%s: %d point(s) x %d sample(s) of %g s on %d MPI rank(s), %d thread(s) in all\n",
@@ -271,6 +290,18 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
                              r == 0 ? here : remote[std::size_t(r)], threadsByRank[std::size_t(r)]);
         }
 #endif
+        if (const std::string failure = everySampleFailed(result); !failure.empty()) {
+            // Nothing was measured: no results file, figures or report
+            // replace an earlier run's, and no journal holds failures to resume.
+            printSummaryTable(stdout, experiment, result);
+            journal->remove();
+            std::fprintf(stderr, "error: every sample failed: %s; nothing written to %s\n", failure.c_str(),
+                         outDir.c_str());
+#ifdef HOPPERLAB_WITH_MPI
+            if (coordinator && !coordinator->workersReleased()) coordinator->dismiss();
+#endif
+            return kExitFailure;
+        }
         partial = writeResultsPartial(resultsPath, experiment, result);
         printSummaryTable(stdout, experiment, result);
         std::vector<std::string> figures;

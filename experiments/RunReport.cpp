@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "Figures.h"
 #include "FrameCapture.h"
+#include "OutputFiles.h"
 #include "SceneParameters.h"
 
 namespace hopperlab {
@@ -45,7 +47,7 @@ std::string symbolOf(const std::string& parameter) {
     return p ? p->symbol : parameter;
 }
 
-void writeOptima(std::ofstream& md, const std::vector<OptimumSummary>& optima) {
+void writeOptima(std::ostream& md, const std::vector<OptimumSummary>& optima) {
     if (optima.empty()) return;
     md << "\n## Optimum obstacle\n\n"
           "Best flowrate: the maximum of a parabola through the best mean and up to two neighbours on each side "
@@ -100,7 +102,7 @@ void writeOptima(std::ofstream& md, const std::vector<OptimumSummary>& optima) {
     }
 }
 
-void writeZones(std::ofstream& md, const std::vector<ZoneAnalysis>& zones) {
+void writeZones(std::ostream& md, const std::vector<ZoneAnalysis>& zones) {
     for (const ZoneAnalysis& z : zones) {
         bool any = false;
         for (const auto* fits : {&z.velocity, &z.density})
@@ -126,7 +128,7 @@ void writeZones(std::ofstream& md, const std::vector<ZoneAnalysis>& zones) {
     }
 }
 
-void writeCriticalDensity(std::ofstream& md, const VelocityDensityFit& vd) {
+void writeCriticalDensity(std::ostream& md, const VelocityDensityFit& vd) {
     const PiecewiseLinearFit& f = vd.fit;
     if (!f.ok) return;
     md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots << " band snapshots (every point pooled, rho from "
@@ -136,7 +138,7 @@ void writeCriticalDensity(std::ofstream& md, const VelocityDensityFit& vd) {
        << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
 }
 
-void writeFigures(std::ofstream& md, const Experiment& e, const std::vector<std::string>& given,
+void writeFigures(std::ostream& md, const Experiment& e, const std::vector<std::string>& given,
                   const std::string& outDir) {
     std::vector<std::string> figures = given;
     const std::vector<std::pair<std::string, std::string>> frames = snapshotFigureNames(e);
@@ -183,12 +185,21 @@ std::string writeRunReport(const StoredResults& r, const std::vector<std::string
 std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, const std::vector<std::string>& figures,
                            const std::string& outDir) {
     const Experiment& e = r.experiment;
-    std::ofstream md(fs::path(outDir) / "report.md");
+    std::ostringstream md;
     md << "# " << e.name << "\n\n";
     md << r.points << " point(s) x " << r.samples << " sample(s) of " << e.run.duration << " s (warm-up "
        << e.run.warmup << " s), dt = " << (e.dtAuto ? "t_c * " + std::to_string(e.run.dtFraction) : std::to_string(e.run.dt))
        << ", seed " << e.run.seed << ". Errors are standard errors over samples unless said. The numbers below are "
           "also in results.h5 under /analysis.\n";
+    if (const std::vector<int> none = pointsWithoutValidSample(r); !none.empty()) {
+        md << "\n## Points without a valid sample\n\n" << noValidSampleNote(r)
+           << ": every sample failed there (the run's table and results.h5 give each failure), so they are "
+              "missing from the figures and fits, and their rows below show \"-\".\n\n";
+        for (int k : none) {
+            const std::string label = pointCaption(e, k);
+            md << "- " << (label.empty() ? "base scene" : label) << "\n";
+        }
+    }
     writeOptima(md, a.optima);
     writeZones(md, a.zones);
     writeCriticalDensity(md, a.velocityDensity);
@@ -202,6 +213,7 @@ std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, con
                      withError(r.flowrateMean[k], r.flowrateStderr[k]).c_str(), r.hydrodynamicFlowrate[k],
                      r.bandDensityMean[k], r.bandVelocityMean[k]);
     }
+    writeFileReplacing((fs::path(outDir) / "report.md").string(), md.str());
     return "report.md";
 }
 

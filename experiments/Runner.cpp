@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <mutex>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <unistd.h>
 
@@ -188,8 +189,19 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
         }
     };
     std::vector<std::thread> threads;
+    // A thread the system will not start leaves its share to the others
+    // (never std::terminate with threads left unjoined).
+    auto startWorkers = [&](int count) {
+        for (int t = 0; t < count; ++t) {
+            try {
+                threads.emplace_back(worker);
+            } catch (const std::system_error&) {
+                break;
+            }
+        }
+    };
     if (options.remote) {
-        for (int t = 0; t < result.jobs; ++t) threads.emplace_back(worker);
+        startWorkers(result.jobs);
         try {
             options.remote->serve(takeShared, [&](int task, SampleResult&& r) {
                 if (options.progress) progress.addSimulated(e.run.duration);
@@ -199,7 +211,9 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
             fail();
         }
     } else {
-        for (int t = 1; t < result.jobs; ++t) threads.emplace_back(worker);
+        // No more threads than tasks that can run at once.
+        result.jobs = std::max(1, std::min(result.jobs, points * samples));
+        startWorkers(result.jobs - 1);
         worker();
     }
     for (auto& t : threads) t.join();

@@ -62,9 +62,11 @@ add_executable(hardening_tests
   hardening/BadInputTest.cpp
   hardening/BudgetTest.cpp
   hardening/CrashSafeTest.cpp
+  hardening/FailedSamplesTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp)
-target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main)
+target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})
+target_include_directories(hardening_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hardening_tests PRIVATE
   HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
   HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
