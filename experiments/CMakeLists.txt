@@ -33,6 +33,24 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
   OptimizeCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
+
+# `hopperlab --version`: BuildInfo.h is rewritten at every build (the git
+# commit and whether the tree is dirty), and only when it changed.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(directory_options COMPILE_OPTIONS)
+list(JOIN directory_options " " directory_options)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${directory_options}" hopperlab_flags)
+set(build_info_header ${CMAKE_CURRENT_BINARY_DIR}/generated/BuildInfo.h)
+add_custom_target(hopperlab_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${build_info_header}
+          -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${hopperlab_flags}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${build_info_header}
+  COMMENT "" VERBATIM)
+add_dependencies(hopperlab hopperlab_build_info)
+target_include_directories(hopperlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # optimize.h5 (OptimizeCommand.cpp) has its own layout.
 target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab PRIVATE ${HDF5_C_LIBRARIES})

@@ -63,6 +63,7 @@ add_executable(hardening_tests
   hardening/BudgetTest.cpp
   hardening/CrashSafeTest.cpp
   hardening/FailedSamplesTest.cpp
+  hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp)
 target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})
