@@ -5,6 +5,7 @@
 #include "CostEstimate.h"
 #include "ExperimentLoader.h"
 #include "Hopper.h"
+#include "OutputFiles.h"
 #include "Placement.h"
 #include "TimeStep.h"
 
@@ -16,6 +17,7 @@ int checkCommand(const CheckCommandArgs& args) {
     try {
         e = loadExperiment(args.experimentFile);
         applyOverrides(e, {args.samples, args.duration});
+        validateOutputNames(e);
         budget = budgetHours(args.budgetHours);
     } catch (const InputError& err) {
         std::fprintf(stderr, "error: %s\n", err.what());

@@ -525,6 +525,37 @@ std::vector<int> readIndices(const Reader& r, const YAML::Node& n, const std::st
     return v;
 }
 
+// Names are checked after YAML unescaping: "a\u0000b", "a\nb" and "\e[31m"
+// are control bytes here, which the raw-text check never sees.
+bool hasControlBytes(const std::string& s) {
+    for (unsigned char c : s)
+        if (c < 0x20 || c == 0x7f) return true;
+    return false;
+}
+
+// The name as a message may show it: control bytes as \xNN.
+std::string printable(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) {
+        if (c < 0x20 || c == 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            out += hex;
+        } else {
+            out += char(c);
+        }
+    }
+    return out;
+}
+
+// A file name an output may take in the output folder: "" when fine.
+std::string outputNameProblem(const std::string& name) {
+    if (hasControlBytes(name)) return "a control character (" + printable(name) + ")";
+    if (name == "." || name == ".." || name[0] == '.') return "a name starting with '.' ('" + name + "')";
+    if (name.size() > 255) return "a name longer than 255 bytes";
+    return "";
+}
+
 SnapshotOutputs readSnapshots(const Reader& r, const YAML::Node& node) {
     const std::string path = "outputs.snapshots";
     r.expectMap(node, path, {"times", "every", "samples", "points", "size", "speed_max"});
@@ -613,6 +644,8 @@ PlotOutputs readPlot(const Reader& r, const YAML::Node& node, const std::string&
         if (p.file.find('/') != std::string::npos || p.file.size() < 5 ||
             p.file.substr(p.file.size() - 4) != ".png")
             r.fail(node["file"], path + ".file", "expected a plain file name ending in .png");
+        if (const std::string problem = outputNameProblem(p.file); !problem.empty())
+            r.fail(node["file"], path + ".file", "expected a plain file name ending in .png, not " + problem);
     }
     if (node["size"]) p.size = readSize(r, node["size"], path + ".size");
     r.marks[path] = markOf(node);
@@ -625,6 +658,8 @@ void readOutputs(const Reader& r, const YAML::Node& node, OutputsDef& out) {
         out.resultsFile = r.text(node["results"], "outputs.results");
         if (out.resultsFile.empty() || out.resultsFile.find('/') != std::string::npos)
             r.fail(node["results"], "outputs.results", "expected a plain file name such as results.h5");
+        if (const std::string problem = outputNameProblem(out.resultsFile); !problem.empty())
+            r.fail(node["results"], "outputs.results", "expected a plain file name such as results.h5, not " + problem);
     }
     if (node["snapshots"]) out.snapshots = readSnapshots(r, node["snapshots"]);
     auto list = [&](const char* key) {
@@ -738,7 +773,10 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
             e.name[0] == '.')
             r.fail(root["name"], "name",
                    "expected a plain folder name (no '/', not starting with '.', at most 100 bytes), got '" +
-                       e.name + "'");
+                       printable(e.name) + "'");
+        if (hasControlBytes(e.name))
+            r.fail(root["name"], "name",
+                   "expected a plain folder name without control characters, got '" + printable(e.name) + "'");
     }
     if (root["description"]) r.text(root["description"], "description");
     if (root["scene"]) readScene(r, root["scene"], e.scene);

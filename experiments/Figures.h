@@ -25,6 +25,9 @@ std::vector<std::string> writeSnapshotFigures(const Experiment& e, const FrameCa
 // each shows ("point 1 (D = 2 m), sample 0, t = 20 s"), whether or not a
 // run drew it (a sample that failed early has fewer frames).
 std::vector<std::pair<std::string, std::string>> snapshotFigureNames(const Experiment& e);
+// The time part of a snapshot or panel file name, "t0002.000": times closer
+// than 1 ms share it.
+std::string figureTimeTag(double t);
 
 // Every plot of outputs.plots, drawn from stored results and their analysis
 // (fits, optima). Returns the files written (relative to outDir).

@@ -6,9 +6,71 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <set>
 #include <stdexcept>
 
+#include "Experiment.h"
+#include "Figures.h"
+
 namespace hopperlab {
+
+void validateOutputNames(const Experiment& e) {
+    auto markOf = [&](const std::string& path) {
+        const auto it = e.marks.find(path);
+        return it != e.marks.end() ? it->second : SourceMark{};
+    };
+    auto fail = [&](const std::string& path, const std::string& message) {
+        throw InputError(e.sourcePath, markOf(path), path, message);
+    };
+    // Every name in the folder, and the field that asked for it.
+    std::map<std::string, std::string> owner;
+    auto claim = [&](const std::string& name, const std::string& field, const std::string& path) {
+        const auto [it, added] = owner.emplace(name, field);
+        if (!added)
+            fail(path, "writes " + name + ", which " + it->second + " writes too; choose another name");
+    };
+    const std::string& results = e.outputs.resultsFile;
+    claim("report.md", "the run's report", "outputs.results");
+    if (e.outputs.snapshots) claim("snapshots", "outputs.snapshots (its folder)", "outputs.snapshots.times");
+    claim(results, "outputs.results", "outputs.results");
+    claim(results + ".journal", "the journal of outputs.results", "outputs.results");
+    claim(results + ".partial", "the partial file of outputs.results", "outputs.results");
+    for (std::size_t k = 0; k < e.outputs.plots.size(); ++k) {
+        const std::string path = "outputs.plots[" + std::to_string(k) + "]";
+        const std::string field = e.marks.count(path + ".file") ? path + ".file" : path;
+        for (const std::string& name : plotFiles(e.outputs.plots[k])) claim(name, field, field);
+    }
+    for (std::size_t k = 0; k < e.outputs.panels.size(); ++k) {
+        const PanelOutputs& p = e.outputs.panels[k];
+        const std::string path = "outputs.panels[" + std::to_string(k) + "].time";
+        char sample[32];
+        std::snprintf(sample, sizeof sample, "sample%03d", p.sample);
+        claim("panel_" + std::string(sample) + "_" + figureTimeTag(p.time) + ".png", path, path);
+    }
+    if (const auto& s = e.outputs.snapshots) {
+        // The names of one point and sample; every other pair repeats them.
+        std::map<std::string, double> tags;
+        for (double t : s->resolvedTimes(e.run.duration)) {
+            const auto [it, added] = tags.emplace(figureTimeTag(t), t);
+            if (!added) {
+                char message[256];
+                std::snprintf(message, sizeof message,
+                              "frames at t = %.9g s and t = %.9g s would both be written as ..._%s.png; file names "
+                              "keep 1 ms, so times must be at least 1 ms apart",
+                              it->second, t, it->first.c_str());
+                fail("outputs.snapshots.times", message);
+            }
+        }
+        for (const auto& [list, path] : {std::pair{&s->samples, "outputs.snapshots.samples"},
+                                        std::pair{&s->points, "outputs.snapshots.points"}}) {
+            std::set<int> seen;
+            for (int i : *list)
+                if (!seen.insert(i).second)
+                    fail(path, std::to_string(i) + " is listed twice (its frames would be written twice)");
+        }
+    }
+}
 
 void refuseNonRegularOutput(const std::string& path) {
     struct stat st;

@@ -3,6 +3,15 @@
 
 namespace hopperlab {
 
+struct Experiment;
+
+// No two outputs of one run share a name in the output folder: the results
+// file, its journal and partial file, report.md, the snapshots/ folder,
+// every plot, panel and snapshot file. Two snapshot or panel times that
+// round to the same file name (1 ms) are a clash too. Throws InputError at
+// the later of the two fields.
+void validateOutputNames(const Experiment& e);
+
 // Outputs are never written through a name that exists as something else:
 // a symbolic link, a folder or a special file where an output belongs is
 // an error (std::runtime_error naming the path), never followed.

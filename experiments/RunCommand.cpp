@@ -16,6 +16,7 @@
 #include "FrameCapture.h"
 #include "ExperimentLoader.h"
 #include "MpiRunner.h"
+#include "OutputFiles.h"
 #include "Report.h"
 #include "ResultsFile.h"
 #include "RunReport.h"
@@ -156,6 +157,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     try {
         experiment = loadExperiment(args.experimentFile);
         applyOverrides(experiment, {args.samples, args.duration});
+        validateOutputNames(experiment);
     } catch (const InputError& e) {
         loadError = e.what();
     }

@@ -25,13 +25,15 @@ double roundUp(double v) {
     return 10.0 * decade;
 }
 
-namespace {
-
-std::string timeTag(double t) {
+std::string figureTimeTag(double t) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "t%08.3f", t);
     return buf;
 }
+
+namespace {
+
+std::string timeTag(double t) { return figureTimeTag(t); }
 
 std::string indexTag(const char* what, int i) {
     char buf[32];
