@@ -28,6 +28,7 @@ struct RunCommandArgs {
     std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
     bool yes = false;                   // start even beyond the time or memory budget
     bool resume = false;                // keep the samples journalled by an interrupted run
+    bool fresh = false;                 // discard them (without either, a journal with samples stops the run)
 };
 int runCommand(const RunCommandArgs& args);
 

@@ -1,7 +1,9 @@
 #include <sched.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <cstdlib>
@@ -120,6 +122,56 @@ static void moveFigures(const fs::path& staging, const fs::path& outDir) {
     }
 }
 
+// Staging folders and half-written files an earlier run left when it was
+// killed (its pid is gone): removed, with a note.
+static void removeLeftoversOfKilledRuns(const fs::path& outDir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(outDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::string::size_type at = std::string::npos;
+        if (name.rfind(".hopperlab-staging-", 0) == 0)
+            at = name.rfind('-') + 1;
+        else if (name.rfind(".report.md.new-", 0) == 0)
+            at = name.rfind('-') + 1;
+        if (at == std::string::npos || at >= name.size()) continue;
+        char* end = nullptr;
+        const long pid = std::strtol(name.c_str() + at, &end, 10);
+        if (*end != '\0' || pid <= 0 || pid == long(getpid())) continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)
+        std::error_code removed;
+        fs::remove_all(entry.path(), removed);
+        if (!removed)
+            std::fprintf(stderr, "note: removed %s, left by an earlier run that was killed (pid %ld)\n",
+                         entry.path().string().c_str(), pid);
+    }
+}
+
+// Frames and panels of an earlier run that this run did not write (other
+// times, points or samples): removed, so the folder holds one run's
+// figures, and said so. Other files are left alone.
+static void removeStaleFrames(const fs::path& outDir, const std::vector<std::string>& written) {
+    const std::set<std::string> kept(written.begin(), written.end());
+    std::vector<fs::path> stale;
+    auto isFrame = [](const std::string& name, const char* prefix) {
+        return name.rfind(prefix, 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
+               name.find("_t") != std::string::npos;
+    };
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(outDir / "snapshots", ec))
+        if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "point") &&
+            !kept.count("snapshots/" + entry.path().filename().string()))
+            stale.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(outDir, ec))
+        if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "panel_sample") &&
+            !kept.count(entry.path().filename().string()))
+            stale.push_back(entry.path());
+    std::size_t removed = 0;
+    for (const fs::path& p : stale) removed += fs::remove(p, ec) ? 1 : 0;
+    if (removed > 0)
+        std::fprintf(stderr, "note: removed %zu snapshot or panel file(s) of an earlier run from %s (first: %s)\n",
+                     removed, outDir.string().c_str(), stale.front().filename().string().c_str());
+}
+
 // With HOPPERLAB_REPORT_LIBRARIES set, lists the graphics libraries mapped
 // into this process: the proof (tested) that a run without figures loads none.
 static void reportLoadedLibraries() {
@@ -225,6 +277,21 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
     }
+    // A link, folder or device where an output belongs is refused before
+    // the run, never written through.
+    try {
+        for (const std::string name : {experiment.outputs.resultsFile, experiment.outputs.resultsFile + ".journal",
+                                       std::string("report.md")})
+            refuseNonRegularOutput((fs::path(outDir) / name).string());
+        const fs::path snapshots = fs::path(outDir) / "snapshots";
+        if (fs::is_symlink(snapshots) || (fs::exists(snapshots) && !fs::is_directory(snapshots)))
+            throw std::runtime_error(snapshots.string() + ": is a symbolic link or a file where the snapshots folder "
+                                                          "belongs (remove it, or choose another --out)");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return stop(kExitBadInput);
+    }
+    removeLeftoversOfKilledRuns(outDir);
     // A figure-less run never loads the renderer (no GL library, no context);
     // one with figures loads it before hours of simulation, not after.
     if (experiment.outputs.wantsFigures()) {
@@ -258,12 +325,21 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     // Every finished sample goes to the journal at once (fsync), so a killed
     // run loses only the samples in flight; --resume reads them back.
     std::unique_ptr<SampleJournal> journal;
+    // Finished work is not thrown away without being asked to.
+    if (!args.resume && !args.fresh)
+        if (const std::size_t finished = SampleJournal::finishedSamples(resultsPath + ".journal"); finished > 0) {
+            std::fprintf(stderr, "error: %zu finished sample(s) in %s.journal; use --resume to keep them or --fresh "
+                                 "to discard them\n", finished, resultsPath.c_str());
+            return stop(kExitBadInput);
+        }
     try {
         journal = std::make_unique<SampleJournal>(resultsPath + ".journal", resolvedYaml(experiment), args.resume);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
     }
+    if (!journal->damage().empty())
+        std::fprintf(stderr, "warning: %s: %s\n", journal->path().c_str(), journal->damage().c_str());
     if (journal->restoredCount() > 0)
         std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
                      journal->path().c_str());
@@ -319,6 +395,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         }
         commitResults(partial, resultsPath);
         journal->remove();  // the results file now holds every sample
+        removeStaleFrames(outDir, figures);
         std::printf("results: %s\n", resultsPath.c_str());
         // The headline numbers beside the results, from the file just written.
         std::printf("report: %s\n",

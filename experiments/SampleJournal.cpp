@@ -78,7 +78,76 @@ void writeAll(int fd, const std::uint8_t* data, std::size_t size, const std::str
     }
 }
 
+// The whole records of a journal's bytes after its header, in order, and
+// what did not parse. A record that fails (a bit flip in its length,
+// payload or checksum) is skipped by looking for the next offset where a
+// whole record with a matching checksum starts.
+struct Scan {
+    std::vector<std::pair<std::pair<int, int>, SampleResult>> records;
+    std::vector<std::pair<std::size_t, std::size_t>> records_at;  // [offset, end) of each kept record
+    std::size_t skipped = 0;        // damaged stretches followed by a whole record
+    std::size_t firstDamage = 0;    // byte offset of the first
+    std::size_t tornTail = 0;       // bytes at the end that are no whole record
+};
+
+bool recordAt(const std::uint8_t* data, std::size_t size, std::size_t at, std::size_t& end, int& point, int& sample,
+              SampleResult& s) {
+    Reader r{data, size, at};
+    const std::uint32_t p = r.get<std::uint32_t>(), q = r.get<std::uint32_t>();
+    const std::uint64_t length = r.get<std::uint64_t>();
+    if (!r.ok || length > size - r.at || p > 0x7fffffffu || q > 0x7fffffffu) return false;
+    const std::uint8_t* payload = data + r.at;
+    r.at += length;
+    const std::uint64_t checksum = r.get<std::uint64_t>();
+    if (!r.ok || checksum != fnv1a(payload, length) || !deserializeSample(payload, length, s)) return false;
+    end = r.at;
+    point = int(p);
+    sample = int(q);
+    return true;
+}
+
+Scan scanRecords(const std::string& bytes, std::size_t from) {
+    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+    Scan scan;
+    std::size_t at = from;
+    while (at < bytes.size()) {
+        std::size_t end = 0;
+        int point = 0, sample = 0;
+        SampleResult s;
+        if (recordAt(data, bytes.size(), at, end, point, sample, s)) {
+            scan.records.push_back({{point, sample}, std::move(s)});
+            scan.records_at.push_back({at, end});
+            at = end;
+            continue;
+        }
+        // Damaged here: the next offset where a whole record starts.
+        std::size_t next = at + 1;
+        for (; next < bytes.size(); ++next) {
+            SampleResult probe;
+            if (recordAt(data, bytes.size(), next, end, point, sample, probe)) break;
+        }
+        if (next >= bytes.size()) {
+            scan.tornTail = bytes.size() - at;
+            break;
+        }
+        if (scan.skipped++ == 0) scan.firstDamage = at;
+        at = next;
+    }
+    return scan;
+}
+
 }  // namespace
+
+std::size_t SampleJournal::finishedSamples(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return 0;
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t magic = sizeof(kMagic) - 1;
+    if (bytes.size() < magic + 8 || bytes.compare(0, magic, kMagic) != 0) return 0;
+    std::size_t finished = 0;
+    for (const auto& [key, s] : scanRecords(bytes, magic + 8).records) finished += s.failed ? 0 : 1;
+    return finished;
+}
 
 std::vector<std::uint8_t> serializeSample(const SampleResult& s) {
     Writer w;
@@ -128,23 +197,43 @@ SampleJournal::SampleJournal(const std::string& path, const std::string& resolve
             r.at = magic;
             if (r.get<std::uint64_t>() != hash)
                 throw std::runtime_error(path + ": the journal belongs to a different experiment; "
-                                                "rerun without --resume to start again");
+                                                "rerun with --fresh instead of --resume to start again");
             keep = r.at;
-            while (true) {
-                const std::uint32_t point = r.get<std::uint32_t>(), sample = r.get<std::uint32_t>();
-                const std::uint64_t length = r.get<std::uint64_t>();
-                if (!r.ok || length > bytes.size() - r.at) break;
-                const std::uint8_t* payload = data + r.at;
-                r.at += length;
-                const std::uint64_t checksum = r.get<std::uint64_t>();
-                SampleResult s;
-                if (!r.ok || checksum != fnv1a(payload, length) || !deserializeSample(payload, length, s)) break;
-                restored_[{int(point), int(sample)}] = std::move(s);
-                keep = r.at;
+            Scan scan = scanRecords(bytes, r.at);
+            for (auto& [key, sample] : scan.records) restored_[key] = std::move(sample);
+            if (!scan.records_at.empty()) keep = scan.records_at.back().second;
+            if (scan.skipped > 0) {
+                damage_ = "skipped " + std::to_string(scan.skipped) +
+                          " damaged record(s) (the first at byte " + std::to_string(scan.firstDamage) +
+                          ": its length or checksum does not match; a disk or copy error) and kept the " +
+                          std::to_string(scan.records.size()) + " whole one(s)";
+                // Rewrite the journal with the whole records only (beside, then
+                // renamed over), so appending after them is safe.
+                std::string kept(bytes, 0, magic + 8);
+                for (const auto& [from, to] : scan.records_at) kept.append(bytes, from, to - from);
+                const std::string temporary = path + ".rewrite";
+                const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+                if (fd < 0) throw std::runtime_error(temporary + ": cannot write: " + std::strerror(errno));
+                try {
+                    writeAll(fd, reinterpret_cast<const std::uint8_t*>(kept.data()), kept.size(), temporary);
+                } catch (...) {
+                    ::close(fd);
+                    ::unlink(temporary.c_str());
+                    throw;
+                }
+                if (::fsync(fd) != 0 || ::close(fd) != 0 || ::rename(temporary.c_str(), path.c_str()) != 0) {
+                    const int error = errno;
+                    ::unlink(temporary.c_str());
+                    throw std::runtime_error(path + ": cannot rewrite the sample journal: " + std::strerror(error));
+                }
+                keep = kept.size();
             }
+            if (scan.tornTail > 0)
+                damage_ += (damage_.empty() ? "" : "; ") + std::string("dropped a torn last record (") +
+                           std::to_string(scan.tornTail) + " bytes, a run killed mid-write)";
         }
     }
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error(path + ": cannot open the sample journal: " + std::strerror(errno));
     if (keep == 0) {
         // A new journal: header only. Truncation drops a torn tail as well.

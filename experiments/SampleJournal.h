@@ -19,7 +19,10 @@ namespace hopperlab {
 // Layout: the header "HOPPERLAB-JOURNAL 1\n" and a 64-bit hash of the
 // resolved experiment; then records of [uint32 point, uint32 sample,
 // uint64 length, payload, uint64 checksum of the payload]. A torn last
-// record (killed mid-write) fails its length or checksum and is dropped.
+// record (killed mid-write) fails its length or checksum and is dropped; a
+// damaged record in the middle (a bit flip) is skipped, the reader finds
+// the next whole record after it, and the journal is rewritten with the
+// records kept (damage() says how many were skipped and why).
 class SampleJournal {
 public:
     // Opens `path`; with resume, keeps the records of a journal written for
@@ -35,6 +38,13 @@ public:
     // Appends and syncs one finished sample; thread-safe. Throws on a write error.
     void record(int point, int sample, const SampleResult& result);
     std::size_t restoredCount() const { return restored_.size(); }
+    // What reading it back found wrong: "" for nothing, else one line such as
+    // "skipped 1 damaged record(s) (a checksum mismatch at byte 1234); kept 5".
+    const std::string& damage() const { return damage_; }
+    // The finished samples an existing journal at `path` holds for the same
+    // experiment or another (0 when there is none): a run without --resume
+    // must not discard them silently.
+    static std::size_t finishedSamples(const std::string& path);
     // Deletes the journal once the results file is complete.
     void remove();
 
@@ -44,6 +54,7 @@ private:
     std::string path_;
     int fd_ = -1;
     std::map<std::pair<int, int>, SampleResult> restored_;
+    std::string damage_;
     std::mutex mutex_;
 };
 

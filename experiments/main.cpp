@@ -170,6 +170,9 @@ int main(int argc, char** argv) {
         ->check(hoursRange);
     runCmd->add_flag("--resume", run.resume,
                      "Keep the samples an interrupted run of the same experiment finished; run the rest");
+    runCmd->add_flag("--fresh", run.fresh,
+                     "Discard the samples an interrupted run finished (its journal) and start again")
+        ->excludes("--resume");
     runCmd->add_flag("--yes,-y", run.yes, "Start even if the time or memory estimate exceeds the budget");
 
     CheckCommandArgs check;

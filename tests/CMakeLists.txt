@@ -63,6 +63,7 @@ add_executable(hardening_tests
   hardening/BudgetTest.cpp
   hardening/CrashSafeTest.cpp
   hardening/FailedSamplesTest.cpp
+  hardening/FinishedWorkTest.cpp
   hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp
