@@ -5,12 +5,11 @@
 #include "CostEstimate.h"
 #include "ExperimentLoader.h"
 #include "Hopper.h"
+#include "OutputFiles.h"
 #include "Placement.h"
 #include "TimeStep.h"
 
 namespace hopperlab {
-
-int defaultJobs(int requested);
 
 int checkCommand(const CheckCommandArgs& args) {
     Experiment e;
@@ -18,6 +17,7 @@ int checkCommand(const CheckCommandArgs& args) {
     try {
         e = loadExperiment(args.experimentFile);
         applyOverrides(e, {args.samples, args.duration});
+        validateOutputNames(e);
         budget = budgetHours(args.budgetHours);
     } catch (const InputError& err) {
         std::fprintf(stderr, "error: %s\n", err.what());

@@ -9,6 +9,15 @@ constexpr int kExitDone = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
 
+// --jobs accepts 1 .. kMaxJobsFlag; more threads than kThreadsPerCore per
+// core (or than the tasks that can run at once) are not started: they would
+// only share the same cores (defaultJobs, RunCommand.cpp).
+constexpr int kMaxJobsFlag = 65536;
+constexpr int kThreadsPerCore = 4;
+// The threads a command runs: `requested` (0: every core), at most
+// kThreadsPerCore per core, with a note on stderr when capped.
+int defaultJobs(int requested);
+
 struct RunCommandArgs {
     std::string experimentFile;
     std::string outDir;          // default: out/<experiment name>
@@ -19,6 +28,7 @@ struct RunCommandArgs {
     std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
     bool yes = false;                   // start even beyond the time or memory budget
     bool resume = false;                // keep the samples journalled by an interrupted run
+    bool fresh = false;                 // discard them (without either, a journal with samples stops the run)
 };
 int runCommand(const RunCommandArgs& args);
 
