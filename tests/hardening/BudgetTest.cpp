@@ -99,7 +99,7 @@ TEST_F(Budget, YesStartsARunBeyondTheBudget) {
 }
 
 TEST_F(Budget, ARunNeedingMoreMemoryThanThereIsDoesNotStart) {
-    const Outcome o = runHopperlab({"run", write(kHuge), "--out", out.string(), "--budget", "1e9"});
+    const Outcome o = runHopperlab({"run", write(kHuge), "--out", out.string(), "--budget", "1e6"});
     EXPECT_EQ(o.exitCode, 2) << o.err;
     EXPECT_EQ(o.err.rfind("error: this run needs about ", 0), 0u) << o.err;
     EXPECT_NE(o.err.find("TiB of memory (band snapshots"), std::string::npos) << o.err;
