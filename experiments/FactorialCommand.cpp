@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "Commands.h"
 #include "Figures.h"
+#include "OutputFiles.h"
 #include "ResultsFile.h"
 #include "SceneParameters.h"
 #include "VerdictFactorial.h"
@@ -31,19 +31,6 @@ std::string num(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
-}
-
-// Written beside and renamed over the name, so a failed write leaves the
-// earlier file as it was.
-void writeText(const fs::path& path, const std::string& text) {
-    const fs::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    fs::rename(partial, path);
 }
 
 std::string effectName(const Effect& e) {
@@ -197,7 +184,7 @@ int factorialCommand(const FactorialCommandArgs& args) {
         for (std::size_t k = 0; k < cells.size(); ++k) {
             if (cells[k].confirmed) continue;
             ++unconfirmed;
-            writeText(out / "confirm" / (cells[k].slug + ".yaml"),
+            writeFileReplacing((out / "confirm" / (cells[k].slug + ".yaml")).string(),
                       confirmationYaml(cells[k], "verdict_factorial_confirm_" + cells[k].slug));
         }
         if (unconfirmed)
@@ -219,8 +206,8 @@ int factorialCommand(const FactorialCommandArgs& args) {
             md << "\nEffects not estimated yet: " << e.what() << ".\n";
             std::printf("effects not estimated yet: %s\n", e.what());
         }
-        writeText(out / "factorial.md", md.str());
-        writeText(out / "factorial.csv", cellCsv(cells));
+        writeFileReplacing((out / "factorial.md").string(), md.str());
+        writeFileReplacing((out / "factorial.csv").string(), cellCsv(cells));
         std::printf("wrote %s/factorial.md and factorial.csv\n", args.outDir.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
