@@ -8,7 +8,7 @@
 #include "Sample.h"
 #include "TimeStep.h"
 
-// Stiff and extreme scenes (SPEC section 5): each either runs correctly or
+// Stiff and extreme scenes (sim/README.md, "Time step"): each either runs correctly or
 // stops with a clear message, never writes blown-up numbers as data.
 namespace hopperlab {
 namespace {
@@ -46,25 +46,49 @@ Flow flowOf(const SceneDef& scene, const RunDef& run, int samples) {
     return f;
 }
 
-// kn x 100: t_c falls tenfold, auto dt follows, and the flowrate stays within
-// the combined standard error (x3) of the default scene's.
-// Power: one 5 s window of the default scene scatters by about 2.4 1/s
-// (2.7% of Q = 89 1/s; per-second counts scatter by 5.4 1/s in
-// BandProbe.SteadyDefaultRun...), so 4 samples a side give a combined
-// standard error near 1.9% of Q and the 3-sigma check sees only a
-// difference above about 6% (half the time) or 8% (85% of the time). It
-// does not resolve 2%: that needs a combined error near 0.7%, about 30
-// samples a side or 60 s of stiff flow, some 140 s of CPU at dt / 10, too
-// long for CI (issue 17, point 7, left open).
-TEST(ExtremeScenes, HundredTimesStiffFollowsWithDtAndKeepsTheFlowrate) {
+// kn x 100: t_c falls tenfold and the automatic dt follows it.
+TEST(ExtremeScenes, HundredTimesStiffFollowsWithDt) {
     SceneDef stiff;
     stiff.contact.kn *= 100.0;
     const RunDef run = shortRun(8.0, 3.0);
     EXPECT_NEAR(resolveTimeStep(stiff, run), resolveTimeStep(SceneDef{}, run) / 10.0,
                 0.01 * resolveTimeStep(SceneDef{}, run) / 10.0);
-    const Flow soft = flowOf(SceneDef{}, run, 4), hard = flowOf(stiff, run, 4);
-    EXPECT_NEAR(hard.mean, soft.mean, 3.0 * std::hypot(soft.stderror, hard.stderror))
-        << "default " << soft.mean << " +- " << soft.stderror << ", stiff " << hard.mean << " +- " << hard.stderror;
+}
+
+// Stiffer contacts with the same restitution keep the flowrate: kn x 16 with
+// gamma_n and gamma_t x 4 (t_c / 4, e = 0.78 on both sides), 200 discs so the
+// stiff side costs half of the 414-disc scene's (the heap still fills the
+// hopper above the neck).
+//
+// The damping rates must scale with sqrt(kn): with kn x 100 and the same
+// gamma, e rises from 0.78 to 0.975 and this 200-disc hopper's flowrate
+// falls from 112 to 64 1/s (8 samples of 15 s each side): a different
+// granular material, not a stiffer one. (Under the deeper 414-disc heap the
+// same change moved Q by less than its 1.6% error.)
+//
+// Power: a 15 s window of this scene scatters by 1.0% of Q from sample to
+// sample on either side (24 samples a side measured; the same seeds on both
+// sides are not correlated after the warm-up, r = -0.26, so pairing buys
+// nothing), so 10 samples a side give a combined standard error of about
+// 0.45% of Q. The check at 3 combined errors (1.35%) then fails a true 2%
+// difference about 90% of the time, and passes equal flowrates about 99% of
+// the time (t with 18 degrees of freedom). The test asserts its own resolution too: if the scatter grows, it
+// fails rather than silently checking less.
+TEST(ExtremeScenes, SixteenTimesStiffSameRestitutionKeepsTheFlowrateToTwoPercent) {
+    SceneDef soft;
+    soft.particles.count = 200;
+    SceneDef stiff = soft;
+    stiff.contact.kn *= 16.0;
+    stiff.contact.gammaN *= 4.0;
+    stiff.contact.gammaT *= 4.0;
+    const RunDef run = shortRun(15.0, 2.0);
+    EXPECT_NEAR(resolveTimeStep(stiff, run), resolveTimeStep(soft, run) / 4.0,
+                0.02 * resolveTimeStep(soft, run) / 4.0);
+    const Flow a = flowOf(soft, run, 10), b = flowOf(stiff, run, 10);
+    const double combined = std::hypot(a.stderror, b.stderror);
+    EXPECT_LT(combined, 0.0067 * a.mean) << "the test no longer resolves 2% at 3 sigma";
+    EXPECT_NEAR(b.mean, a.mean, 3.0 * combined)
+        << "default " << a.mean << " +- " << a.stderror << ", stiff " << b.mean << " +- " << b.stderror;
 }
 
 // No damping and no friction: a gas of 200 discs in a closed box without
