@@ -19,6 +19,7 @@ add_library(hopperlab_experiments STATIC
   FrameCapture.cpp
   Optimize.cpp
   OutputFiles.cpp
+  Provenance.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp
   Report.cpp
@@ -52,8 +53,9 @@ add_custom_target(hopperlab_build_info
           -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
   BYPRODUCTS ${build_info_header}
   COMMENT "" VERBATIM)
-add_dependencies(hopperlab hopperlab_build_info)
-target_include_directories(hopperlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# Provenance.cpp, the one reader of BuildInfo.h, stamps every results file too.
+add_dependencies(hopperlab_experiments hopperlab_build_info)
+target_include_directories(hopperlab_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # optimize.h5 (OptimizeCommand.cpp) has its own layout.
 target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab PRIVATE ${HDF5_C_LIBRARIES})

@@ -2,6 +2,8 @@
 #include <optional>
 #include <string>
 
+#include "Provenance.h"
+
 namespace hopperlab {
 
 // Exit codes of every command.
@@ -29,6 +31,10 @@ struct RunCommandArgs {
     bool yes = false;                   // start even beyond the time or memory budget
     bool resume = false;                // keep the samples journalled by an interrupted run
     bool fresh = false;                 // discard them (without either, a journal with samples stops the run)
+    // --point P --sample S: rerun that one sample alone, with its seed.
+    std::optional<int> point;
+    std::optional<int> sample;
+    Provenance provenance;              // stamped into results.h5
 };
 int runCommand(const RunCommandArgs& args);
 
@@ -63,6 +69,7 @@ struct OptimizeCommandArgs {
     bool quiet = false;
     std::optional<double> maxHours; // time budget as for run's --budget
     bool yes = false;
+    Provenance provenance;          // stamped into optimize.h5
 };
 int optimizeCommand(const OptimizeCommandArgs& args);
 

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "Random.h"
 #include "SceneParameters.h"
 
 namespace hopperlab {
@@ -104,6 +105,30 @@ SceneDef Experiment::sceneAt(int index) const {
     // An axis with "none" wins over any numeric obstacle axis.
     if (none) s.hopper.obstacle.reset();
     return s;
+}
+
+std::uint64_t Experiment::seedOf(int point, int sample) const {
+    if (replayOf) return sampleSeed(run.seed, std::uint64_t(replayOf->point), std::uint64_t(replayOf->sample));
+    return sampleSeed(run.seed, std::uint64_t(point), std::uint64_t(sample));
+}
+
+Experiment replaySample(const Experiment& e, int point, int sample) {
+    Experiment one = e;
+    one.sweep.clear();
+    for (const SweepSetting& setting : e.pointSettings(point)) {
+        SweepAxis axis;
+        axis.parameter = setting.parameter;
+        axis.values = {setting.value};
+        for (const SweepAxis& a : e.sweep)
+            if (a.sweeps(setting.parameter)) axis.mark = a.mark;
+        one.sweep.push_back(axis);
+    }
+    one.run.samples = 1;
+    one.replayOf = SampleOrigin{point, sample};
+    one.outputs.snapshots.reset();
+    one.outputs.panels.clear();
+    one.outputs.plots.clear();
+    return one;
 }
 
 std::string Experiment::pointLabel(int index) const {

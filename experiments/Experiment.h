@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -106,6 +107,13 @@ struct AccuracyDef {
     std::vector<double> durations = {10, 20};
 };
 
+// The sample of an experiment file's sweep that a one-sample rerun
+// (`hopperlab run FILE --point P --sample S`) replays.
+struct SampleOrigin {
+    int point = 0;
+    int sample = 0;
+};
+
 // A validated experiment: a base scene, how each sample runs, the sweep
 // (outer axis first; two or more axes nest) and what to write.
 struct Experiment {
@@ -121,8 +129,14 @@ struct Experiment {
     // Where each field was written ("scene.particles.count" -> line, column),
     // for errors found after parsing, at a sweep point.
     std::map<std::string, SourceMark> marks;
+    // Set for a one-sample rerun (replaySample): its only task takes this
+    // sample's seed, so it reproduces that sample bit for bit.
+    std::optional<SampleOrigin> replayOf;
 
     int pointCount() const;
+    // The seed of task (point, sample): sampleSeed(run.seed, point, sample),
+    // for a replay the replayed sample's.
+    std::uint64_t seedOf(int point, int sample) const;
     // What every axis sets at point `index`, one setting per axis (outer
     // axis varies slowest; along a union, its members one after the other).
     std::vector<SweepSetting> pointSettings(int index) const;
@@ -139,6 +153,12 @@ struct Experiment {
     // "obstacle.diameter = 2, hopper.angle = 30" (or "base scene").
     std::string pointLabel(int index) const;
 };
+
+// Sample `sample` of point `point` alone: one point (each axis held at that
+// point's value, a union at its member's), one sample with that sample's
+// seed, results.h5 and report.md but no figures (their points and samples
+// name the whole sweep's). The caller checks that both indices exist.
+Experiment replaySample(const Experiment& experiment, int point, int sample);
 
 // A bad input: what() reads "file:line:column: field.path: what was expected".
 class InputError : public std::exception {

@@ -4,10 +4,13 @@
 // everything else in hopperlab stays free of HDF5.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "Provenance.h"
 
 namespace hopperlab::hdf5 {
 
@@ -97,6 +100,32 @@ inline void doubles(hid_t file, const std::string& path, const std::vector<hsize
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
     stringAttribute(set.id, "units", units);
     stringAttribute(set.id, "description", description);
+}
+
+// A dataset of unsigned 64-bit integers (seeds), created with intermediate groups.
+inline void unsignedIntegers(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
+                             const std::vector<std::uint64_t>& data, const char* description) {
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
+    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), H5T_STD_U64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose, path.c_str());
+    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
+    stringAttribute(set.id, "description", description);
+}
+
+// The build and run that wrote a file (Provenance.h), as root attributes.
+inline void provenanceAttributes(hid_t file, const Provenance& p) {
+    stringAttribute(file, "hopperlab_version", p.version);
+    stringAttribute(file, "git_commit", p.commit);
+    numberAttribute(file, "git_dirty", p.dirty ? 1.0 : 0.0);
+    stringAttribute(file, "compiler", p.compiler);
+    stringAttribute(file, "build_type", p.buildType);
+    stringAttribute(file, "build_flags", p.flags);
+    numberAttribute(file, "mpi", p.mpi ? 1.0 : 0.0);
+    stringAttribute(file, "created", p.created);
+    stringAttribute(file, "host", p.host);
+    stringAttribute(file, "command_line", p.commandLine);
 }
 
 inline void strings(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,

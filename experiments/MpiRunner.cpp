@@ -202,7 +202,7 @@ void serveAsWorker(const Experiment& e, int threads) {
                 // As Runner.cpp's threads do: a scene that cannot be set up is a failed sample.
                 SampleResult r;
                 try {
-                    r = runSample(e.sceneAt(point), e.run, sampleSeed(e.run.seed, point, sample));
+                    r = runSample(e.sceneAt(point), e.run, e.seedOf(point, sample));
                 } catch (const std::exception& ex) {
                     r = SampleResult{};
                     r.failed = true;

@@ -137,6 +137,7 @@ struct Study {
     std::string over;           // "diameter" or "height"
     OptimizeSettings settings;
     std::string commandLine;    // the search as a command, for optimize.md and optimize.h5
+    Provenance provenance;      // the build and the command line that ran it
     std::map<std::pair<int, int>, SampleRecord> records;  // (point, sample)
     double wallSeconds = 0.0;
     int jobs = 1;
@@ -247,6 +248,7 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         stringAttribute(file, "name", e.name);
         stringAttribute(file, "parameter", st.parameter->path);
         stringAttribute(file, "command", st.commandLine);
+        provenanceAttributes(file, st.provenance);
         numberAttribute(file, "range_lo", st.settings.lo);
         numberAttribute(file, "range_hi", st.settings.hi);
         numberAttribute(file, "resolution", r.plan.resolution);
@@ -280,6 +282,7 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         std::vector<double> value, seedIndex, mean, stderror, count, aperture, best(P, 0.0);
         std::vector<double> samples(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
         std::vector<std::string> stage, failure(P * S);
+        std::vector<std::uint64_t> seeds(P * S, 0);
         for (hsize_t k = 0; k < P; ++k) {
             const EvaluatedPoint& p = r.points[k];
             const MeanError m = p.flowrate();
@@ -293,6 +296,7 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
             best[k] = int(k) == r.best ? 1.0 : 0.0;
             for (std::size_t s = 0; s < p.flowrates.size(); ++s) {
                 samples[k * S + s] = p.flowrates[s];
+                seeds[k * S + s] = sampleSeed(e.run.seed, std::uint64_t(p.point), s);
                 const auto it = st.records.find({p.point, int(s)});
                 if (it == st.records.end()) continue;
                 wall[k * S + s] = it->second.wallSeconds;
@@ -315,6 +319,8 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on its thread");
         doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
         strings(file, "/samples/failure", {P, S}, failure, "the guard's message where a sample failed");
+        unsignedIntegers(file, "/samples/seed", {P, S}, seeds,
+                         "the sample's random seed, sampleSeed(run.seed, seed_index, s); 0 past the point's count");
         numberAttribute(file, "complete", 1);
     }), path);
 }
@@ -577,6 +583,7 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;
     }
+    st.provenance = args.provenance;
     // What decides the numbers (not --jobs, --out or --quiet).
     st.commandLine = "hopperlab optimize " + e.sourcePath + " --over " + st.over + " --range " +
                      exact(st.settings.lo) + ":" + exact(st.settings.hi) + " --budget " +

@@ -195,6 +195,11 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     numberAttribute(file, "samples", double(S));
     numberAttribute(file, "jobs", r.jobs);
     numberAttribute(file, "wall_seconds", r.wallSeconds);
+    provenanceAttributes(file, r.provenance);
+    if (e.replayOf) {
+        numberAttribute(file, "replay_of_point", e.replayOf->point);
+        numberAttribute(file, "replay_of_sample", e.replayOf->sample);
+    }
 
     for (const std::string& parameter : e.sweptParameters()) {
         std::vector<double> v;
@@ -218,6 +223,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     std::vector<double> qs(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
     std::vector<double> bandRho(P * S * K, NAN), bandV(P * S * K, NAN);
     std::vector<std::string> failure(P * S);
+    std::vector<std::uint64_t> seeds(P * S);
     for (hsize_t k = 0; k < P; ++k) {
         const PointResult& p = r.points[k];
         const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
@@ -237,6 +243,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
             wall[k * S + j] = sr.wallSeconds;
             failed[k * S + j] = sr.failed ? 1.0 : 0.0;
             failure[k * S + j] = sr.failure;
+            seeds[k * S + j] = e.seedOf(int(k), int(j));
             if (sr.failed) continue;
             qs[k * S + j] = sr.flowrate;
             for (hsize_t b = 0; b < K && b < sr.bandDensity.size(); ++b) {
@@ -266,6 +273,9 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on one thread");
     doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
     strings(file, "/samples/failure", {P, S}, failure, "the guard's message for a failed sample, else empty");
+    unsignedIntegers(file, "/samples/seed", {P, S}, seeds,
+                     "the sample's random seed (initial placement and refills); 'hopperlab run FILE --point P "
+                     "--sample S' reruns sample S of point P alone with it");
 
     // The analysis of exactly what readResults will give back: the stored
     // experiment (parsed from its resolved YAML) and the numbers written.

@@ -213,6 +213,19 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     } catch (const InputError& e) {
         loadError = e.what();
     }
+    // One sample alone, with the seed it had in the whole run (every rank
+    // replays the same one).
+    if (loadError.empty() && args.point && args.sample) {
+        const int points = experiment.pointCount(), samples = experiment.run.samples;
+        if (*args.point >= points)
+            loadError = "--point " + std::to_string(*args.point) + ": " + args.experimentFile + " has " +
+                        std::to_string(points) + " point(s), 0 to " + std::to_string(points - 1);
+        else if (*args.sample >= samples)
+            loadError = "--sample " + std::to_string(*args.sample) + ": each point of " + args.experimentFile +
+                        " has " + std::to_string(samples) + " sample(s), 0 to " + std::to_string(samples - 1);
+        else
+            experiment = replaySample(experiment, *args.point, *args.sample);
+    }
     int threads = jobs;  // in all, over every rank
 #ifdef HOPPERLAB_WITH_MPI
     std::unique_ptr<mpi::Coordinator> coordinator;
@@ -272,7 +285,11 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     }
     if (const std::optional<int> code = checkBudget(experiment, jobs, threads, args)) return stop(*code);
     try {
-        outDir = prepareOutDir(args.outDir.empty() ? "out/" + experiment.name : args.outDir);
+        std::string defaultOut = "out/" + experiment.name;
+        if (experiment.replayOf)
+            defaultOut += "/point" + std::to_string(experiment.replayOf->point) + "_sample" +
+                          std::to_string(experiment.replayOf->sample);
+        outDir = prepareOutDir(args.outDir.empty() ? defaultOut : args.outDir);
     } catch (const InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
@@ -356,6 +373,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     std::string partial;
     try {
         ExperimentResult result = runExperiment(experiment, options);
+        result.provenance = args.provenance;
 #ifdef HOPPERLAB_WITH_MPI
         if (coordinator) {
             // Which rank computed how many samples, on how many threads.

@@ -181,7 +181,7 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
             if (options.configureHooks) options.configureHooks(point, sample, hooks);
             SampleResult out;
             try {
-                out = runSample(result.points[point].scene, e.run, sampleSeed(e.run.seed, point, sample), hooks);
+                out = runSample(result.points[point].scene, e.run, e.seedOf(point, sample), hooks);
             } catch (const std::exception& ex) {
                 out = SampleResult{};
                 out.failed = true;

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "Experiment.h"
+#include "Provenance.h"
 #include "Sample.h"
 
 namespace hopperlab {
@@ -20,6 +21,7 @@ struct ExperimentResult {
     std::vector<PointResult> points;
     double wallSeconds = 0.0;
     int jobs = 1;
+    Provenance provenance;  // filled in by the command that writes the results
 };
 
 // Other processes (MPI ranks) that take tasks while this one's threads
@@ -51,7 +53,7 @@ struct RunOptions {
 std::string formatClock(double seconds);
 
 // Runs every (point, sample) task on `jobs` threads. Each task's seed is
-// sampleSeed(run.seed, point, sample) and tasks share nothing, so the
+// experiment.seedOf(point, sample) and tasks share nothing, so the
 // numbers are the same for every `jobs`.
 ExperimentResult runExperiment(const Experiment& experiment, const RunOptions& options);
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "AccuracyCommand.h"
-#include "BuildInfo.h"
 #include "Commands.h"
 #include "FactorialCommand.h"
 
@@ -125,17 +124,11 @@ std::string unknownWord(CLI::App& app, int argc, char** argv) {
     return "";
 }
 
-std::string versionText() {
-    std::string text = std::string("hopperlab ") + HOPPERLAB_VERSION + " (git " + HOPPERLAB_GIT_COMMIT + ")\n";
-    text += std::string("compiler: ") + HOPPERLAB_COMPILER + "\n";
-    text += std::string("build type: ") + HOPPERLAB_BUILD_TYPE + ", flags: " + HOPPERLAB_CXX_FLAGS + "\n";
 #ifdef HOPPERLAB_WITH_MPI
-    text += "MPI: yes\n";
+constexpr bool kBuiltWithMpi = true;
 #else
-    text += "MPI: no\n";
+constexpr bool kBuiltWithMpi = false;
 #endif
-    return text;
-}
 
 }  // namespace
 
@@ -175,6 +168,14 @@ int main(int argc, char** argv) {
                      "Discard the samples an interrupted run finished (its journal) and start again")
         ->excludes("--resume");
     runCmd->add_flag("--yes,-y", run.yes, "Start even if the time or memory estimate exceeds the budget");
+    runCmd->add_option("--point", run.point,
+                       "With --sample: rerun sample S of point P alone, with its seed (default --out: "
+                       "out/<experiment name>/point<P>_sample<S>)")
+        ->check(numberIn(0, 1e9, "a point index from 0", true));
+    runCmd->add_option("--sample", run.sample, "With --point: the sample to rerun")
+        ->check(numberIn(0, 1e9, "a sample index from 0", true));
+    runCmd->get_option("--point")->needs("--sample");
+    runCmd->get_option("--sample")->needs("--point");
 
     CheckCommandArgs check;
     auto* checkCmd = app.add_subcommand(
@@ -249,8 +250,10 @@ int main(int argc, char** argv) {
     factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
     factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
 
+    const Provenance provenance = provenanceOfThisRun({argv, argv + argc}, kBuiltWithMpi);
+    run.provenance = optimize.provenance = provenance;
     if (argc == 2 && std::string(argv[1]) == "--version") {
-        std::fputs(versionText().c_str(), stdout);
+        std::fputs(versionText(provenance).c_str(), stdout);
         return kExitDone;
     }
     try {

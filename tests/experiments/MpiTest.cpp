@@ -109,8 +109,11 @@ Contents readContents(const fs::path& path) {
 }
 
 // What may differ between two runs of the same experiment: how long they took.
+// What differs between two runs of the same numbers: their cost and, in the
+// provenance, when and how each was started (the build, host and seeds agree).
 bool isTiming(const std::string& key) {
-    return key.rfind("/timing/", 0) == 0 || key == "/@wall_seconds" || key == "/@jobs";
+    return key.rfind("/timing/", 0) == 0 || key == "/@wall_seconds" || key == "/@jobs" || key == "/@created" ||
+           key == "/@command_line";
 }
 
 struct Outcome {

@@ -281,6 +281,25 @@ TEST_F(OptimizeCommand, WritesResultsReportAndVerdictAndRepeatsEveryNumber) {
     double total = 0;
     for (double c : count) total += c;
     EXPECT_EQ(total, 10.0);
+    {
+        // Provenance: the build, and each sample's seed (0 past the point's count).
+        const hid_t f = H5Fopen((dir / "a" / "optimize.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        for (const char* name : {"hopperlab_version", "git_commit", "compiler", "build_flags", "created", "host",
+                                 "command_line"})
+            EXPECT_GT(H5Aexists(f, name), 0) << name;
+        const hid_t d = H5Dopen2(f, "/samples/seed", H5P_DEFAULT);
+        ASSERT_GE(d, 0);
+        std::vector<std::uint64_t> seeds(samples.size());
+        H5Dread(d, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, seeds.data());
+        H5Dclose(d);
+        H5Fclose(f);
+        const std::vector<double> seedIndex = readDoubles(dir / "a" / "optimize.h5", "/points/seed_index");
+        const std::size_t S = samples.size() / count.size();
+        for (std::size_t k = 0; k < count.size(); ++k)
+            for (std::size_t s = 0; s < S; ++s)
+                EXPECT_EQ(seeds[k * S + s], s < count[k] ? sampleSeed(5, std::uint64_t(seedIndex[k]), s) : 0u)
+                    << k << ", " << s;
+    }
     // The same command on one thread: the same points and samples, bit for bit.
     const Outcome b = hopperlab("optimize " + common + " --jobs 1 --out " + (dir / "b").string());
     ASSERT_EQ(b.exitCode, 0) << b.output;

@@ -25,11 +25,11 @@ mutants=("$@")
 ((${#mutants[@]})) || mutants=("$here"/*.mutant)
 
 start=$(date +%s)
-tree="$scratch/src" build="$scratch/build" log="$scratch/log"
+tree="$scratch/src" build="$scratch/build" log="$scratch/log" originals="$scratch/originals"
 mkdir -p "$scratch" "$log"
 echo "copying $src to $tree"
-rm -rf "$tree"
-mkdir -p "$tree"
+rm -rf "$tree" "$originals"
+mkdir -p "$tree" "$originals"
 if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
 else
@@ -68,13 +68,22 @@ apply() {
     [[ -n "${finds[$k]}" && "$content" == *"${finds[$k]}"* ]] || { echo "    text not found in ${files[$k]}"; return 1; }
     rest="${content#*"${finds[$k]}"}"
     [[ "$rest" != *"${finds[$k]}"* ]] || { echo "    text found more than once in ${files[$k]}"; return 1; }
+    mkdir -p "$(dirname "$originals/${files[$k]}")"
+    [[ -f "$originals/${files[$k]}" ]] || cp -p "$path" "$originals/${files[$k]}"
     printf '%s' "${content/"${finds[$k]}"/"${replaces[$k]}"}" >"$path"
   done
 }
 
+# Puts back the scratch copy's own file (not the working tree's, which may
+# have changed since the copy was taken).
 restore() {
   local f
-  for f in "${files[@]}"; do cp -p "$src/$f" "$tree/$f"; touch "$tree/$f"; done
+  for f in "${files[@]}"; do
+    [[ -f "$originals/$f" ]] || continue
+    cp -p "$originals/$f" "$tree/$f"
+    touch "$tree/$f"
+    rm -f "$originals/$f"
+  done
 }
 
 build_and_test() {  # target filter logfile; 0 when the tests pass

@@ -1,0 +1,170 @@
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "Provenance.h"
+#include "Random.h"
+#include "TinyExperiment.h"
+
+// Provenance in results.h5 and the one-sample rerun `run FILE --point P
+// --sample S` (README, "Results file").
+namespace hopperlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+    int code = -1;
+    std::string output;
+};
+
+Outcome hopperlab(const std::string& args) {
+    Outcome o;
+    FILE* p = popen((std::string(HOPPERLAB_EXE) + " " + args + " 2>&1").c_str(), "r");
+    char buffer[4096];
+    while (std::fgets(buffer, sizeof buffer, p)) o.output += buffer;
+    const int status = pclose(p);
+    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return o;
+}
+
+template <typename T>
+std::vector<T> dataset(const fs::path& file, const char* path, hid_t type) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_GE(f, 0) << file;
+    const hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+    EXPECT_GE(d, 0) << file << ": " << path;
+    const hid_t space = H5Dget_space(d);
+    std::vector<T> v(std::size_t(H5Sget_simple_extent_npoints(space)));
+    H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+    return v;
+}
+
+// A root attribute as text (strings) or its number printed.
+std::string attribute(const fs::path& file, const char* name) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    std::string value = "<missing>";
+    if (H5Aexists(f, name) > 0) {
+        const hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+        const hid_t type = H5Aget_type(a);
+        if (H5Tget_class(type) == H5T_STRING) {
+            std::string text(H5Tget_size(type), '\0');
+            H5Aread(a, type, text.data());
+            value = text.c_str();
+        } else {
+            double number = 0;
+            H5Aread(a, H5T_NATIVE_DOUBLE, &number);
+            value = std::to_string(int(number));
+        }
+        H5Tclose(type);
+        H5Aclose(a);
+    }
+    H5Fclose(f);
+    return value;
+}
+
+class Replay : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("hopperlab-provenance-" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        yaml = (dir / "tiny.yaml").string();
+        std::ofstream(yaml) << testing::kTinyExperimentYaml;
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    fs::path dir;
+    std::string yaml;
+};
+
+// Sample 2 of point 1, rerun alone, gives that sample's numbers bit for bit:
+// its seed, its flowrate and every band snapshot.
+TEST_F(Replay, OneSampleAloneReproducesItBitForBit) {
+    const Outcome full = hopperlab("run " + yaml + " --out " + (dir / "full").string() + " --quiet --jobs 2");
+    ASSERT_EQ(full.code, 0) << full.output;
+    const Outcome one = hopperlab("run " + yaml + " --point 1 --sample 2 --out " + (dir / "one").string() +
+                                  " --quiet --jobs 1");
+    ASSERT_EQ(one.code, 0) << one.output;
+    const fs::path a = dir / "full" / "results.h5", b = dir / "one" / "results.h5";
+
+    const auto seeds = dataset<std::uint64_t>(a, "/samples/seed", H5T_NATIVE_UINT64);
+    ASSERT_EQ(seeds.size(), 6u);  // 2 points x 3 samples
+    for (int p = 0; p < 2; ++p)
+        for (int s = 0; s < 3; ++s) EXPECT_EQ(seeds[std::size_t(p * 3 + s)], sampleSeed(5, p, s));
+    const auto oneSeed = dataset<std::uint64_t>(b, "/samples/seed", H5T_NATIVE_UINT64);
+    ASSERT_EQ(oneSeed.size(), 1u);
+    EXPECT_EQ(oneSeed[0], seeds[5]);
+
+    const auto q = dataset<double>(a, "/flowrate/samples", H5T_NATIVE_DOUBLE);
+    const auto oneQ = dataset<double>(b, "/flowrate/samples", H5T_NATIVE_DOUBLE);
+    ASSERT_EQ(oneQ.size(), 1u);
+    EXPECT_EQ(oneQ[0], q[5]);
+    for (const char* band : {"/band/density", "/band/velocity"}) {
+        const auto all = dataset<double>(a, band, H5T_NATIVE_DOUBLE), alone = dataset<double>(b, band, H5T_NATIVE_DOUBLE);
+        ASSERT_EQ(all.size(), 6u * 20u) << band;
+        ASSERT_EQ(alone.size(), 20u) << band;
+        for (std::size_t k = 0; k < 20; ++k) {
+            const double x = all[5 * 20 + k], y = alone[k];
+            EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << band << "[" << k << "]: " << x << " vs " << y;
+        }
+    }
+    EXPECT_EQ(attribute(b, "replay_of_point"), "1");
+    EXPECT_EQ(attribute(b, "replay_of_sample"), "2");
+    EXPECT_EQ(attribute(a, "replay_of_point"), "<missing>");
+    // The point's swept value, not the whole sweep.
+    EXPECT_EQ(dataset<double>(b, "/sweep/obstacle.diameter", H5T_NATIVE_DOUBLE), std::vector<double>{2.0});
+}
+
+// Every results file names the build and the run that wrote it.
+TEST_F(Replay, ResultsNameTheBuildAndTheRun) {
+    const Outcome run = hopperlab("run " + yaml + " --out " + (dir / "full").string() + " --quiet --jobs 1 --samples 1");
+    ASSERT_EQ(run.code, 0) << run.output;
+    const fs::path file = dir / "full" / "results.h5";
+    const Outcome version = hopperlab("--version");
+    EXPECT_NE(version.output.find("hopperlab " + attribute(file, "hopperlab_version") + " (git " +
+                                  attribute(file, "git_commit")),
+              std::string::npos)
+        << version.output;
+    EXPECT_NE(version.output.find("compiler: " + attribute(file, "compiler")), std::string::npos);
+    EXPECT_NE(version.output.find("flags: " + attribute(file, "build_flags")), std::string::npos);
+    EXPECT_TRUE(std::regex_match(attribute(file, "created"), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
+        << attribute(file, "created");
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    EXPECT_EQ(attribute(file, "host"), host);
+    const std::string line = attribute(file, "command_line");
+    EXPECT_NE(line.find(" run " + yaml + " --out "), std::string::npos) << line;
+    EXPECT_NE(line.find("--samples 1"), std::string::npos) << line;
+    for (const char* name : {"git_dirty", "mpi", "build_type"}) EXPECT_NE(attribute(file, name), "<missing>") << name;
+}
+
+TEST_F(Replay, APointOrSampleOutsideTheExperimentIsRefused) {
+    Outcome o = hopperlab("run " + yaml + " --point 2 --sample 0 --out " + (dir / "x").string() + " --quiet");
+    EXPECT_EQ(o.code, 2);
+    EXPECT_NE(o.output.find("--point 2: " + yaml + " has 2 point(s), 0 to 1"), std::string::npos) << o.output;
+    o = hopperlab("run " + yaml + " --point 0 --sample 3 --out " + (dir / "x").string() + " --quiet");
+    EXPECT_EQ(o.code, 2);
+    EXPECT_NE(o.output.find("--sample 3: each point of " + yaml + " has 3 sample(s), 0 to 2"), std::string::npos)
+        << o.output;
+    o = hopperlab("run " + yaml + " --point 0 --out " + (dir / "x").string() + " --quiet");
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find("--sample"), std::string::npos) << o.output;
+    EXPECT_FALSE(fs::exists(dir / "x" / "results.h5"));
+}
+
+TEST(Provenance, CommandLinesAreQuotedAsAShellTakesThemBack) {
+    EXPECT_EQ(shellQuoted({"hopperlab", "run", "a b.yaml", "it's", "--out=x/y", ""}),
+              "hopperlab run 'a b.yaml' 'it'\\''s' --out=x/y ''");
+}
+
+}  // namespace
+}  // namespace hopperlab
