@@ -11,6 +11,7 @@ add_library(hopperlab_experiments STATIC
   Analysis.cpp
   CostEstimate.cpp
   Experiment.cpp
+  Export.cpp
   ExperimentLoader.cpp
   Fits.cpp
   LocalPeaks.cpp
@@ -35,7 +36,7 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
   PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
-  OptimizeCommand.cpp FactorialCommand.cpp)
+  OptimizeCommand.cpp FactorialCommand.cpp ExportCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 
 # `hopperlab --version`: BuildInfo.h is rewritten at every build (the git

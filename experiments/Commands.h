@@ -73,6 +73,14 @@ struct OptimizeCommandArgs {
 };
 int optimizeCommand(const OptimizeCommandArgs& args);
 
+// `export`: a results file as a CSV table (Export.h).
+struct ExportCommandArgs {
+    std::string resultsFile;
+    bool perPoint = false;  // one row per point instead of per (point, sample)
+    std::string outFile;    // empty or "-": standard output
+};
+int exportCommand(const ExportCommandArgs& args);
+
 struct BenchCommandArgs {
     double duration = 60.0;
 };

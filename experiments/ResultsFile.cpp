@@ -315,6 +315,40 @@ std::vector<double> readDoubles(hid_t file, const std::string& path, const std::
     return v;
 }
 
+std::vector<std::string> readStrings(hid_t file, const std::string& path, const std::string& fileName,
+                                     std::size_t expected) {
+    const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    if (set < 0) throw std::runtime_error(fileName + ": missing dataset " + path);
+    Handle closeSet(set, H5Dclose, path.c_str());
+    Handle space(H5Dget_space(set), H5Sclose, path.c_str());
+    Handle type(H5Dget_type(set), H5Tclose, path.c_str());
+    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+    if (n < 0 || std::size_t(n) != expected || H5Tget_class(type.id) != H5T_STRING || H5Tis_variable_str(type.id) <= 0)
+        throw std::runtime_error(fileName + ": " + path + " is not " + std::to_string(expected) + " strings");
+    std::vector<char*> text(expected, nullptr);
+    Handle memType(H5Tcopy(H5T_C_S1), H5Tclose, path.c_str());
+    check(H5Tset_size(memType.id, H5T_VARIABLE), path);
+    check(H5Tset_cset(memType.id, H5Tget_cset(type.id)), path);  // HDF5 converts no character set
+    if (expected) check(H5Dread(set, memType.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), path);
+    std::vector<std::string> v;
+    for (char* t : text) v.emplace_back(t ? t : "");
+    H5Dvlen_reclaim(memType.id, space.id, H5P_DEFAULT, text.data());
+    return v;
+}
+
+std::vector<std::uint64_t> readSeeds(hid_t file, const std::string& fileName, std::size_t expected) {
+    if (H5Lexists(file, "/samples/seed", H5P_DEFAULT) <= 0) return {};
+    Handle set(H5Dopen2(file, "/samples/seed", H5P_DEFAULT), H5Dclose, "/samples/seed");
+    Handle space(H5Dget_space(set.id), H5Sclose, "/samples/seed");
+    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+    if (n < 0 || std::size_t(n) != expected)
+        throw std::runtime_error(fileName + ": /samples/seed has " + std::to_string(n) + " values, expected " +
+                                 std::to_string(expected));
+    std::vector<std::uint64_t> v(expected);
+    if (expected) check(H5Dread(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "/samples/seed");
+    return v;
+}
+
 std::string readStringAttribute(hid_t object, const char* name, const std::string& fileName) {
     if (H5Aexists(object, name) <= 0) throw std::runtime_error(fileName + ": missing attribute " + name);
     Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
@@ -350,12 +384,20 @@ StoredResults readResults(const std::string& path) {
     r.flowrateMean = readDoubles(file.id, "/flowrate/mean", path, P);
     r.flowrateStderr = readDoubles(file.id, "/flowrate/stderr", path, P);
     r.flowrateSamples = readDoubles(file.id, "/flowrate/samples", path, PS);
+    r.aperture = readDoubles(file.id, "/aperture", path, P);
+    // Files written before thick walls have no clear aperture: NaN there.
+    r.clearAperture = H5Lexists(file.id, "/aperture_clear", H5P_DEFAULT) > 0
+                          ? readDoubles(file.id, "/aperture_clear", path, P)
+                          : std::vector<double>(P, NAN);
     r.apertureOverD = readDoubles(file.id, "/aperture_over_d", path, P);
     r.bandDensity = readDoubles(file.id, "/band/density", path, PSK);
     r.bandVelocity = readDoubles(file.id, "/band/velocity", path, PSK);
     r.bandDensityMean = readDoubles(file.id, "/band/density_mean", path, P);
     r.bandVelocityMean = readDoubles(file.id, "/band/velocity_mean", path, P);
     r.hydrodynamicFlowrate = readDoubles(file.id, "/band/J", path, P);
+    for (double f : readDoubles(file.id, "/samples/failed", path, PS)) r.failed.push_back(f != 0.0 ? 1 : 0);
+    r.failure = readStrings(file.id, "/samples/failure", path, PS);
+    r.seeds = readSeeds(file.id, path, PS);
     return r;
 }
 

@@ -242,6 +242,15 @@ int main(int argc, char** argv) {
                          "Simulated seconds, more than the 5 s warm-up (default 60)")
         ->check(numberIn(5.001, 3600, "a number of simulated seconds"));
 
+    ExportCommandArgs exportArgs;
+    auto* exportCmd = app.add_subcommand(
+        "export", "A results file as a CSV table: one row per (point, sample), or per point with --per-point");
+    exportCmd->add_option("results", exportArgs.resultsFile, "results.h5 written by hopperlab run")->required();
+    exportCmd->add_flag("--csv")->description("The format (CSV, the only one; the default)");
+    exportCmd->add_flag("--per-point", exportArgs.perPoint,
+                        "One row per point: mean, standard error and band averages, as results.h5 stores them");
+    exportCmd->add_option("--out,-o", exportArgs.outFile, "Write the table here (default: standard output)");
+
     FactorialCommandArgs factorial;
     auto* factorialCmd = app.add_subcommand(
         "factorial", "The verdict factorial from finished scans: per cell the gain of the best obstacle over none, "
@@ -275,5 +284,6 @@ int main(int argc, char** argv) {
     if (*accuracyCmd) return accuracyCommand(accuracy);
     if (*optimizeCmd) return optimizeCommand(optimize);
     if (*factorialCmd) return factorialCommand(factorial);
+    if (*exportCmd) return exportCommand(exportArgs);
     return benchCommand(bench);
 }

@@ -48,6 +48,7 @@ add_executable(experiment_tests
   experiments/ResultsRoundTripTest.cpp
   experiments/JournalOracleTest.cpp
   experiments/ProvenanceTest.cpp
+  experiments/ExportTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)

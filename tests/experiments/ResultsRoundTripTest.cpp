@@ -5,9 +5,11 @@
 #include <filesystem>
 
 #include "Hopper.h"
+#include "Random.h"
 #include "ResultsFile.h"
 #include "Statistics.h"
 #include "TimeStep.h"
+#include "MadeUpResults.h"
 #include "TinyExperiment.h"
 
 // readResults(writeResults(x)) against x field by field, with every number
@@ -17,43 +19,7 @@ namespace hopperlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kP = 2, kS = 3, kK = 20;
-
-double flowrateOf(int k, int j) { return 10.0 + 5.0 * k + 1.5 * j + 0.125 * j * j; }
-double densityOf(int k, int j, int b) { return 1.0 + 0.25 * b + k + 0.5 * j; }
-double velocityOf(int k, int j, int b) { return b % 7 == 3 ? NAN : 0.5 + 0.125 * b - j - 0.25 * k; }
-bool failedSample(int k, int j) { return k == 1 && j == 1; }
-
-ExperimentResult madeUpResult(const Experiment& e) {
-    ExperimentResult r;
-    r.jobs = 2;
-    r.wallSeconds = 12.5;
-    for (int k = 0; k < kP; ++k) {
-        PointResult p;
-        p.scene = e.sceneAt(k);
-        p.label = e.pointLabel(k);
-        p.aperture = Hopper(p.scene.hopper).aperture();
-        p.dt = resolveTimeStep(p.scene, e.run);
-        for (int j = 0; j < kS; ++j) {
-            SampleResult s;
-            s.wallSeconds = 1.0 + j;
-            if (failedSample(k, j)) {
-                s.failed = true;
-                s.failure = "overlap at t = 2 s";
-            } else {
-                s.flowrate = flowrateOf(k, j);
-                for (int b = 0; b < kK; ++b) {
-                    s.bandDensity.push_back(densityOf(k, j, b));
-                    s.bandVelocity.push_back(velocityOf(k, j, b));
-                }
-            }
-            p.samples.push_back(s);
-        }
-        r.points.push_back(p);
-    }
-    return r;
-}
+using namespace testing;
 
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
@@ -81,6 +47,21 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
     // H = 3 m in the 30-degree hopper, 1.3660254 m (HopperGeometryTest).
     EXPECT_NEAR(r.apertureOverD[0], 2.0 / 0.317, 1e-12);
     EXPECT_NEAR(r.apertureOverD[1], 1.3660254 / 0.317, 1e-6);
+    ASSERT_EQ(r.aperture.size(), std::size_t(kP));
+    EXPECT_NEAR(r.aperture[0], 2.0, 1e-12);
+    EXPECT_NEAR(r.aperture[1], 1.3660254, 1e-6);
+    EXPECT_EQ(r.clearAperture, r.aperture);  // thin walls
+    // Which samples failed, why, and every seed.
+    ASSERT_EQ(r.failed.size(), std::size_t(kP * kS));
+    ASSERT_EQ(r.failure.size(), std::size_t(kP * kS));
+    ASSERT_EQ(r.seeds.size(), std::size_t(kP * kS));
+    for (int k = 0; k < kP; ++k)
+        for (int j = 0; j < kS; ++j) {
+            const std::size_t at = std::size_t(k * kS + j);
+            EXPECT_EQ(r.failed[at], failedSample(k, j) ? 1 : 0) << at;
+            EXPECT_EQ(r.failure[at], failedSample(k, j) ? "overlap, \"deep\", at t = 2 s" : "") << at;
+            EXPECT_EQ(r.seeds[at], sampleSeed(5, std::uint64_t(k), std::uint64_t(j))) << at;
+        }
     for (int k = 0; k < kP; ++k) {
         std::vector<double> q;
         double rhoSum = 0.0, vSum = 0.0;
