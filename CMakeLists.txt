@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(hopperlab VERSION 0.15.0 LANGUAGES C CXX)
+project(hopperlab VERSION 0.16.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

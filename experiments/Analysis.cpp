@@ -267,6 +267,7 @@ ResultsAnalysis analyzeResults(const StoredResults& r) {
             a.zones.push_back({x, zoneFits(r, a.parameters, x, r.bandVelocity), zoneFits(r, a.parameters, x, r.bandDensity)});
     }
     a.velocityDensity = fitVelocityDensity(r);
+    a.steadiness = checkSteadiness(r);
     return a;
 }
 

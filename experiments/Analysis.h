@@ -7,6 +7,7 @@
 #include "Fits.h"
 #include "LocalPeaks.h"
 #include "Statistics.h"
+#include "Steadiness.h"
 #include "StoredResults.h"
 
 namespace hopperlab {
@@ -92,6 +93,7 @@ struct ResultsAnalysis {
     // empty without band snapshots.
     std::vector<ZoneAnalysis> zones;
     VelocityDensityFit velocityDensity;   // fit.ok == false without band data
+    std::vector<SteadinessCheck> steadiness;  // per point; empty without discharge curves
     const ZoneAnalysis* zonesAgainst(const std::string& parameter) const;
 };
 

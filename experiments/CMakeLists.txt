@@ -29,7 +29,8 @@ add_library(hopperlab_experiments STATIC
   SampleJournal.cpp
   Runner.cpp
   SceneParameters.cpp
-  Statistics.cpp)
+  Statistics.cpp
+  Steadiness.cpp)
 target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads

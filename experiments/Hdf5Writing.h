@@ -114,6 +114,19 @@ inline void unsignedIntegers(hid_t file, const std::string& path, const std::vec
     stringAttribute(set.id, "description", description);
 }
 
+// A dataset of signed 64-bit integers (counts), created with intermediate groups.
+inline void integers(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
+                     const std::vector<long long>& data, const char* units, const char* description) {
+    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
+    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), H5T_STD_I64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose, path.c_str());
+    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
+    stringAttribute(set.id, "units", units);
+    stringAttribute(set.id, "description", description);
+}
+
 // The build and run that wrote a file (Provenance.h), as root attributes.
 inline void provenanceAttributes(hid_t file, const Provenance& p) {
     stringAttribute(file, "hopperlab_version", p.version);

@@ -15,6 +15,7 @@
 #include "Analysis.h"
 #include "Hdf5Writing.h"
 #include "ExperimentLoader.h"
+#include "Probes.h"
 #include "SceneParameters.h"
 #include "Statistics.h"
 
@@ -168,6 +169,29 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             groupDescription(file, at, std::string("continuous three-zone linear fit of the band ") + name + " against " +
                                            z.parameter + ", weights 1/stderr^2, one row per curve of the band plot");
         }
+    if (!a.steadiness.empty()) {
+        const std::string at = "/analysis/steadiness";
+        const hsize_t P = a.steadiness.size();
+        std::vector<double> first, second, difference, error, samples, drifts;
+        for (const SteadinessCheck& c : a.steadiness) {
+            first.push_back(c.firstHalf);
+            second.push_back(c.secondHalf);
+            difference.push_back(c.difference);
+            error.push_back(c.stderror);
+            samples.push_back(c.samples);
+            drifts.push_back(c.drifts() ? 1.0 : 0.0);
+        }
+        doubles(file, at + "/first_half", {P}, first, "1/s", "mean flowrate over the first half of the measured window");
+        doubles(file, at + "/second_half", {P}, second, "1/s", "mean flowrate over its second half");
+        doubles(file, at + "/difference", {P}, difference, "1/s", "second half - first half, mean over samples");
+        doubles(file, at + "/difference_stderr", {P}, error, "1/s",
+                "its standard error over the samples (NaN: fewer than 2 samples)");
+        doubles(file, at + "/samples", {P}, samples, "1", "samples with a whole discharge curve");
+        doubles(file, at + "/drifts", {P}, drifts, "1",
+                "1: the difference exceeds 3 standard errors (not steady; a longer run.warmup may help)");
+        groupDescription(file, at, "whether each point flowed steadily: the flowrate of the window's two halves "
+                                   "from the discharge curve /samples/refills, paired per sample");
+    }
     const PiecewiseLinearFit& vd = a.velocityDensity.fit;
     if (vd.ok) {
         const std::string at = "/analysis/velocity_density";
@@ -222,6 +246,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     std::vector<double> dt, aperture, clearAperture, apertureOverD, mean, stderror, valid, density, velocity, J;
     std::vector<double> qs(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
     std::vector<double> bandRho(P * S * K, NAN), bandV(P * S * K, NAN);
+    std::vector<long long> curve(P * S * K, -1);
     std::vector<std::string> failure(P * S);
     std::vector<std::uint64_t> seeds(P * S);
     for (hsize_t k = 0; k < P; ++k) {
@@ -250,6 +275,8 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
                 bandRho[(k * S + j) * K + b] = sr.bandDensity[b];
                 bandV[(k * S + j) * K + b] = sr.bandVelocity[b];
             }
+            for (hsize_t b = 0; b < K && b < sr.refillsAtSnapshot.size(); ++b)
+                curve[(k * S + j) * K + b] = sr.refillsAtSnapshot[b];
         }
     }
     strings(file, "/points/label", {P}, labels, "the swept values of each point");
@@ -267,6 +294,14 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     doubles(file, "/flowrate/valid_samples", {P}, valid, "1", "samples that did not fail");
     doubles(file, "/band/density", {P, S, K}, bandRho, "1/m^2", "particle centres in the neck band per area, per snapshot");
     doubles(file, "/band/velocity", {P, S, K}, bandV, "m/s", "mean downward velocity in the band per snapshot; NaN when empty");
+    std::vector<double> times;
+    for (hsize_t b = 0; b < K; ++b) times.push_back(bandSnapshotTime(e.run, int(b)));
+    doubles(file, "/band/time", {K}, times, "s",
+            "simulated time of each band snapshot (to within one time step), evenly spread over "
+            "[warmup, duration]: warmup + (k + 1/2) (duration - warmup) / K");
+    integers(file, "/samples/refills", {P, S, K}, curve, "1",
+             "the discharge curve N(t): net refills since t = 0 at each band snapshot (its slope is the "
+             "flowrate); -1 for a failed sample or a file resumed from a journal of hopperlab 0.15");
     doubles(file, "/band/density_mean", {P}, density, "1/m^2", "time and sample average of the band density");
     doubles(file, "/band/velocity_mean", {P}, velocity, "m/s", "time and sample average of the band velocity (positive downward)");
     doubles(file, "/band/J", {P}, J, "1/s", "hydrodynamic flowrate rho V W");
@@ -297,6 +332,9 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     stored.bandDensityMean = density;
     stored.bandVelocityMean = velocity;
     stored.hydrodynamicFlowrate = J;
+    stored.failed.assign(failed.begin(), failed.end());
+    stored.snapshotTimes = times;
+    stored.refillsAtSnapshot = curve;
     writeAnalysisGroup(file, analyzeResults(stored));
 }
 
@@ -349,6 +387,21 @@ std::vector<std::uint64_t> readSeeds(hid_t file, const std::string& fileName, st
     return v;
 }
 
+// An optional dataset of 64-bit integers (empty when the file predates it).
+std::vector<long long> readOptionalIntegers(hid_t file, const std::string& path, const std::string& fileName,
+                                            std::size_t expected) {
+    if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return {};
+    Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, path.c_str());
+    Handle space(H5Dget_space(set.id), H5Sclose, path.c_str());
+    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+    if (n < 0 || std::size_t(n) != expected)
+        throw std::runtime_error(fileName + ": " + path + " has " + std::to_string(n) + " values, expected " +
+                                 std::to_string(expected));
+    std::vector<long long> v(expected);
+    if (expected) check(H5Dread(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path);
+    return v;
+}
+
 std::string readStringAttribute(hid_t object, const char* name, const std::string& fileName) {
     if (H5Aexists(object, name) <= 0) throw std::runtime_error(fileName + ": missing attribute " + name);
     Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
@@ -398,6 +451,9 @@ StoredResults readResults(const std::string& path) {
     for (double f : readDoubles(file.id, "/samples/failed", path, PS)) r.failed.push_back(f != 0.0 ? 1 : 0);
     r.failure = readStrings(file.id, "/samples/failure", path, PS);
     r.seeds = readSeeds(file.id, path, PS);
+    if (H5Lexists(file.id, "/band/time", H5P_DEFAULT) > 0)
+        r.snapshotTimes = readDoubles(file.id, "/band/time", path, r.snapshots);
+    r.refillsAtSnapshot = readOptionalIntegers(file.id, "/samples/refills", path, PSK);
     return r;
 }
 

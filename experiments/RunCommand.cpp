@@ -416,8 +416,17 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         removeStaleFrames(outDir, figures);
         std::printf("results: %s\n", resultsPath.c_str());
         // The headline numbers beside the results, from the file just written.
+        const StoredResults written = readResults(resultsPath);
+        const ResultsAnalysis analysis = analyzeResults(written);
         std::printf("report: %s\n",
-                    (fs::path(outDir) / writeRunReport(readResults(resultsPath), figures, outDir)).string().c_str());
+                    (fs::path(outDir) / writeRunReport(written, analysis, figures, outDir)).string().c_str());
+        for (const SteadinessCheck& c : analysis.steadiness)
+            if (c.drifts())
+                std::fprintf(stderr,
+                             "warning: %s: not steady: the flowrate of the window's second half differs from the "
+                             "first by %+.2f +- %.2f 1/s (%.2f against %.2f); a longer run.warmup may help\n",
+                             experiment.pointLabel(c.point).c_str(), c.difference, c.stderror, c.secondHalf,
+                             c.firstHalf);
         for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {
         std::error_code ignored;

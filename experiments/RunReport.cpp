@@ -161,6 +161,26 @@ void writeCriticalDensity(std::ostream& md, const VelocityDensityFit& vd) {
        << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
 }
 
+// Points whose flowrate drifted over the window, first: their numbers
+// below are not those of a steady flow.
+void writeSteadiness(std::ostream& md, const Experiment& e, const std::vector<SteadinessCheck>& checks) {
+    std::vector<const SteadinessCheck*> drifting;
+    for (const SteadinessCheck& c : checks)
+        if (c.drifts()) drifting.push_back(&c);
+    if (drifting.empty()) return;
+    md << "\n## Not steady\n\nAt " << drifting.size() << " of " << checks.size()
+       << " point(s) the flowrate of the measured window's second half differs from its first by more than "
+       << kSteadinessSigmas << " standard errors (paired per sample, from the discharge curve N(t)): the flow "
+          "was still changing, most often because run.warmup is too short. Their flowrates are not those of a "
+          "steady flow.\n\n| point | first half (1/s) | second half (1/s) | difference (1/s) |\n|---|---|---|---|\n";
+    for (const SteadinessCheck* c : drifting) {
+        std::string label = pointCaption(e, c->point);
+        if (label.empty()) label = "base scene";
+        md << format("| %s | %.2f | %.2f | %+.2f +- %.2f |\n", label.c_str(), c->firstHalf, c->secondHalf,
+                     c->difference, c->stderror);
+    }
+}
+
 void writeFigures(std::ostream& md, const Experiment& e, const std::vector<std::string>& given,
                   const std::string& outDir) {
     std::vector<std::string> figures = given;
@@ -223,6 +243,7 @@ std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, con
             md << "- " << (label.empty() ? "base scene" : label) << "\n";
         }
     }
+    writeSteadiness(md, e, a.steadiness);
     writeOptima(md, a.optima);
     writeLocalPeaks(md, a.optima);
     writeZones(md, a.zones);

@@ -161,6 +161,7 @@ std::vector<std::uint8_t> serializeSample(const SampleResult& s) {
     w.put(s.wallSeconds);
     w.put(s.steps);
     w.put(s.dt);
+    w.putVector(s.refillsAtSnapshot);
     return w.bytes;
 }
 
@@ -177,6 +178,8 @@ bool deserializeSample(const std::uint8_t* data, std::size_t size, SampleResult&
     s.wallSeconds = r.get<double>();
     s.steps = r.get<long long>();
     s.dt = r.get<double>();
+    // Records of hopperlab 0.15 end here: no discharge curve.
+    if (r.ok && r.at < size) s.refillsAtSnapshot = r.getVector<long long>();
     return r.ok && r.at == size;
 }
 

@@ -23,6 +23,10 @@ namespace hopperlab {
 // damaged record in the middle (a bit flip) is skipped, the reader finds
 // the next whole record after it, and the journal is rewritten with the
 // records kept (damage() says how many were skipped and why).
+// The payload (serializeSample) holds failed, failure, flowrate, refills,
+// the band densities and velocities, refillsAtSecond, wall seconds, steps,
+// dt and last refillsAtSnapshot, which records of hopperlab 0.15 lack (read
+// back empty).
 class SampleJournal {
 public:
     // Opens `path`; with resume, keeps the records of a journal written for

@@ -22,6 +22,10 @@ struct StoredResults {
     std::vector<int> failed;                           // [P * S], 1 where a guard stopped the sample
     std::vector<std::string> failure;                  // [P * S], the guard's message, else empty
     std::vector<std::uint64_t> seeds;                  // [P * S]; empty in files older than /samples/seed
+    std::vector<double> snapshotTimes;                 // [K], s: when each band snapshot was taken
+    // [P * S * K]: the discharge curve N(t) at the band snapshots, -1 where
+    // missing; empty in files older than /samples/refills.
+    std::vector<long long> refillsAtSnapshot;
     double neckWidth(int point) const { return experiment.sceneAt(point).hopper.neckWidth; }
 };
 

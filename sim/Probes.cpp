@@ -21,11 +21,13 @@ BandSnapshot observeBand(const Particles& p, const Hopper& hopper, const BandDef
     return {inside / area, inside > 0 ? -sumVy / inside : NAN};
 }
 
+double bandSnapshotTime(const RunDef& run, int k) {
+    return run.warmup + (k + 0.5) * (run.duration - run.warmup) / run.band.snapshots;
+}
+
 std::vector<long long> bandSnapshotSteps(const RunDef& run, double dt) {
     std::vector<long long> steps;
-    const double window = run.duration - run.warmup;
-    for (int k = 0; k < run.band.snapshots; ++k)
-        steps.push_back(stepsFor(run.warmup + (k + 0.5) * window / run.band.snapshots, dt));
+    for (int k = 0; k < run.band.snapshots; ++k) steps.push_back(stepsFor(bandSnapshotTime(run, k), dt));
     return steps;
 }
 

@@ -22,4 +22,8 @@ BandSnapshot observeBand(const Particles& p, const Hopper& hopper, const BandDef
 // middle of equal slices of the measured window [warmup, duration].
 std::vector<long long> bandSnapshotSteps(const RunDef& run, double dt);
 
+// The simulated time of band snapshot k: warmup + (k + 1/2) window / K,
+// the K snapshots spread evenly over the measured window.
+double bandSnapshotTime(const RunDef& run, int k);
+
 }  // namespace hopperlab

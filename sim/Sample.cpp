@@ -58,6 +58,7 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
             const BandSnapshot b = observeBand(world.particles(), hopper, run.band);
             result.bandDensity.push_back(b.density);
             result.bandVelocity.push_back(b.velocity);
+            result.refillsAtSnapshot.push_back(world.refills());
             ++nextBand;
         }
         while (nextFrame < frameSteps.size() && frameSteps[nextFrame] == step) {

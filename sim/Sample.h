@@ -18,6 +18,9 @@ struct SampleResult {
     double flowrate = 0.0;        // refills per second over [warmup, duration]
     long long refills = 0;        // over the measured window
     std::vector<double> bandDensity, bandVelocity;  // one value per band snapshot
+    // Net refills since t = 0 at each band snapshot: the discharge curve N(t),
+    // whose slope over the window is the flowrate (a steady sample's is straight).
+    std::vector<long long> refillsAtSnapshot;
     // Net refills since t = 0 at t = 1, 2, ... s: the flowrate over any
     // window of whole seconds, for the sampling-error study.
     std::vector<long long> refillsAtSecond;

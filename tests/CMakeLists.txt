@@ -49,6 +49,7 @@ add_executable(experiment_tests
   experiments/JournalOracleTest.cpp
   experiments/ProvenanceTest.cpp
   experiments/ExportTest.cpp
+  experiments/SteadinessTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)

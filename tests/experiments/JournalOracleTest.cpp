@@ -27,6 +27,7 @@ SampleResult literalSample() {
     s.wallSeconds = 1.5;
     s.steps = 1000;
     s.dt = 1.25e-5;
+    s.refillsAtSnapshot = {2, 5, 11};
     return s;
 }
 
@@ -58,8 +59,14 @@ TEST(JournalOracle, RestoredSampleHasEveryLiteralField) {
     EXPECT_EQ(sample, 7u);
     // Payload: u8 failed, failure (u64 length + 0 bytes), flowrate, refills,
     // 3 densities, 3 velocities, 4 refill counts (each vector u64 + values),
-    // wall seconds, steps, dt.
-    EXPECT_EQ(length, 1u + 8u + 8u + 8u + (8u + 24u) + (8u + 24u) + (8u + 32u) + 8u + 8u + 8u);
+    // wall seconds, steps, dt, 3 refill counts at the band snapshots.
+    EXPECT_EQ(length, 1u + 8u + 8u + 8u + (8u + 24u) + (8u + 24u) + (8u + 32u) + 8u + 8u + 8u + (8u + 24u));
+    std::uint64_t curveLength = 0;
+    long long lastCount = 0;
+    std::memcpy(&curveLength, bytes.data() + 44 + length - 32, 8);
+    std::memcpy(&lastCount, bytes.data() + 44 + length - 8, 8);
+    EXPECT_EQ(curveLength, 3u);
+    EXPECT_EQ(lastCount, 11);
     double flowrate = 0.0;
     std::memcpy(&flowrate, bytes.data() + 44 + 1 + 8, 8);
     EXPECT_EQ(flowrate, 91.25);
@@ -85,6 +92,7 @@ TEST(JournalOracle, RestoredSampleHasEveryLiteralField) {
     EXPECT_EQ(s.wallSeconds, 1.5);
     EXPECT_EQ(s.steps, 1000);
     EXPECT_EQ(s.dt, 1.25e-5);
+    EXPECT_EQ(s.refillsAtSnapshot, (std::vector<long long>{2, 5, 11}));
     SampleResult f;
     ASSERT_TRUE(j.restore(0, 2, f));
     EXPECT_TRUE(f.failed);
@@ -94,6 +102,21 @@ TEST(JournalOracle, RestoredSampleHasEveryLiteralField) {
     EXPECT_TRUE(f.refillsAtSecond.empty());
     EXPECT_FALSE(j.restore(7, 3, s));
     fs::remove_all(dir);
+}
+
+// A record of hopperlab 0.15 (no discharge curve after dt) still restores,
+// with an empty curve, so --resume keeps samples an older build finished.
+TEST(JournalOracle, ARecordWithoutTheDischargeCurveRestores) {
+    SampleResult s = literalSample();
+    std::vector<std::uint8_t> bytes = serializeSample(s);
+    bytes.resize(bytes.size() - (8 + 3 * 8));  // drop the curve: the 0.15 payload
+    SampleResult back;
+    ASSERT_TRUE(deserializeSample(bytes.data(), bytes.size(), back));
+    EXPECT_EQ(back.flowrate, 91.25);
+    EXPECT_EQ(back.dt, 1.25e-5);
+    EXPECT_TRUE(back.refillsAtSnapshot.empty());
+    bytes.resize(bytes.size() - 1);  // but a record cut inside dt is damaged
+    EXPECT_FALSE(deserializeSample(bytes.data(), bytes.size(), back));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ constexpr int kP = 2, kS = 3, kK = 20;
 inline double flowrateOf(int k, int j) { return 10.0 + 5.0 * k + 1.5 * j + 0.125 * j * j; }
 inline double densityOf(int k, int j, int b) { return 1.0 + 0.25 * b + k + 0.5 * j; }
 inline double velocityOf(int k, int j, int b) { return b % 7 == 3 ? NAN : 0.5 + 0.125 * b - j - 0.25 * k; }
+inline long long refillsOf(int k, int j, int b) { return 3 * b + 7 * k + j; }
 inline bool failedSample(int k, int j) { return k == 1 && j == 1; }
 
 inline ExperimentResult madeUpResult(const Experiment& e) {
@@ -40,6 +41,7 @@ inline ExperimentResult madeUpResult(const Experiment& e) {
                 for (int b = 0; b < kK; ++b) {
                     s.bandDensity.push_back(densityOf(k, j, b));
                     s.bandVelocity.push_back(velocityOf(k, j, b));
+                    s.refillsAtSnapshot.push_back(refillsOf(k, j, b));
                 }
             }
             p.samples.push_back(s);

@@ -51,6 +51,10 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
     EXPECT_NEAR(r.aperture[0], 2.0, 1e-12);
     EXPECT_NEAR(r.aperture[1], 1.3660254, 1e-6);
     EXPECT_EQ(r.clearAperture, r.aperture);  // thin walls
+    // The band snapshots' times: the middle of K equal slices of [warmup, duration].
+    ASSERT_EQ(r.snapshotTimes.size(), std::size_t(kK));
+    for (int b = 0; b < kK; ++b) EXPECT_NEAR(r.snapshotTimes[std::size_t(b)], 1.0 + (b + 0.5) * 1.5 / kK, 1e-12);
+    ASSERT_EQ(r.refillsAtSnapshot.size(), std::size_t(kP * kS * kK));
     // Which samples failed, why, and every seed.
     ASSERT_EQ(r.failed.size(), std::size_t(kP * kS));
     ASSERT_EQ(r.failure.size(), std::size_t(kP * kS));
@@ -61,6 +65,8 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
             EXPECT_EQ(r.failed[at], failedSample(k, j) ? 1 : 0) << at;
             EXPECT_EQ(r.failure[at], failedSample(k, j) ? "overlap, \"deep\", at t = 2 s" : "") << at;
             EXPECT_EQ(r.seeds[at], sampleSeed(5, std::uint64_t(k), std::uint64_t(j))) << at;
+            for (int b = 0; b < kK; ++b)
+                EXPECT_EQ(r.refillsAtSnapshot[at * kK + std::size_t(b)], failedSample(k, j) ? -1 : refillsOf(k, j, b));
         }
     for (int k = 0; k < kP; ++k) {
         std::vector<double> q;
