@@ -1,6 +1,6 @@
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(CLI11 CONFIG QUIET)
 find_package(Threads REQUIRED)
 
@@ -34,7 +34,7 @@ add_library(hopperlab_experiments STATIC
 target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads
-  PRIVATE yaml-cpp ${HDF5_C_LIBRARIES} Eigen3::Eigen)
+  PRIVATE yaml-cpp ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
   OptimizeCommand.cpp FactorialCommand.cpp ExportCommand.cpp)
@@ -60,7 +60,7 @@ add_dependencies(hopperlab_experiments hopperlab_build_info)
 target_include_directories(hopperlab_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # optimize.h5 (OptimizeCommand.cpp) has its own layout.
 target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hopperlab PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(hopperlab PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)
 endif()

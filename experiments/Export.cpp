@@ -2,17 +2,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
+#include "SceneParameters.h"
 #include "Statistics.h"
 
 namespace hopperlab {
 
 namespace {
 
+// The shortest of 15, 16 or 17 significant digits that reads back as the
+// same double (0.2, not 0.20000000000000001).
 std::string number(double v) {
     if (std::isnan(v)) return "";
     char text[40];
-    std::snprintf(text, sizeof text, "%.17g", v);
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, v);
+        if (std::strtod(text, nullptr) == v) break;
+    }
     return text;
 }
 
@@ -35,7 +42,10 @@ std::string sweepValues(const StoredResults& r, int point) {
     std::string row;
     for (const std::string& parameter : r.experiment.sweptParameters()) {
         const SweepValue v = r.experiment.parameterValue(point, parameter);
-        row += "," + (v ? number(*v) : std::string());
+        // A named choice (refill, contact.damping_mass) by its YAML word.
+        const SceneParameter* p = findSceneParameter(parameter);
+        const std::string word = v && p ? p->word(*v) : std::string();
+        row += "," + (!word.empty() ? field(word) : v ? number(*v) : std::string());
     }
     return row;
 }

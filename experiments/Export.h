@@ -6,7 +6,8 @@
 namespace hopperlab {
 
 // `hopperlab export`: a results file as one tidy CSV table (RFC 4180, a
-// header row, numbers with 17 significant digits so they read back exactly,
+// header row, numbers with the fewest digits (15 to 17) that read back
+// exactly, named choices (refill, damping mass) by their YAML word,
 // an empty field where the file holds NaN: no obstacle, a failed sample, an
 // empty band), for pandas (`pd.read_csv`), R or a spreadsheet.
 //

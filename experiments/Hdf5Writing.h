@@ -3,6 +3,7 @@
 // and optimize.h5 (OptimizeCommand.cpp) share. Include only from those two:
 // everything else in hopperlab stays free of HDF5.
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <cstdint>
 #include <functional>
@@ -57,6 +58,7 @@ struct Handle {
     ~Handle() {
         if (id >= 0) close(id);
     }
+    Handle(Handle&& other) noexcept : id(other.id), close(other.close) { other.id = -1; }
     Handle(const Handle&) = delete;
     Handle& operator=(const Handle&) = delete;
 };
@@ -73,12 +75,21 @@ inline void check(herr_t status, const std::string& what) {
     if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
 }
 
-inline void stringAttribute(hid_t object, const char* name, const std::string& value) {
+// Every text is a variable-length UTF-8 string (what h5py, pandas and
+// xarray read as str, not bytes).
+inline Handle utf8StringType() {
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    check(H5Tset_size(type.id, value.empty() ? 1 : value.size()), name);
+    check(H5Tset_size(type.id, H5T_VARIABLE), "string type");
+    check(H5Tset_cset(type.id, H5T_CSET_UTF8), "string type");
+    return type;
+}
+
+inline void stringAttribute(hid_t object, const char* name, const std::string& value) {
+    Handle type = utf8StringType();
     Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
     Handle attr(H5Acreate2(object, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-    check(H5Awrite(attr.id, type.id, value.empty() ? "" : value.c_str()), name);
+    const char* text = value.c_str();
+    check(H5Awrite(attr.id, type.id, &text), name);
 }
 
 inline void numberAttribute(hid_t object, const char* name, double value) {
@@ -87,79 +98,134 @@ inline void numberAttribute(hid_t object, const char* name, double value) {
     check(H5Awrite(attr.id, H5T_NATIVE_DOUBLE, &value), name);
 }
 
-// A dataset of doubles with the given shape, created with intermediate groups.
-inline void doubles(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-             const std::vector<double>& data, const char* units, const char* description) {
+// Counts and flags (samples, jobs, complete, git_dirty) as 64-bit integers.
+inline void integerAttribute(hid_t object, const char* name, long long value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name, H5T_STD_I64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, H5T_NATIVE_LLONG, &value), name);
+}
+
+// One dimension of a dataset: its length and the dimension scale (a 1-D
+// dataset, netCDF-4's coordinate variable) it is attached to, so xarray
+// (engine h5netcdf) and netCDF tools name the axis ("point", "sample",
+// "snapshot", "row").
+struct Dim {
+    hsize_t size;
+    std::string scale;  // the scale's path
+};
+
+// Creates a dataset of `type` with `dims` (none: a scalar), with
+// intermediate groups, and attaches each dimension to its scale.
+inline Handle createDataset(hid_t file, const std::string& path, hid_t type, const std::vector<Dim>& dims) {
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
     check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    // No shape: a scalar.
+    std::vector<hsize_t> shape;
+    for (const Dim& d : dims) shape.push_back(d.size);
     Handle space(shape.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(shape.size()), shape.data(), nullptr),
                  H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), type, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               path.c_str());
+    for (std::size_t i = 0; i < dims.size(); ++i) {
+        if (dims[i].scale == path) continue;  // the scale itself
+        Handle scale(H5Dopen2(file, dims[i].scale.c_str(), H5P_DEFAULT), H5Dclose, dims[i].scale.c_str());
+        check(H5DSattach_scale(set.id, scale.id, unsigned(i)), path + " (dimension " + dims[i].scale + ")");
+    }
+    return set;
+}
+
+// A dataset of doubles (NaN where the description says what it means).
+inline void doubles(hid_t file, const std::string& path, const std::vector<Dim>& dims,
+                    const std::vector<double>& data, const char* units, const char* description) {
+    Handle set = createDataset(file, path, H5T_IEEE_F64LE, dims);
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
     stringAttribute(set.id, "units", units);
     stringAttribute(set.id, "description", description);
 }
 
-// A dataset of unsigned 64-bit integers (seeds), created with intermediate groups.
-inline void unsignedIntegers(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-                             const std::vector<std::uint64_t>& data, const char* description) {
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
-    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), H5T_STD_U64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
-    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
-    stringAttribute(set.id, "description", description);
-}
-
-// A dataset of signed 64-bit integers (counts), created with intermediate groups.
-inline void integers(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
+// A dataset of signed 64-bit integers (counts, indices).
+inline void integers(hid_t file, const std::string& path, const std::vector<Dim>& dims,
                      const std::vector<long long>& data, const char* units, const char* description) {
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
-    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), H5T_STD_I64LE, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
+    Handle set = createDataset(file, path, H5T_STD_I64LE, dims);
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
     stringAttribute(set.id, "units", units);
     stringAttribute(set.id, "description", description);
 }
 
-// The build and run that wrote a file (Provenance.h), as root attributes.
-inline void provenanceAttributes(hid_t file, const Provenance& p) {
-    stringAttribute(file, "hopperlab_version", p.version);
-    stringAttribute(file, "git_commit", p.commit);
-    numberAttribute(file, "git_dirty", p.dirty ? 1.0 : 0.0);
-    stringAttribute(file, "compiler", p.compiler);
-    stringAttribute(file, "build_type", p.buildType);
-    stringAttribute(file, "build_flags", p.flags);
-    numberAttribute(file, "mpi", p.mpi ? 1.0 : 0.0);
-    stringAttribute(file, "created", p.created);
-    stringAttribute(file, "host", p.host);
-    stringAttribute(file, "command_line", p.commandLine);
+// A dataset of yes/no flags: 8-bit integers 0 and 1, with CF's
+// flag_values/flag_meanings ("1" is `meaning`).
+inline void flags(hid_t file, const std::string& path, const std::vector<Dim>& dims, const std::vector<bool>& data,
+                  const char* meaning, const char* description) {
+    Handle set = createDataset(file, path, H5T_STD_I8LE, dims);
+    std::vector<signed char> bytes(data.begin(), data.end());
+    if (!bytes.empty()) check(H5Dwrite(set.id, H5T_NATIVE_SCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), path);
+    {
+        Handle space(H5Screate_simple(1, std::vector<hsize_t>{2}.data(), nullptr), H5Sclose, "flag values");
+        Handle attr(H5Acreate2(set.id, "flag_values", H5T_STD_I8LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                    "flag_values");
+        const signed char values[2] = {0, 1};
+        check(H5Awrite(attr.id, H5T_NATIVE_SCHAR, values), path + " flag_values");
+    }
+    stringAttribute(set.id, "flag_meanings", std::string("no ") + meaning);
+    stringAttribute(set.id, "description", description);
 }
 
-inline void strings(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-             const std::vector<std::string>& values, const char* description) {
-    Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
-    check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    check(H5Tset_size(type.id, H5T_VARIABLE), path);
-    check(H5Tset_cset(type.id, H5T_CSET_UTF8), path);
-    Handle space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), type.id, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-               H5Dclose, path.c_str());
+// A dataset of unsigned 64-bit integers (seeds).
+inline void unsignedIntegers(hid_t file, const std::string& path, const std::vector<Dim>& dims,
+                             const std::vector<std::uint64_t>& data, const char* description) {
+    Handle set = createDataset(file, path, H5T_STD_U64LE, dims);
+    if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
+    stringAttribute(set.id, "description", description);
+}
+
+inline void strings(hid_t file, const std::string& path, const std::vector<Dim>& dims,
+                    const std::vector<std::string>& values, const char* description) {
+    Handle type = utf8StringType();
+    Handle set = createDataset(file, path, type.id, dims);
     std::vector<const char*> ptrs;
     for (const std::string& s : values) ptrs.push_back(s.c_str());
     if (!ptrs.empty()) check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), path);
     stringAttribute(set.id, "description", description);
 }
 
+// A dimension scale of `values` at `path` (named by its last component),
+// e.g. /snapshot holding each band snapshot's time; returns the Dim.
+inline Dim valueScale(hid_t file, const std::string& path, const std::vector<double>& values, const char* units,
+                      const char* description) {
+    const Dim d{hsize_t(values.size()), path};
+    doubles(file, path, {d}, values, units, description);
+    Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, path.c_str());
+    check(H5DSset_scale(set.id, path.substr(path.rfind('/') + 1).c_str()), path + " (scale)");
+    return d;
+}
+
+// A dimension scale of the indices 0 .. n - 1 (a point, a sample, a row).
+inline Dim indexScale(hid_t file, const std::string& path, hsize_t n, const char* description) {
+    const Dim d{n, path};
+    std::vector<long long> index;
+    for (hsize_t k = 0; k < n; ++k) index.push_back((long long)k);
+    integers(file, path, {d}, index, "1", description);
+    Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, path.c_str());
+    check(H5DSset_scale(set.id, path.substr(path.rfind('/') + 1).c_str()), path + " (scale)");
+    return d;
+}
+
 inline void groupDescription(hid_t file, const std::string& path, const std::string& description) {
     Handle group(H5Gopen2(file, path.c_str(), H5P_DEFAULT), H5Gclose, path.c_str());
     stringAttribute(group.id, "description", description);
+}
+
+// The build and run that wrote a file (Provenance.h), as root attributes.
+inline void provenanceAttributes(hid_t file, const Provenance& p) {
+    stringAttribute(file, "hopperlab_version", p.version);
+    stringAttribute(file, "git_commit", p.commit);
+    integerAttribute(file, "git_dirty", p.dirty ? 1 : 0);
+    stringAttribute(file, "compiler", p.compiler);
+    stringAttribute(file, "build_type", p.buildType);
+    stringAttribute(file, "build_flags", p.flags);
+    integerAttribute(file, "mpi", p.mpi ? 1 : 0);
+    stringAttribute(file, "created", p.created);
+    stringAttribute(file, "host", p.host);
+    stringAttribute(file, "command_line", p.commandLine);
 }
 
 // Writes a whole HDF5 file through `write` into path + ".partial",

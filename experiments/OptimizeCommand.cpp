@@ -279,6 +279,8 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         const hsize_t P = r.points.size();
         hsize_t S = 0;
         for (const EvaluatedPoint& p : r.points) S = std::max<hsize_t>(S, p.flowrates.size());
+        const Dim point = indexScale(file, "/point", P, "the evaluated point, in the order evaluated (0-based)");
+        const Dim sample = indexScale(file, "/sample", S, "the sample of a point (0-based)");
         std::vector<double> value, seedIndex, mean, stderror, count, aperture, best(P, 0.0);
         std::vector<double> samples(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
         std::vector<std::string> stage, failure(P * S);
@@ -304,24 +306,27 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
                 failure[k * S + s] = it->second.failure;
             }
         }
-        doubles(file, "/points/value", {P}, value, "m",
+        doubles(file, "/points/value", {point}, value, "m",
                   "the searched parameter at each evaluated point, in the order evaluated; NaN = no obstacle");
-        strings(file, "/points/stage", {P}, stage, "grid, refine k, sharpen k, confirm or reference");
-        doubles(file, "/points/seed_index", {P}, seedIndex, "1",
-                  "sample s of the point has the seed sampleSeed(run.seed, seed_index, s)");
-        doubles(file, "/points/aperture_over_d", {P}, aperture, "1", "smallest obstacle-wall gap A over d");
-        doubles(file, "/points/best", {P}, best, "1", "1 for the confirmed best obstacle");
-        doubles(file, "/flowrate/samples", {P, S}, samples, "1/s",
+        strings(file, "/points/stage", {point}, stage, "grid, refine k, sharpen k, confirm or reference");
+        integers(file, "/points/seed_index", {point}, std::vector<long long>(seedIndex.begin(), seedIndex.end()), "1",
+                 "sample s of the point has the seed sampleSeed(run.seed, seed_index, s)");
+        doubles(file, "/points/aperture_over_d", {point}, aperture, "1", "smallest obstacle-wall gap A over d");
+        flags(file, "/points/best", {point}, std::vector<bool>(best.begin(), best.end()), "best",
+              "1 for the confirmed best obstacle");
+        doubles(file, "/flowrate/samples", {point, sample}, samples, "1/s",
                   "refills per second over [warmup, duration]; NaN for a failed sample or past the point's count");
-        doubles(file, "/flowrate/mean", {P}, mean, "1/s", "mean over the valid samples");
-        doubles(file, "/flowrate/stderr", {P}, stderror, "1/s", "sigma / sqrt(valid samples)");
-        doubles(file, "/flowrate/count", {P}, count, "1", "samples simulated at this point");
-        doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on its thread");
-        doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
-        strings(file, "/samples/failure", {P, S}, failure, "the guard's message where a sample failed");
-        unsignedIntegers(file, "/samples/seed", {P, S}, seeds,
+        doubles(file, "/flowrate/mean", {point}, mean, "1/s", "mean over the valid samples");
+        doubles(file, "/flowrate/stderr", {point}, stderror, "1/s", "sigma / sqrt(valid samples)");
+        integers(file, "/flowrate/count", {point}, std::vector<long long>(count.begin(), count.end()), "1",
+                 "samples simulated at this point");
+        doubles(file, "/timing/wall_seconds", {point, sample}, wall, "s", "wall time of each sample on its thread");
+        flags(file, "/samples/failed", {point, sample}, std::vector<bool>(failed.begin(), failed.end()), "failed",
+              "1 where a guard stopped the sample");
+        strings(file, "/samples/failure", {point, sample}, failure, "the guard's message where a sample failed");
+        unsignedIntegers(file, "/samples/seed", {point, sample}, seeds,
                          "the sample's random seed, sampleSeed(run.seed, seed_index, s); 0 past the point's count");
-        numberAttribute(file, "complete", 1);
+        integerAttribute(file, "complete", 1);
     }), path);
 }
 

@@ -25,6 +25,9 @@ namespace {
 
 using namespace hdf5;
 
+// What readers may rely on; bumped when a path or type changes (README).
+constexpr long long kResultsFormatVersion = 2;
+
 // "m/s per m" for a slope of V against D; "m/s" against a unitless x.
 std::string perUnitOf(const std::string& quantityUnit, const std::string& parameter) {
     const SceneParameter* p = findSceneParameter(parameter);
@@ -50,17 +53,19 @@ void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
             beats.push_back(a.optima[k].peakBeatsNoObstacle(p) ? 1.0 : 0.0);
         }
     const std::string at = "/analysis/local_peaks";
-    const hsize_t L = row.size();
-    doubles(file, at + "/optimum", {L}, row, "1", "the row of /analysis/optimum (the curve) this peak lies on");
-    doubles(file, at + "/value", {L}, location, "m", "where the peak lies: the vertex of the parabola through it and its two neighbours");
-    doubles(file, at + "/value_stderr", {L}, locationError, "m", "its spread over bootstrap resamples of the samples");
-    doubles(file, at + "/flowrate", {L}, value, "1/s", "the peak point's mean flowrate");
-    doubles(file, at + "/flowrate_stderr", {L}, valueError, "1/s", "its spread over bootstrap resamples");
-    doubles(file, at + "/prominence", {L}, prominence, "1/s", "height above the higher of its two neighbours");
-    doubles(file, at + "/prominence_stderr", {L}, prominenceError, "1/s", "its spread over bootstrap resamples");
-    doubles(file, at + "/significant", {L}, significant, "1", "1: prominence above twice its error");
-    doubles(file, at + "/beats_none", {L}, beats, "1",
-            "1: the peak's flowrate exceeds the no-obstacle one by more than the combined standard error");
+    const Dim peak = indexScale(file, at + "/peak", row.size(), "the local peak (0-based)");
+    integers(file, at + "/optimum", {peak}, std::vector<long long>(row.begin(), row.end()), "1",
+             "the row of /analysis/optimum (the curve) this peak lies on");
+    doubles(file, at + "/value", {peak}, location, "m", "where the peak lies: the vertex of the parabola through it and its two neighbours");
+    doubles(file, at + "/value_stderr", {peak}, locationError, "m", "its spread over bootstrap resamples of the samples");
+    doubles(file, at + "/flowrate", {peak}, value, "1/s", "the peak point's mean flowrate");
+    doubles(file, at + "/flowrate_stderr", {peak}, valueError, "1/s", "its spread over bootstrap resamples");
+    doubles(file, at + "/prominence", {peak}, prominence, "1/s", "height above the higher of its two neighbours");
+    doubles(file, at + "/prominence_stderr", {peak}, prominenceError, "1/s", "its spread over bootstrap resamples");
+    flags(file, at + "/significant", {peak}, std::vector<bool>(significant.begin(), significant.end()), "significant",
+          "1: prominence above twice its error");
+    flags(file, at + "/beats_none", {peak}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+          "1: the peak's flowrate exceeds the no-obstacle one by more than the combined standard error");
     groupDescription(file, at, "every local maximum of the flowrate along each optimum curve (a point above both "
                                "neighbours; the ends are never peaks), chosen from the same samples that measure it");
 }
@@ -69,11 +74,11 @@ void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
 // file"), as tables: one row per fitted group, its swept values under
 // sweep/<parameter>.
 void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
-    auto sweepColumns = [&](const std::string& at, const std::vector<const std::vector<double>*>& rows) {
+    auto sweepColumns = [&](const std::string& at, const Dim& row, const std::vector<const std::vector<double>*>& rows) {
         for (std::size_t i = 0; i < a.parameters.size(); ++i) {
             std::vector<double> column;
-            for (const std::vector<double>* row : rows) column.push_back((*row)[i]);
-            doubles(file, at + "/sweep/" + a.parameters[i], {hsize_t(rows.size())}, column, "as in the scene",
+            for (const std::vector<double>* r : rows) column.push_back((*r)[i]);
+            doubles(file, at + "/sweep/" + a.parameters[i], {row}, column, "as in the scene",
                     "the value of this swept parameter that every point of the row shares; NaN for the parameter "
                     "optimised or fitted against, one that varies, or no obstacle");
         }
@@ -87,7 +92,7 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
     }
     if (!a.optima.empty()) {
         const std::string at = "/analysis/optimum";
-        const hsize_t G = a.optima.size();
+        const Dim row = indexScale(file, at + "/row", a.optima.size(), "the group of points (0-based)");
         std::vector<std::string> group, parameter, held;
         std::vector<const std::vector<double>*> shared;
         std::vector<double> value, valueError, best, bestError, none, noneError, ad, adError, interior, beats, points;
@@ -108,26 +113,27 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             beats.push_back(o.beatsNoObstacle() ? 1.0 : 0.0);
             points.push_back(o.points);
         }
-        strings(file, at + "/group", {G}, group, "the other swept values of the row's points");
-        strings(file, at + "/parameter", {G}, parameter, "the obstacle dimension the best flowrate is taken over");
-        strings(file, at + "/held", {G}, held, "the other obstacle dimension, held at this value (empty: it varies)");
-        sweepColumns(at, shared);
-        doubles(file, at + "/value", {G}, value, "m",
+        strings(file, at + "/group", {row}, group, "the other swept values of the row's points");
+        strings(file, at + "/parameter", {row}, parameter, "the obstacle dimension the best flowrate is taken over");
+        strings(file, at + "/held", {row}, held, "the other obstacle dimension, held at this value (empty: it varies)");
+        sweepColumns(at, row, shared);
+        doubles(file, at + "/value", {row}, value, "m",
                 "where the best flowrate lies: the vertex of a parabola through the best mean and up to two neighbours on each side");
-        doubles(file, at + "/value_stderr", {G}, valueError, "m",
+        doubles(file, at + "/value_stderr", {row}, valueError, "m",
                 "standard deviation of that location over bootstrap resamples of the samples");
-        doubles(file, at + "/flowrate", {G}, best, "1/s", "the best flowrate: the parabola's maximum");
-        doubles(file, at + "/flowrate_stderr", {G}, bestError, "1/s",
+        doubles(file, at + "/flowrate", {row}, best, "1/s", "the best flowrate: the parabola's maximum");
+        doubles(file, at + "/flowrate_stderr", {row}, bestError, "1/s",
                 "standard deviation of the best flowrate over bootstrap resamples of the samples");
-        doubles(file, at + "/none_flowrate", {G}, none, "1/s", "mean flowrate without obstacle for the same other values (NaN: not swept)");
-        doubles(file, at + "/none_flowrate_stderr", {G}, noneError, "1/s", "its standard error");
-        doubles(file, at + "/aperture_over_d", {G}, ad, "1", "aperture A/d at the optimum");
-        doubles(file, at + "/aperture_over_d_stderr", {G}, adError, "1", "A/d across the optimum's +- its error, halved");
-        doubles(file, at + "/interior", {G}, interior, "1",
-                "1: the best mean lies inside the scanned range; 0: at an end (the optimum may lie beyond it)");
-        doubles(file, at + "/beats_none", {G}, beats, "1",
-                "1: the best flowrate exceeds the no-obstacle one by more than the combined error");
-        doubles(file, at + "/points", {G}, points, "1", "obstacle points the optimum is taken over");
+        doubles(file, at + "/none_flowrate", {row}, none, "1/s", "mean flowrate without obstacle for the same other values (NaN: not swept)");
+        doubles(file, at + "/none_flowrate_stderr", {row}, noneError, "1/s", "its standard error");
+        doubles(file, at + "/aperture_over_d", {row}, ad, "1", "aperture A/d at the optimum");
+        doubles(file, at + "/aperture_over_d_stderr", {row}, adError, "1", "A/d across the optimum's +- its error, halved");
+        flags(file, at + "/interior", {row}, std::vector<bool>(interior.begin(), interior.end()), "interior",
+              "1: the best mean lies inside the scanned range; 0: at an end (the optimum may lie beyond it)");
+        flags(file, at + "/beats_none", {row}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+              "1: the best flowrate exceeds the no-obstacle one by more than the combined error");
+        integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
+                 "obstacle points the optimum is taken over");
         groupDescription(file, at, "the best flowrate over an obstacle dimension, one row per group of points; "
                                    "errors from " + std::to_string(kOptimumResamples) + " bootstrap resamples of the samples");
         writeLocalPeaks(file, a);
@@ -139,7 +145,10 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
                 if (f.fit.ok) ok.push_back(&f);
             if (ok.empty()) continue;
             const std::string at = "/analysis/zones/" + z.parameter + "/" + name;
-            const hsize_t G = ok.size(), B = kBandBreakpoints;
+            const hsize_t B = kBandBreakpoints;
+            const Dim row = indexScale(file, at + "/row", ok.size(), "the curve (0-based)");
+            const Dim breakpoint = indexScale(file, at + "/breakpoint", B, "the zone boundary (0-based, ascending)");
+            const Dim zone = indexScale(file, at + "/zone", B + 1, "the zone (0-based, from low x)");
             const SceneParameter* x = findSceneParameter(z.parameter);
             const std::string xUnit = x ? x->unit : "";
             std::vector<std::string> group;
@@ -157,21 +166,22 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
                 points.push_back(f->fit.points);
                 chi2.push_back(f->fit.residualSumOfSquares);
             }
-            strings(file, at + "/group", {G}, group, "the other swept values of the curve's points");
-            sweepColumns(at, shared);
-            doubles(file, at + "/breakpoints", {G, B}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
-            doubles(file, at + "/breakpoint_stderr", {G, B}, breakErrors, xUnit.c_str(),
+            strings(file, at + "/group", {row}, group, "the other swept values of the curve's points");
+            sweepColumns(at, row, shared);
+            doubles(file, at + "/breakpoints", {row, breakpoint}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
+            doubles(file, at + "/breakpoint_stderr", {row, breakpoint}, breakErrors, xUnit.c_str(),
                     "half-width of the interval where chi^2 rises by max(1, chi^2/dof), the other breakpoint held");
-            doubles(file, at + "/slopes", {G, B + 1}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
-            doubles(file, at + "/intercept", {G}, intercept, unit, "the first zone's line at x = 0");
-            doubles(file, at + "/points", {G}, points, "1", "points fitted");
-            doubles(file, at + "/chi2", {G}, chi2, "1", "weighted residual sum of squares");
+            doubles(file, at + "/slopes", {row, zone}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
+            doubles(file, at + "/intercept", {row}, intercept, unit, "the first zone's line at x = 0");
+            integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
+                     "points fitted");
+            doubles(file, at + "/chi2", {row}, chi2, "1", "weighted residual sum of squares");
             groupDescription(file, at, std::string("continuous three-zone linear fit of the band ") + name + " against " +
                                            z.parameter + ", weights 1/stderr^2, one row per curve of the band plot");
         }
     if (!a.steadiness.empty()) {
         const std::string at = "/analysis/steadiness";
-        const hsize_t P = a.steadiness.size();
+        const Dim point{hsize_t(a.steadiness.size()), "/point"};
         std::vector<double> first, second, difference, error, samples, drifts;
         for (const SteadinessCheck& c : a.steadiness) {
             first.push_back(c.firstHalf);
@@ -181,14 +191,15 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             samples.push_back(c.samples);
             drifts.push_back(c.drifts() ? 1.0 : 0.0);
         }
-        doubles(file, at + "/first_half", {P}, first, "1/s", "mean flowrate over the first half of the measured window");
-        doubles(file, at + "/second_half", {P}, second, "1/s", "mean flowrate over its second half");
-        doubles(file, at + "/difference", {P}, difference, "1/s", "second half - first half, mean over samples");
-        doubles(file, at + "/difference_stderr", {P}, error, "1/s",
+        doubles(file, at + "/first_half", {point}, first, "1/s", "mean flowrate over the first half of the measured window");
+        doubles(file, at + "/second_half", {point}, second, "1/s", "mean flowrate over its second half");
+        doubles(file, at + "/difference", {point}, difference, "1/s", "second half - first half, mean over samples");
+        doubles(file, at + "/difference_stderr", {point}, error, "1/s",
                 "its standard error over the samples (NaN: fewer than 2 samples)");
-        doubles(file, at + "/samples", {P}, samples, "1", "samples with a whole discharge curve");
-        doubles(file, at + "/drifts", {P}, drifts, "1",
-                "1: the difference exceeds 3 standard errors (not steady; a longer run.warmup may help)");
+        integers(file, at + "/samples", {point}, std::vector<long long>(samples.begin(), samples.end()), "1",
+                 "samples with a whole discharge curve");
+        flags(file, at + "/drifts", {point}, std::vector<bool>(drifts.begin(), drifts.end()), "drifts",
+              "1: the difference exceeds 3 standard errors (not steady; a longer run.warmup may help)");
         groupDescription(file, at, "whether each point flowed steadily: the flowrate of the window's two halves "
                                    "from the discharge curve /samples/refills, paired per sample");
     }
@@ -198,10 +209,13 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
         doubles(file, at + "/critical_density", {}, {vd.breakpoints[0]}, "1/m^2", "breakpoint of the bilinear V(rho)");
         doubles(file, at + "/critical_density_stderr", {}, {vd.breakpointErrors[0]}, "1/m^2",
                 "half-width of the interval where the residual sum of squares rises by RSS/dof (snapshots taken as independent)");
-        doubles(file, at + "/slopes", {2}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");
+        const Dim side = indexScale(file, at + "/side", 2, "0: below the critical density, 1: above it");
+        const Dim bound = indexScale(file, at + "/bound", 2, "0: the lower end, 1: the upper end");
+        doubles(file, at + "/slopes", {side}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");
         doubles(file, at + "/intercept", {}, {vd.intercept}, "m/s", "V at rho = 0 on the first line");
-        doubles(file, at + "/snapshots", {}, {double(a.velocityDensity.snapshots)}, "1", "band snapshots fitted (all points pooled)");
-        doubles(file, at + "/density_range", {2}, {a.velocityDensity.densityMin, a.velocityDensity.densityMax}, "1/m^2",
+        integers(file, at + "/snapshots", {}, {(long long)a.velocityDensity.snapshots}, "1",
+                 "band snapshots fitted (all points pooled)");
+        doubles(file, at + "/density_range", {bound}, {a.velocityDensity.densityMin, a.velocityDensity.densityMax}, "1/m^2",
                 "the range of rho fitted over");
         groupDescription(file, at, "bilinear V(rho) over every band snapshot with a velocity");
     }
@@ -216,13 +230,26 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     numberAttribute(file, "dt", r.points.empty() ? NAN : r.points[0].dt);
     numberAttribute(file, "duration", e.run.duration);
     numberAttribute(file, "warmup", e.run.warmup);
-    numberAttribute(file, "samples", double(S));
-    numberAttribute(file, "jobs", r.jobs);
+    integerAttribute(file, "samples", (long long)S);
+    integerAttribute(file, "jobs", r.jobs);
     numberAttribute(file, "wall_seconds", r.wallSeconds);
     provenanceAttributes(file, r.provenance);
+    // 2: dimension scales, integer counts and flags, UTF-8 variable-length
+    // strings, /samples/seed and /samples/refills (README, "Results file").
+    integerAttribute(file, "format_version", kResultsFormatVersion);
+    stringAttribute(file, "Conventions", "CF-1.8");
+
+    // The axes every dataset is attached to (netCDF-4 dimension scales).
+    std::vector<double> times;
+    for (hsize_t b = 0; b < K; ++b) times.push_back(bandSnapshotTime(e.run, int(b)));
+    const Dim point = indexScale(file, "/point", P, "the sweep point (0-based, as --point takes it)");
+    const Dim sample = indexScale(file, "/sample", S, "the sample of a point (0-based, as --sample takes it)");
+    const Dim snapshot = valueScale(file, "/snapshot", times, "s",
+                                    "simulated time of each band snapshot (to within one time step): warmup + "
+                                    "(k + 1/2) (duration - warmup) / K, evenly spread over the measured window");
     if (e.replayOf) {
-        numberAttribute(file, "replay_of_point", e.replayOf->point);
-        numberAttribute(file, "replay_of_sample", e.replayOf->sample);
+        integerAttribute(file, "replay_of_point", e.replayOf->point);
+        integerAttribute(file, "replay_of_sample", e.replayOf->sample);
     }
 
     for (const std::string& parameter : e.sweptParameters()) {
@@ -231,7 +258,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
             const SweepValue x = e.parameterValue(int(k), parameter);
             v.push_back(x ? *x : NAN);
         }
-        doubles(file, "/sweep/" + parameter, {P}, v, "as in the scene",
+        doubles(file, "/sweep/" + parameter, {point}, v, "as in the scene",
                 "value of this parameter at each point (for a union member, the base scene's at the points of the "
                 "other members); NaN means no obstacle");
     }
@@ -279,36 +306,33 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
                 curve[(k * S + j) * K + b] = sr.refillsAtSnapshot[b];
         }
     }
-    strings(file, "/points/label", {P}, labels, "the swept values of each point");
-    strings(file, "/points/member", {P}, members,
+    strings(file, "/points/label", {point}, labels, "the swept values of each point");
+    strings(file, "/points/member", {point}, members,
             "the parameter of the union member each point belongs to (several: comma-separated; empty without union)");
-    doubles(file, "/dt", {P}, dt, "s", "time step of each point");
-    doubles(file, "/aperture", {P}, aperture, "m",
+    doubles(file, "/dt", {point}, dt, "s", "time step of each point");
+    doubles(file, "/aperture", {point}, aperture, "m",
             "nominal aperture A: smallest gap between the obstacle's surface and a wall's core line (neck width W without obstacle)");
-    doubles(file, "/aperture_clear", {P}, clearAperture, "m",
+    doubles(file, "/aperture_clear", {point}, clearAperture, "m",
             "clear aperture: the same gap to the walls' surface, A - r_w (W - 2 r_w without obstacle)");
-    doubles(file, "/aperture_over_d", {P}, apertureOverD, "1", "aperture divided by the particle diameter");
-    doubles(file, "/flowrate/samples", {P, S}, qs, "1/s", "refills per second over the measured window; NaN for a failed sample");
-    doubles(file, "/flowrate/mean", {P}, mean, "1/s", "mean flowrate over the valid samples");
-    doubles(file, "/flowrate/stderr", {P}, stderror, "1/s", "standard error sigma/sqrt(s) of the mean");
-    doubles(file, "/flowrate/valid_samples", {P}, valid, "1", "samples that did not fail");
-    doubles(file, "/band/density", {P, S, K}, bandRho, "1/m^2", "particle centres in the neck band per area, per snapshot");
-    doubles(file, "/band/velocity", {P, S, K}, bandV, "m/s", "mean downward velocity in the band per snapshot; NaN when empty");
-    std::vector<double> times;
-    for (hsize_t b = 0; b < K; ++b) times.push_back(bandSnapshotTime(e.run, int(b)));
-    doubles(file, "/band/time", {K}, times, "s",
-            "simulated time of each band snapshot (to within one time step), evenly spread over "
-            "[warmup, duration]: warmup + (k + 1/2) (duration - warmup) / K");
-    integers(file, "/samples/refills", {P, S, K}, curve, "1",
+    doubles(file, "/aperture_over_d", {point}, apertureOverD, "1", "aperture divided by the particle diameter");
+    doubles(file, "/flowrate/samples", {point, sample}, qs, "1/s", "refills per second over the measured window; NaN for a failed sample");
+    doubles(file, "/flowrate/mean", {point}, mean, "1/s", "mean flowrate over the valid samples");
+    doubles(file, "/flowrate/stderr", {point}, stderror, "1/s", "standard error sigma/sqrt(s) of the mean");
+    integers(file, "/flowrate/valid_samples", {point}, std::vector<long long>(valid.begin(), valid.end()), "1",
+             "samples that did not fail");
+    doubles(file, "/band/density", {point, sample, snapshot}, bandRho, "1/m^2", "particle centres in the neck band per area, per snapshot; NaN only for a failed sample");
+    doubles(file, "/band/velocity", {point, sample, snapshot}, bandV, "m/s", "mean downward velocity in the band per snapshot; NaN when no disc is in the band (or the sample failed: /samples/failed)");
+    integers(file, "/samples/refills", {point, sample, snapshot}, curve, "1",
              "the discharge curve N(t): net refills since t = 0 at each band snapshot (its slope is the "
              "flowrate); -1 for a failed sample or a file resumed from a journal of hopperlab 0.15");
-    doubles(file, "/band/density_mean", {P}, density, "1/m^2", "time and sample average of the band density");
-    doubles(file, "/band/velocity_mean", {P}, velocity, "m/s", "time and sample average of the band velocity (positive downward)");
-    doubles(file, "/band/J", {P}, J, "1/s", "hydrodynamic flowrate rho V W");
-    doubles(file, "/timing/wall_seconds", {P, S}, wall, "s", "wall time of each sample on one thread");
-    doubles(file, "/samples/failed", {P, S}, failed, "1", "1 where a guard stopped the sample");
-    strings(file, "/samples/failure", {P, S}, failure, "the guard's message for a failed sample, else empty");
-    unsignedIntegers(file, "/samples/seed", {P, S}, seeds,
+    doubles(file, "/band/density_mean", {point}, density, "1/m^2", "time and sample average of the band density");
+    doubles(file, "/band/velocity_mean", {point}, velocity, "m/s", "time and sample average of the band velocity (positive downward)");
+    doubles(file, "/band/J", {point}, J, "1/s", "hydrodynamic flowrate rho V W");
+    doubles(file, "/timing/wall_seconds", {point, sample}, wall, "s", "wall time of each sample on one thread");
+    flags(file, "/samples/failed", {point, sample}, std::vector<bool>(failed.begin(), failed.end()), "failed",
+          "1 where a guard stopped the sample: its flowrate, band values and curve are then NaN or -1");
+    strings(file, "/samples/failure", {point, sample}, failure, "the guard's message for a failed sample, else empty");
+    unsignedIntegers(file, "/samples/seed", {point, sample}, seeds,
                      "the sample's random seed (initial placement and refills); 'hopperlab run FILE --point P "
                      "--sample S' reruns sample S of point P alone with it");
 
@@ -406,8 +430,19 @@ std::string readStringAttribute(hid_t object, const char* name, const std::strin
     if (H5Aexists(object, name) <= 0) throw std::runtime_error(fileName + ": missing attribute " + name);
     Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
     Handle type(H5Aget_type(attr.id), H5Tclose, name);
-    std::string value(H5Tget_size(type.id), '\0');
+    if (H5Tget_class(type.id) != H5T_STRING) throw std::runtime_error(fileName + ": attribute " + name + " is not text");
     Handle memType(H5Tcopy(H5T_C_S1), H5Tclose, name);
+    check(H5Tset_cset(memType.id, H5Tget_cset(type.id)), name);
+    if (H5Tis_variable_str(type.id) > 0) {  // format 2
+        check(H5Tset_size(memType.id, H5T_VARIABLE), name);
+        char* text = nullptr;
+        check(H5Aread(attr.id, memType.id, &text), name);
+        std::string value = text ? text : "";
+        H5free_memory(text);
+        return value;
+    }
+    // Format 1 wrote fixed-length ASCII.
+    std::string value(H5Tget_size(type.id), '\0');
     check(H5Tset_size(memType.id, value.size()), name);
     check(H5Aread(attr.id, memType.id, value.data()), name);
     value.resize(std::strlen(value.c_str()));
@@ -451,8 +486,8 @@ StoredResults readResults(const std::string& path) {
     for (double f : readDoubles(file.id, "/samples/failed", path, PS)) r.failed.push_back(f != 0.0 ? 1 : 0);
     r.failure = readStrings(file.id, "/samples/failure", path, PS);
     r.seeds = readSeeds(file.id, path, PS);
-    if (H5Lexists(file.id, "/band/time", H5P_DEFAULT) > 0)
-        r.snapshotTimes = readDoubles(file.id, "/band/time", path, r.snapshots);
+    if (H5Lexists(file.id, "/snapshot", H5P_DEFAULT) > 0)
+        r.snapshotTimes = readDoubles(file.id, "/snapshot", path, r.snapshots);
     r.refillsAtSnapshot = readOptionalIntegers(file.id, "/samples/refills", path, PSK);
     return r;
 }
@@ -500,7 +535,7 @@ std::string hdf5::writePartialFile(const std::string& path, const std::function<
 std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     return writePartialFile(path, [&](hid_t file) {
         writeAll(file, e, r);
-        numberAttribute(file, "complete", 1.0);
+        integerAttribute(file, "complete", 1);
     });
 }
 

@@ -109,11 +109,20 @@ Contents readContents(const fs::path& path) {
 }
 
 // What may differ between two runs of the same experiment: how long they took.
+// The dimension-scale links hold object references, read here as memory
+// addresses; which scale each dimension is attached to is ResultsLayout.*'s check.
+bool isScaleLink(const std::string& key) {
+    auto endsWith = [&](const std::string& tail) {
+        return key.size() >= tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    return endsWith("@DIMENSION_LIST") || endsWith("@REFERENCE_LIST");
+}
+
 // What differs between two runs of the same numbers: their cost and, in the
 // provenance, when and how each was started (the build, host and seeds agree).
 bool isTiming(const std::string& key) {
     return key.rfind("/timing/", 0) == 0 || key == "/@wall_seconds" || key == "/@jobs" || key == "/@created" ||
-           key == "/@command_line";
+           key == "/@command_line" || isScaleLink(key);
 }
 
 struct Outcome {

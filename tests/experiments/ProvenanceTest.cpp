@@ -57,9 +57,10 @@ std::string attribute(const fs::path& file, const char* name) {
         const hid_t a = H5Aopen(f, name, H5P_DEFAULT);
         const hid_t type = H5Aget_type(a);
         if (H5Tget_class(type) == H5T_STRING) {
-            std::string text(H5Tget_size(type), '\0');
-            H5Aread(a, type, text.data());
-            value = text.c_str();
+            char* text = nullptr;  // variable-length UTF-8 (ResultsLayout.* checks it is)
+            H5Aread(a, type, &text);
+            value = text ? text : "";
+            H5free_memory(text);
         } else {
             double number = 0;
             H5Aread(a, H5T_NATIVE_DOUBLE, &number);
