@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 add_library(hopperlab_experiments STATIC
   Accuracy.cpp
   Analysis.cpp
+  AnimatedPng.cpp
   CostEstimate.cpp
   Experiment.cpp
   Export.cpp
@@ -37,7 +38,7 @@ target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_rende
   PRIVATE yaml-cpp ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES} Eigen3::Eigen)
 
 add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp AccuracyCommand.cpp
-  OptimizeCommand.cpp FactorialCommand.cpp ExportCommand.cpp)
+  OptimizeCommand.cpp FactorialCommand.cpp ExportCommand.cpp MovieCommand.cpp)
 target_link_libraries(hopperlab PRIVATE hopperlab_experiments)
 
 # `hopperlab --version`: BuildInfo.h is rewritten at every build (the git

@@ -81,6 +81,18 @@ struct ExportCommandArgs {
 };
 int exportCommand(const ExportCommandArgs& args);
 
+// `movie`: a run's snapshot series of one (point, sample) as a film
+// (MovieCommand.cpp; AnimatedPng.h).
+struct MovieCommandArgs {
+    std::string runDir;   // the run's --out, holding snapshots/
+    int point = 0;
+    int sample = 0;
+    int fps = 25;
+    std::string format;   // "mp4" (through ffmpeg) or "apng"; empty: mp4 when ffmpeg is on PATH
+    std::string outFile;  // default: <runDir>/movie_point<P>_sample<S>.{mp4,png}
+};
+int movieCommand(const MovieCommandArgs& args);
+
 struct BenchCommandArgs {
     double duration = 60.0;
 };

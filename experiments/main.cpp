@@ -251,6 +251,20 @@ int main(int argc, char** argv) {
                         "One row per point: mean, standard error and band averages, as results.h5 stores them");
     exportCmd->add_option("--out,-o", exportArgs.outFile, "Write the table here (default: standard output)");
 
+    MovieCommandArgs movie;
+    auto* movieCmd = app.add_subcommand(
+        "movie", "A run's snapshot series of one point and sample as a film: MP4 through ffmpeg, or an animated PNG");
+    movieCmd->add_option("dir", movie.runDir, "The run's output folder (it holds snapshots/)")->required();
+    movieCmd->add_option("--point", movie.point, "The point (default 0)")
+        ->check(numberIn(0, 1e9, "a point index from 0", true));
+    movieCmd->add_option("--sample", movie.sample, "The sample (default 0)")
+        ->check(numberIn(0, 1e9, "a sample index from 0", true));
+    movieCmd->add_option("--fps", movie.fps, "Frames per second (default 25)")
+        ->check(numberIn(1, 1000, "a whole number of frames per second", true));
+    movieCmd->add_option("--format", movie.format, "mp4 (needs ffmpeg) or apng (default: mp4 if ffmpeg is on PATH)")
+        ->check(CLI::IsMember({"mp4", "apng"}));
+    movieCmd->add_option("--out,-o", movie.outFile, "The film (default: DIR/movie_point<P>_sample<S>.mp4 or .png)");
+
     FactorialCommandArgs factorial;
     auto* factorialCmd = app.add_subcommand(
         "factorial", "The verdict factorial from finished scans: per cell the gain of the best obstacle over none, "
@@ -285,5 +299,6 @@ int main(int argc, char** argv) {
     if (*optimizeCmd) return optimizeCommand(optimize);
     if (*factorialCmd) return factorialCommand(factorial);
     if (*exportCmd) return exportCommand(exportArgs);
+    if (*movieCmd) return movieCommand(movie);
     return benchCommand(bench);
 }

@@ -55,9 +55,14 @@ std::pair<double, double> speedRange(const std::vector<SnapshotFrame>& frames, c
     return {0.0, fastest > 0.0 ? niceCeil(fastest) : 1.0};
 }
 
+// One decimal (t = 20.0 s), or as many as the time needs up to three, so
+// the frames of a film at 25 per second (every 0.04 s) each show their own.
 std::string timeLabel(double time) {
+    int decimals = 1;
+    while (decimals < 3 && std::fabs(time * std::pow(10.0, decimals) - std::round(time * std::pow(10.0, decimals))) > 1e-6)
+        ++decimals;
     char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "t = %.1f s", time);
+    std::snprintf(buffer, sizeof buffer, "t = %.*f s", decimals, time);
     return buffer;
 }
 

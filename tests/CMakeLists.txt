@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(ZLIB REQUIRED)
 include(GoogleTest)
 
 # Physics and engine tests: analytic cases, geometry, neighbour search.
@@ -51,11 +52,12 @@ add_executable(experiment_tests
   experiments/ExportTest.cpp
   experiments/SteadinessTest.cpp
   experiments/ResultsLayoutTest.cpp
+  experiments/MovieTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(experiment_tests PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+target_link_libraries(experiment_tests PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(experiment_tests PRIVATE
   HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
   HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
