@@ -875,6 +875,18 @@ void applyOverrides(Experiment& e, const RunOverrides& o) {
 void validatePoints(const Experiment& e) {
     const auto& marks = e.marks;
     Reader r(e.sourcePath);
+    // Where a field that the sweep does not set is written; at a sweep
+    // point, with the point's index (as outputs.*.points count them) and
+    // values first: a field valid in the base scene can fail where another
+    // axis moves (120 discs fit d = 0.3 m, not d = 1.5 m), and the message
+    // must say at which value. Its mark: the field's line, else the sweep's.
+    auto fieldAt = [&](const std::string& field, int point) -> std::pair<SourceMark, std::string> {
+        auto it = marks.find(field);
+        SourceMark mark = it != marks.end() ? it->second : SourceMark{};
+        if (e.sweep.empty()) return {mark, field};
+        if (it == marks.end()) mark = e.sweep.front().mark;
+        return {mark, "sweep point " + std::to_string(point) + " (" + e.pointLabel(point) + "): " + field};
+    };
     // Blame a swept field's axis, or the field itself, or its section.
     // A union member is blamed only at its own points.
     auto blame = [&](const std::vector<std::string>& fields, int point) -> std::pair<SourceMark, std::string> {
@@ -888,11 +900,9 @@ void validatePoints(const Experiment& e) {
                 return {e.sweep[a].members[settings[a].member].mark,
                         axis + ".union[" + std::to_string(settings[a].member) + "]" + where};
             }
-        for (const std::string& f : fields) {
-            auto it = marks.find("scene." + f);
-            if (it != marks.end()) return {it->second, "scene." + f};
-        }
-        return {SourceMark{}, "scene." + fields.front()};
+        for (const std::string& f : fields)
+            if (marks.count("scene." + f)) return fieldAt("scene." + f, point);
+        return fieldAt("scene." + fields.front(), point);
     };
     // Points that differ only in what placement ignores (count, mass,
     // contact, ...) share one capacity; the lattice work is capped.
@@ -947,7 +957,11 @@ void validatePoints(const Experiment& e) {
         if (h.obstacle) {
             if (h.obstacle->height + 0.5 * h.obstacle->diameter >= 0.5 * h.boxHeight) {
                 auto [m, path] = blame({"obstacle.height", "obstacle.diameter", "obstacle"}, k);
-                r.fail(m, path, "the obstacle reaches past the top of the box");
+                std::ostringstream msg;
+                msg << "the obstacle (D = " << h.obstacle->diameter << " m, H = " << h.obstacle->height
+                    << " m) reaches " << h.obstacle->height + 0.5 * h.obstacle->diameter
+                    << " m above the neck, past the top of the box (box.height / 2 = " << 0.5 * h.boxHeight << " m)";
+                r.fail(m, path, msg.str());
             }
             if (hopper.aperture() <= 0.0) {
                 auto [m, path] = blame({"obstacle.diameter", "obstacle.height", "obstacle"}, k);
@@ -970,8 +984,10 @@ void validatePoints(const Experiment& e) {
         if (capacity < 0) capacity = placementCapacity(hopper, s.particles);
         if (s.particles.count > capacity) {
             auto [m, path] = blame({"particles.count"}, k);
-            r.fail(m, path, std::to_string(s.particles.count) + " particles cannot be placed in this hopper; at most " +
-                                std::to_string(capacity) + " can");
+            std::ostringstream msg;
+            msg << s.particles.count << " discs of diameter " << s.particles.diameter
+                << " m cannot be placed in this hopper; at most " << capacity << " can";
+            r.fail(m, path, msg.str());
         }
         const double tc = sceneCollisionTime(s);
         if (!std::isfinite(tc)) {
@@ -982,16 +998,16 @@ void validatePoints(const Experiment& e) {
             std::ostringstream msg;
             msg << "dt = " << e.run.dt << " s is above the stability limit t_c / 5 = "
                 << largestStableTimeStep(s) << " s (t_c = " << tc << " s)";
-            auto it = marks.find("run.dt");
-            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.dt", msg.str());
+            auto [m, path] = fieldAt("run.dt", k);
+            r.fail(m, path, msg.str());
         }
         const double dt = resolveTimeStep(s, e.run);
         if (!(e.run.duration / dt <= kMaxStepsPerSample)) {
             std::ostringstream msg;
             msg << e.run.duration << " s at dt = " << dt << " s is " << e.run.duration / dt
                 << " steps per sample; at most " << kMaxStepsPerSample << " are allowed";
-            auto it = marks.find("run.duration");
-            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.duration", msg.str());
+            auto [m, path] = fieldAt("run.duration", k);
+            r.fail(m, path, msg.str());
         }
     }
 }

@@ -81,7 +81,8 @@ add_executable(hardening_tests
   hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp
-  hardening/OutputNamesTest.cpp)
+  hardening/OutputNamesTest.cpp
+  hardening/SweepPointErrorsTest.cpp)
 target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})
 target_include_directories(hardening_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hardening_tests PRIVATE

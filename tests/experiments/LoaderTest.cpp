@@ -100,7 +100,7 @@ TEST(Loader, ObstacleOverlappingAWallIsRejected) {
 
 TEST(Loader, TooManyParticlesSaysHowManyFit) {
     const std::string e = errorOf("scene:\n  particles: {count: 50000}\n");
-    EXPECT_NE(e.find("bad.yaml:2:22: scene.particles.count: 50000 particles cannot be placed in this hopper; at most "),
+    EXPECT_NE(e.find("bad.yaml:2:22: scene.particles.count: 50000 discs of diameter 0.317 m cannot be placed in this hopper; at most "),
               std::string::npos)
         << e;
 }

@@ -163,8 +163,8 @@ sweep:
       - {parameter: obstacle.diameter, values: [none, 2]}
       - {parameter: obstacle.height, values: [3, 15.5]}
 )");
-    EXPECT_EQ(e, "bad.yaml:7:9: sweep[1].union[1] (hopper.angle = 30, obstacle.height = 15.5): the obstacle reaches "
-                 "past the top of the box");
+    EXPECT_EQ(e, "bad.yaml:7:9: sweep[1].union[1] (hopper.angle = 30, obstacle.height = 15.5): the obstacle (D = 2 m, "
+                 "H = 15.5 m) reaches 16.5 m above the neck, past the top of the box (box.height / 2 = 16 m)");
 }
 
 TEST(Sweep, SeedsArePureFunctionsOfExperimentPointAndSample) {
