@@ -1,12 +1,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "Accuracy.h"
 #include "AccuracyCommand.h"
 #include "Commands.h"
 #include "ExperimentLoader.h"
 #include "Figures.h"
+#include "OutputLock.h"
 
 namespace hopperlab {
 
@@ -26,6 +28,13 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
         fs::create_directories(outDir, ec);
         if (ec) throw InputError(outDir, {}, "--out", "cannot create the output folder: " + ec.message());
     } catch (const InputError& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    std::unique_ptr<OutputLock> lock;  // held to the end
+    try {
+        lock = std::make_unique<OutputLock>(outDir, "accuracy");
+    } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;
     }

@@ -19,6 +19,7 @@ add_library(hopperlab_experiments STATIC
   FrameCapture.cpp
   Optimize.cpp
   OutputFiles.cpp
+  OutputLock.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp
   Report.cpp

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "Commands.h"
 #include "Figures.h"
 #include "OutputFiles.h"
+#include "OutputLock.h"
 #include "ResultsFile.h"
 #include "SceneParameters.h"
 #include "VerdictFactorial.h"
@@ -170,9 +172,16 @@ int factorialCommand(const FactorialCommandArgs& args) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
     }
+    std::unique_ptr<OutputLock> lock;  // held to the end
+    try {
+        fs::create_directories(fs::path(args.outDir) / "confirm");
+        lock = std::make_unique<OutputLock>(args.outDir, "factorial");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
     try {
         const fs::path out(args.outDir);
-        fs::create_directories(out / "confirm");
         std::ostringstream md;
         md << "# Verdict factorial\n\n" << cells.size() << " cell(s) from " << args.scans.size() << " scan file(s), "
            << args.confirmations.size()

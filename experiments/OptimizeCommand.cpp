@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "Hdf5Writing.h"
 #include "Hopper.h"
 #include "Optimize.h"
+#include "OutputLock.h"
 #include "ParallelFor.h"
 #include "Runner.h"
 #include "Random.h"
@@ -604,6 +606,13 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         }
         probe.close();
         fs::remove(fs::path(outDir) / ".hopperlab-write-test", ec);
+    }
+    std::unique_ptr<OutputLock> lock;  // held to the end
+    try {
+        lock = std::make_unique<OutputLock>(outDir, "optimize");
+    } catch (const std::exception& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
     }
     // A build or machine without the renderer still gets the numbers.
     bool withPlot = true;

@@ -1,8 +1,10 @@
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "Commands.h"
 #include "Figures.h"
+#include "OutputLock.h"
 #include "ResultsFile.h"
 #include "RunReport.h"
 
@@ -22,8 +24,20 @@ int plotCommand(const PlotCommandArgs& args) {
     }
     const std::string outDir =
         args.outDir.empty() ? fs::path(args.resultsFile).parent_path().string() : args.outDir;
+    // The figures' folder, and the results file's when it is another one
+    // (its /analysis is rewritten), belong to this command until it ends.
+    std::vector<std::unique_ptr<OutputLock>> locks;
     try {
+        const std::string resultsDir = fs::path(args.resultsFile).parent_path().string();
         fs::create_directories(outDir.empty() ? "." : outDir);
+        locks.push_back(std::make_unique<OutputLock>(outDir.empty() ? "." : outDir, "plot"));
+        if (!fs::equivalent(outDir.empty() ? "." : outDir, resultsDir.empty() ? "." : resultsDir))
+            locks.push_back(std::make_unique<OutputLock>(resultsDir.empty() ? "." : resultsDir, "plot"));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    try {
         if (results.experiment.outputs.plots.empty())
             std::printf("%s asks for no plots\n", args.resultsFile.c_str());
         const std::string dir = outDir.empty() ? "." : outDir;

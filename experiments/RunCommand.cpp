@@ -19,6 +19,7 @@
 #include "ExperimentLoader.h"
 #include "MpiRunner.h"
 #include "OutputFiles.h"
+#include "OutputLock.h"
 #include "Report.h"
 #include "ResultsFile.h"
 #include "RunReport.h"
@@ -274,6 +275,15 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     try {
         outDir = prepareOutDir(args.outDir.empty() ? "out/" + experiment.name : args.outDir);
     } catch (const InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return stop(kExitBadInput);
+    }
+    // Held to the end: no other command writes into this folder meanwhile
+    // (only rank 0 gets here; the workers write nothing).
+    std::unique_ptr<OutputLock> lock;
+    try {
+        lock = std::make_unique<OutputLock>(outDir, "run");
+    } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
     }

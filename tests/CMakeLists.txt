@@ -81,6 +81,7 @@ add_executable(hardening_tests
   hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp
+  hardening/OutputLockTest.cpp
   hardening/OutputNamesTest.cpp
   hardening/SweepPointErrorsTest.cpp)
 target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})

@@ -49,11 +49,13 @@ protected:
         args.insert(args.end(), extra.begin(), extra.end());
         return runHopperlab(args, launch);
     }
-    // Anything but the final files: *.partial, *.tmp.*, staging folders.
+    // Anything but the final files: *.partial, *.tmp.*, staging folders. The
+    // folder's lock file stays (empty once its holder ended; OutputLock.h).
     std::vector<std::string> leftovers() const {
         std::vector<std::string> found;
         for (const auto& e : fs::recursive_directory_iterator(out)) {
             const std::string name = e.path().filename().string();
+            if (name == ".hopperlab.lock" && fs::file_size(e.path()) == 0) continue;
             if (name.find(".partial") != std::string::npos || name.find(".tmp") != std::string::npos ||
                 name.rfind(".hopperlab", 0) == 0)
                 found.push_back(e.path().string());
