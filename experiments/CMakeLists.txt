@@ -15,6 +15,7 @@ add_library(hopperlab_experiments STATIC
   Fits.cpp
   LocalPeaks.cpp
   Factorial.cpp
+  FigureSizes.cpp
   VerdictFactorial.cpp
   FrameCapture.cpp
   Optimize.cpp

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <sys/stat.h>
 
+#include "FigureSizes.h"
 #include "Hopper.h"
 #include "Placement.h"
 #include "SceneParameters.h"
@@ -533,6 +534,7 @@ AccuracyDef readAccuracy(const Reader& r, const YAML::Node& node) {
 
 ImageSize readSize(const Reader& r, const YAML::Node& n, const std::string& path) {
     if (!n.IsSequence() || n.size() != 2) r.fail(n, path, "expected [width, height] in pixels");
+    r.marks[path] = markOf(n);
     return {int(r.integer(n[0], path + "[0]", 16, 16384)), int(r.integer(n[1], path + "[1]", 16, 16384))};
 }
 
@@ -725,6 +727,8 @@ void validateOutputs(const Experiment& e) {
         for (double t : s->resolvedTimes(e.run.duration)) checkTime(t, "outputs.snapshots.times");
         checkIndices(s->samples, e.run.samples, "outputs.snapshots.samples", "sample");
         checkIndices(s->points, e.pointCount(), "outputs.snapshots.points", "point");
+        if (const std::string problem = snapshotSizeProblem(s->size, 1, s->speedMax); !problem.empty())
+            r.fail(at("outputs.snapshots.size"), "outputs.snapshots.size", problem);
     }
     for (std::size_t k = 0; k < e.outputs.panels.size(); ++k) {
         const PanelOutputs& p = e.outputs.panels[k];
@@ -732,11 +736,17 @@ void validateOutputs(const Experiment& e) {
         checkTime(p.time, path + ".time");
         checkIndices({p.sample}, e.run.samples, path + ".sample", "sample");
         checkIndices(p.points, e.pointCount(), path + ".points", "point");
+        // A panel draws its points side by side: each needs its share of the width.
+        const int scenes = p.points.empty() ? e.pointCount() : int(p.points.size());
+        if (const std::string problem = snapshotSizeProblem(p.size, scenes, p.speedMax); !problem.empty())
+            r.fail(at(path + ".size"), path + ".size", problem);
     }
     auto swept = [&](const std::string& parameter) { return e.axisOf(parameter) >= 0; };
     for (std::size_t k = 0; k < e.outputs.plots.size(); ++k) {
         const PlotOutputs& p = e.outputs.plots[k];
         const std::string path = "outputs.plots[" + std::to_string(k) + "]";
+        if (const std::string problem = plotSizeProblem(p.size); !problem.empty())
+            r.fail(at(path + ".size"), path + ".size", problem);
         const bool needsX = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::BandVsParameter ||
                             p.type == PlotType::OptimumVsParameter;
         if (needsX && p.x.empty()) r.fail(at(path), path + ".x", "missing: the swept parameter to plot against");

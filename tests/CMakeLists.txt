@@ -78,6 +78,7 @@ add_executable(hardening_tests
   hardening/CrashSafeTest.cpp
   hardening/FailedSamplesTest.cpp
   hardening/FinishedWorkTest.cpp
+  hardening/FigureSizesTest.cpp
   hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp

@@ -5,6 +5,7 @@ set(experiments_dir ${CMAKE_SOURCE_DIR}/experiments)
 add_executable(loader_fuzzer LoaderFuzzer.cpp
   ${experiments_dir}/Experiment.cpp
   ${experiments_dir}/ExperimentLoader.cpp
+  ${experiments_dir}/FigureSizes.cpp
   ${experiments_dir}/SceneParameters.cpp)
 target_include_directories(loader_fuzzer PRIVATE ${experiments_dir})
 target_link_libraries(loader_fuzzer PRIVATE hopperlab_sim yaml-cpp)
