@@ -10,6 +10,7 @@ add_library(hopperlab_experiments STATIC
   Accuracy.cpp
   Analysis.cpp
   CostEstimate.cpp
+  DrawCost.cpp
   Experiment.cpp
   ExperimentLoader.cpp
   Fits.cpp

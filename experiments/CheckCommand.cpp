@@ -80,6 +80,40 @@ int checkCommand(const CheckCommandArgs& args) {
         }
     }
 
+    // Figures are drawn one at a time after the simulation: their time adds
+    // to the wall time, their PNGs to the disk. The cost is measured with
+    // the real renderer on a frame like the run's (about a second).
+    const FigureCount figures = countFigures(e);
+    double drawSeconds = 0.0, figureBytes = 0.0;
+    if (figures.files() > 0) {
+        try {
+            const DrawCost draw = measureDrawCost(e);
+            drawSeconds = draw.seconds(figures);
+            figureBytes = draw.bytes(figures);
+            std::printf("figures: %.0f frame(s) and panel(s), %.0f plot file(s), up to %d x %d px, %.3g megapixels in "
+                        "all: drawing and writing them takes about %s, one at a time after the simulation, and about "
+                        "%s of PNG (measured on %d x %d and %d x %d px test frames: %.3g ms per file + %.3g ns per pixel, "
+                        "%.0f B per file + %.3g B per pixel)\n",
+                        figures.frames, figures.plots, figures.largest.width, figures.largest.height,
+                        figures.pixels / 1e6, formatDuration(drawSeconds).c_str(), formatBytes(figureBytes).c_str(),
+                        draw.small.width, draw.small.height, draw.large.width, draw.large.height,
+                        1e3 * draw.secondsPerFile, 1e9 * draw.secondsPerPixel, draw.bytesPerFile, draw.bytesPerPixel);
+        } catch (const std::exception& err) {
+            // The renderer's own error comes again, and stops, when a run starts.
+            drawSeconds = kSlowestDraw.seconds(figures);
+            figureBytes = kSlowestDraw.bytes(figures);
+            std::printf("figures: %.0f file(s), %.3g megapixels; not measured (%s): at most %s and %s\n",
+                        figures.files(), figures.pixels / 1e6, err.what(), formatDuration(drawSeconds).c_str(),
+                        formatBytes(figureBytes).c_str());
+        }
+    }
+    const std::string outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
+    const double diskNeeded = resultsBytes(e) + figureBytes;
+    const double diskFree = freeDiskBytes(outDir);
+    std::printf("estimated disk: about %s (results and journal %s, figures %s); free at %s: %s\n",
+                formatBytes(diskNeeded).c_str(), formatBytes(resultsBytes(e)).c_str(), formatBytes(figureBytes).c_str(),
+                outDir.c_str(), diskFree > 0.0 ? formatBytes(diskFree).c_str() : "unknown");
+
     const MemoryEstimate m = estimateMemory(e, jobs);
     const double available = availableMemoryBytes();
     std::printf("estimated memory: about %s: discs and neighbour lists %s (%d sample(s) at once), band "
@@ -89,11 +123,17 @@ int checkCommand(const CheckCommandArgs& args) {
                 formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
                 m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
                 available > 0.0 ? formatBytes(available).c_str() : "unknown");
-    const bool overTime = measured > budget * 3600.0;
+    const bool overTime = measured + drawSeconds > budget * 3600.0;
     const bool overMemory = available > 0.0 && m.total() > available;
-    std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS): %s\n", budget,
-                overTime || overMemory ? "exceeded; 'hopperlab run' needs --yes to start it"
-                                       : "within; 'hopperlab run' will start it");
+    const bool overDisk = diskFree > 0.0 && diskNeeded > diskFree;
+    std::string exceeded;
+    for (const auto& [over, what] : {std::pair{overTime, "time"}, std::pair{overMemory, "memory"},
+                                     std::pair{overDisk, "disk"}})
+        if (over) exceeded += std::string(exceeded.empty() ? "" : ", ") + what;
+    std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS), simulation and figures %s: %s\n", budget,
+                formatDuration(measured + drawSeconds).c_str(),
+                exceeded.empty() ? "within; 'hopperlab run' will start it"
+                                 : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
     return kExitDone;
 }
 

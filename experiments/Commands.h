@@ -39,6 +39,7 @@ struct CheckCommandArgs {
     int jobs = 0;
     std::optional<double> budgetHours;
     int probes = 0;  // --probe K: measure the cost on K full samples (0: calibration only)
+    std::string outDir;  // whose free disk the estimate compares with; default out/<experiment name>
 };
 int checkCommand(const CheckCommandArgs& args);
 

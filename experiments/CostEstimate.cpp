@@ -1,6 +1,7 @@
 #include "CostEstimate.h"
 
 #include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,10 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "Figures.h"
 #include "Hopper.h"
 #include "ParallelFor.h"
 #include "Random.h"
@@ -179,6 +182,46 @@ double availableMemoryBytes() {
     rlimit as{};
     if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) lower(double(as.rlim_cur));
     return available;
+}
+
+FigureCount countFigures(const Experiment& e) {
+    FigureCount f;
+    auto add = [&](double files, const ImageSize& size) {
+        f.pixels += files * double(size.width) * size.height;
+        if (double(size.width) * size.height > double(f.largest.width) * f.largest.height) f.largest = size;
+    };
+    if (const auto& s = e.outputs.snapshots) {
+        const double points = s->points.empty() ? double(e.pointCount()) : double(s->points.size());
+        const double frames = points * double(s->samples.size()) * double(s->resolvedTimes(e.run.duration).size());
+        f.frames += frames;
+        add(frames, s->size);
+    }
+    for (const PanelOutputs& p : e.outputs.panels) {
+        f.frames += 1.0;
+        add(1.0, p.size);
+    }
+    for (const PlotOutputs& p : e.outputs.plots) {
+        const double files = double(plotFiles(p).size());
+        f.plots += files;
+        add(files, p.size);
+    }
+    return f;
+}
+
+double resultsBytes(const Experiment& e) {
+    const double samples = double(e.pointCount()) * e.run.samples;
+    const double perCopy = samples * (e.run.band.snapshots * 16.0 + 512.0);
+    return 2.0 * perCopy;
+}
+
+double freeDiskBytes(const std::string& dir) {
+    namespace fs = std::filesystem;
+    fs::path at = fs::absolute(dir.empty() ? fs::path(".") : fs::path(dir));
+    std::error_code ec;
+    while (!fs::exists(at, ec) && at.has_parent_path() && at.parent_path() != at) at = at.parent_path();
+    struct statvfs st {};
+    if (statvfs(at.c_str(), &st) != 0) return 0.0;
+    return double(st.f_bavail) * double(st.f_frsize);
 }
 
 double budgetHours(const std::optional<double>& flag) {

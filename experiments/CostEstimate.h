@@ -70,6 +70,51 @@ constexpr double kSlowestRate = 1e5;
 // RLIMIT_AS, whichever is least; 0 when unknown.
 double availableMemoryBytes();
 
+// Every PNG a run draws, counted from the outputs it asks for: snapshot
+// frames (points x samples x times), panels and plot files. They are drawn
+// one at a time after the simulation, so their time adds to its wall time.
+struct FigureCount {
+    double frames = 0.0;  // snapshot frames and panels
+    double plots = 0.0;   // plot files
+    double files() const { return frames + plots; }
+    double pixels = 0.0;  // of every file
+    ImageSize largest;    // the largest frame or plot
+};
+FigureCount countFigures(const Experiment& experiment);
+
+// What one figure costs to draw and write as PNG: `perFile` + `perPixel` x
+// its pixels, for both the time and the bytes.
+struct DrawCost {
+    double secondsPerFile = 0.0, secondsPerPixel = 0.0;
+    double bytesPerFile = 0.0, bytesPerPixel = 0.0;
+    ImageSize small, large;  // the test frames it was measured on (0 x 0: not measured)
+    double seconds(const FigureCount& f) const { return f.files() * secondsPerFile + f.pixels * secondsPerPixel; }
+    double bytes(const FigureCount& f) const { return f.files() * bytesPerFile + f.pixels * bytesPerPixel; }
+};
+// Slower and larger than any drawing here can be: a second per file and
+// 2 us per pixel (200 and 25 times what the renderer took on the 2-core
+// development machine, loaded, README "Hostile input"), and PNG stored
+// without compression (4 bytes of RGBA per pixel, a filter byte per row,
+// headers). A run that fits even at these needs no measurement.
+constexpr DrawCost kSlowestDraw{1.0, 2e-6, 4096.0, 4.01, {}, {}};
+// Measured with the real renderer (DrawCost.cpp): the first swept point's
+// starting discs, coloured by varied speeds as a flowing heap is, drawn as a
+// snapshot and written as PNG at two sizes of the largest frame's shape
+// (at most 0.5 megapixel), after one drawing that creates the GL context.
+// A plot costs less per pixel than a frame (mostly white), so using the
+// frames' cost for plots overestimates a little. Throws std::runtime_error
+// when the renderer cannot be loaded or draw.
+DrawCost measureDrawCost(const Experiment& experiment);
+
+// The results file and its journal: every band entry (density and
+// velocity) and a few hundred bytes per sample, each written twice.
+double resultsBytes(const Experiment& experiment);
+
+// Bytes an unprivileged process may still write in `dir` (statvfs: f_bavail x
+// f_frsize) or, when it does not exist yet, in its nearest existing parent;
+// 0 when unknown.
+double freeDiskBytes(const std::string& dir);
+
 // The time budget in hours: `flag` (--budget), else HOPPERLAB_BUDGET_HOURS,
 // else 24. Throws InputError for a malformed environment value.
 constexpr double kDefaultBudgetHours = 24.0;

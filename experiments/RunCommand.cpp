@@ -54,13 +54,22 @@ static std::string prepareOutDir(const std::string& dir) {
     return dir;
 }
 
-// Whether to start a run whose estimate exceeds the time budget or the
-// memory available: with --yes, always; on a terminal, the user says; in a
-// script or a batch job, no (a mistake must not hold a node for days).
-// Returns the exit code to stop with, or nothing to go on.
+static std::string wholeNumber(double n) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f", n);
+    return text;
+}
+
+// Whether to start a run whose estimate exceeds the time budget, the memory
+// available or the free disk of its output folder: with --yes, always; on a
+// terminal, the user says; in a script or a batch job, no (a mistake must
+// not hold a node for days, nor fill a shared disk). Returns the exit code
+// to stop with, or nothing to go on.
 // `jobs` threads here hold the discs in memory; `threads` in all (every MPI
-// rank's) share the work.
-static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads, const RunCommandArgs& args) {
+// rank's) share the work. Figures are drawn here, one at a time, after the
+// simulation.
+static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads, const std::string& outDir,
+                                      const RunCommandArgs& args) {
     if (args.yes) return std::nullopt;
     double budget = 0.0;
     try {
@@ -70,6 +79,7 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
         return kExitBadInput;
     }
     std::vector<std::string> problems;
+    std::string howToLower = "lower run.samples, run.duration, run.band.snapshots or the sweep";
     const MemoryEstimate memory = estimateMemory(e, jobs);
     const double available = availableMemoryBytes();
     if (available > 0.0 && memory.total() > available)
@@ -79,21 +89,50 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
                            formatBytes(available) + " available");
     const int workers = concurrentTasks(e, threads);
     const double particleSteps = totalParticleSteps(e);
-    // Only a run that might not fit is worth the calibration (up to 2 s).
-    if (particleSteps / (kSlowestRate * workers) > budget * 3600.0) {
+    const FigureCount figures = countFigures(e);
+    const double freeDisk = freeDiskBytes(outDir);
+    // Only a run that might not fit is worth measuring (up to 2 s of
+    // simulation, about a second of drawing): at the slowest rates first.
+    DrawCost draw = kSlowestDraw;
+    double simulation = particleSteps / (kSlowestRate * workers);
+    const bool mightNotFit = simulation + draw.seconds(figures) > budget * 3600.0 ||
+                             (freeDisk > 0.0 && resultsBytes(e) + draw.bytes(figures) > freeDisk);
+    if (mightNotFit) {
         double wall = 0.0;
-        const double seconds = particleSteps / calibrateRate(e, 2.0, wall) / workers;
-        if (seconds > budget * 3600.0)
-            problems.push_back("is estimated to take at least " + formatDuration(seconds) + " on " +
-                               std::to_string(workers) + " thread(s), more than the budget of " +
-                               formatDuration(budget * 3600.0) + " (--budget, HOPPERLAB_BUDGET_HOURS)");
+        simulation = particleSteps / calibrateRate(e, 2.0, wall) / workers;
+        if (figures.files() > 0) {
+            try {
+                draw = measureDrawCost(e);
+            } catch (const std::exception&) {
+                // Judged at the slowest rates; the renderer's error stops the run just after.
+            }
+        }
+        const double drawing = draw.seconds(figures);
+        if (simulation + drawing > budget * 3600.0) {
+            std::string what = "is estimated to take at least " + formatDuration(simulation + drawing) + " on " +
+                               std::to_string(workers) + " thread(s)";
+            if (figures.files() > 0)
+                what += " (simulation " + formatDuration(simulation) + ", drawing " + wholeNumber(figures.files()) +
+                        " figure(s) of up to " + std::to_string(figures.largest.width) + " x " +
+                        std::to_string(figures.largest.height) + " px " + formatDuration(drawing) + ")";
+            problems.push_back(what + ", more than the budget of " + formatDuration(budget * 3600.0) +
+                               " (--budget, HOPPERLAB_BUDGET_HOURS)");
+        }
+        const double disk = resultsBytes(e) + draw.bytes(figures);
+        if (freeDisk > 0.0 && disk > freeDisk)
+            problems.push_back("needs about " + formatBytes(disk) + " of disk (" +
+                               (figures.files() > 0 ? wholeNumber(figures.files()) + " PNG figure(s) " +
+                                                          formatBytes(draw.bytes(figures)) + ", "
+                                                    : std::string()) +
+                               "results and journal " + formatBytes(resultsBytes(e)) + "), more than the " +
+                               formatBytes(freeDisk) + " free at " + outDir);
+        if (figures.files() > 0)
+            howToLower += ", or draw fewer or smaller figures (outputs.snapshots: times or every, samples, points, size)";
     }
     if (problems.empty()) return std::nullopt;
     std::string what = "this run";
     for (std::size_t k = 0; k < problems.size(); ++k) what += (k ? ", and " : " ") + problems[k];
-    if (askToStartAnyway(what, "lower run.samples, run.duration, run.band.snapshots or the sweep "
-                               "('hopperlab check' shows the estimates)"))
-        return std::nullopt;
+    if (askToStartAnyway(what, howToLower + " ('hopperlab check' shows the estimates)")) return std::nullopt;
     return kExitBadInput;
 }
 
@@ -271,9 +310,10 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         std::fprintf(stderr, "error: %s\n", loadError.c_str());
         return kExitBadInput;
     }
-    if (const std::optional<int> code = checkBudget(experiment, jobs, threads, args)) return stop(*code);
+    outDir = args.outDir.empty() ? "out/" + experiment.name : args.outDir;
+    if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, args)) return stop(*code);
     try {
-        outDir = prepareOutDir(args.outDir.empty() ? "out/" + experiment.name : args.outDir);
+        outDir = prepareOutDir(outDir);
     } catch (const InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);

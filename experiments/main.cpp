@@ -185,6 +185,9 @@ int main(int argc, char** argv) {
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(jobsRange);
     checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
         ->check(hoursRange);
+    checkCmd->add_option("--out", check.outDir,
+                         "Output folder whose free disk space the estimate compares with (default: out/<experiment "
+                         "name>); nothing is written there");
     checkCmd->add_option("--probe", check.probes,
                          "Measure the cost: run sample 0 of K points spread over the sweep in full, on --jobs "
                          "threads, and scale their cost per particle-step to every point and sample")
