@@ -92,8 +92,8 @@ struct DrawCost {
     double bytes(const FigureCount& f) const { return f.files() * bytesPerFile + f.pixels * bytesPerPixel; }
 };
 // Slower and larger than any drawing here can be: a second per file and
-// 2 us per pixel (200 and 25 times what the renderer took on the 2-core
-// development machine, loaded, README "Hostile input"), and PNG stored
+// 2 us per pixel (about 200 and 10-25 times what the renderer took on the
+// 2-core development machine, loaded, README "Hostile input"), and PNG stored
 // without compression (4 bytes of RGBA per pixel, a filter byte per row,
 // headers). A run that fits even at these needs no measurement.
 constexpr DrawCost kSlowestDraw{1.0, 2e-6, 4096.0, 4.01, {}, {}};
