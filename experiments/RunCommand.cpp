@@ -41,17 +41,20 @@ int defaultJobs(int requested) {
     return most;
 }
 
-// The output folder must be writable before hours of simulation start.
-static std::string prepareOutDir(const std::string& dir) {
+// The output folder must be writable before hours of simulation start, and
+// this run's: its lock is taken before anything else is written there, and
+// held to the end (only rank 0 gets here; the workers write nothing).
+static std::unique_ptr<OutputLock> prepareOutDir(const std::string& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw InputError(dir, {}, "--out", "cannot create the output folder: " + ec.message());
+    auto lock = std::make_unique<OutputLock>(dir, "run");
     const fs::path probe = fs::path(dir) / ".hopperlab-write-test";
     std::ofstream test(probe);
     if (!test) throw InputError(dir, {}, "--out", "the output folder is not writable");
     test.close();
     fs::remove(probe, ec);
-    return dir;
+    return lock;
 }
 
 static std::string wholeNumber(double n) {
@@ -312,17 +315,9 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     }
     outDir = args.outDir.empty() ? "out/" + experiment.name : args.outDir;
     if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, args)) return stop(*code);
-    try {
-        outDir = prepareOutDir(outDir);
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return stop(kExitBadInput);
-    }
-    // Held to the end: no other command writes into this folder meanwhile
-    // (only rank 0 gets here; the workers write nothing).
     std::unique_ptr<OutputLock> lock;
     try {
-        lock = std::make_unique<OutputLock>(outDir, "run");
+        lock = prepareOutDir(outDir);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
