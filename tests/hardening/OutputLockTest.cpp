@@ -106,8 +106,22 @@ TEST_F(OutputLock, ASecondRunIntoTheSameFolderExitsTwoNamingTheFirstAndTheFirstF
     EXPECT_EQ(runHopperlab({"run", second, "--out", out.string(), "--quiet"}).exitCode, 0);
 }
 
+// A scan the verdict factorial reads: no obstacle, a D scan and an H scan.
+const char* kScan = R"(
+name: second
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep:
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.5, 2]}
+      - {parameter: obstacle.height, values: [2.5, 3]}
+outputs: {results: second.h5}
+)";
+
 TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
-    const std::string second = write("second.yaml", kSecond);
+    const std::string second = write("second.yaml", kScan);
     ASSERT_EQ(runHopperlab({"run", second, "--out", out.string(), "--quiet"}).exitCode, 0);
     const std::string accuracyYaml = std::string(kSecond) + "accuracy: {dt_fractions: [0.1], sample_counts: [2], durations: [2.5]}\n";
     const std::string accuracy = write("accuracy.yaml", accuracyYaml.c_str());
@@ -118,6 +132,7 @@ TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
         {"plot", (out / "second.h5").string()},
         {"accuracy", accuracy, "--out", out.string(), "--quiet"},
         {"optimize", second, "--out", out.string(), "--budget", "20", "--quiet", "--yes"},
+        {"factorial", (out / "second.h5").string(), "--out", out.string()},
     };
     for (const auto& args : commands) {
         const Outcome o = runHopperlab(args);
@@ -130,6 +145,7 @@ TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
     EXPECT_EQ(fs::last_write_time(out / "second.h5"), before);
     EXPECT_FALSE(fs::exists(out / "accuracy.md"));
     EXPECT_FALSE(fs::exists(out / "optimize.md"));
+    EXPECT_FALSE(fs::exists(out / "factorial.md"));
     close(fd);
     // Released: plot redraws into the folder.
     EXPECT_EQ(runHopperlab({"plot", (out / "second.h5").string()}).exitCode, 0);
