@@ -595,9 +595,20 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         return kExitFailure;
     }
     outDir = args.outDir.empty() ? "out/" + e.name + "/optimize-" + st.over : args.outDir;
+    // The folder is this search's before anything is written there; the
+    // lock is held to the end.
+    std::unique_ptr<OutputLock> lock;
     {
         std::error_code ec;
         fs::create_directories(outDir, ec);
+        if (!ec) {
+            try {
+                lock = std::make_unique<OutputLock>(outDir, "optimize");
+            } catch (const std::exception& err) {
+                std::fprintf(stderr, "error: %s\n", err.what());
+                return kExitBadInput;
+            }
+        }
         std::ofstream probe(fs::path(outDir) / ".hopperlab-write-test");
         if (ec || !probe) {
             std::fprintf(stderr, "error: %s: --out: cannot create or write the output folder%s\n", outDir.c_str(),
@@ -606,13 +617,6 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         }
         probe.close();
         fs::remove(fs::path(outDir) / ".hopperlab-write-test", ec);
-    }
-    std::unique_ptr<OutputLock> lock;  // held to the end
-    try {
-        lock = std::make_unique<OutputLock>(outDir, "optimize");
-    } catch (const std::exception& err) {
-        std::fprintf(stderr, "error: %s\n", err.what());
-        return kExitBadInput;
     }
     // A build or machine without the renderer still gets the numbers.
     bool withPlot = true;
