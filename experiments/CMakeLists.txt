@@ -11,16 +11,19 @@ add_library(hopperlab_experiments STATIC
   Analysis.cpp
   AnimatedPng.cpp
   CostEstimate.cpp
+  DrawCost.cpp
   Experiment.cpp
   Export.cpp
   ExperimentLoader.cpp
   Fits.cpp
   LocalPeaks.cpp
   Factorial.cpp
+  FigureSizes.cpp
   VerdictFactorial.cpp
   FrameCapture.cpp
   Optimize.cpp
   OutputFiles.cpp
+  OutputLock.cpp
   Provenance.cpp
   PlotFigures.cpp
   SnapshotFigures.cpp

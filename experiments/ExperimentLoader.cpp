@@ -15,6 +15,7 @@
 #include <sstream>
 #include <sys/stat.h>
 
+#include "FigureSizes.h"
 #include "Hopper.h"
 #include "Placement.h"
 #include "SceneParameters.h"
@@ -533,6 +534,7 @@ AccuracyDef readAccuracy(const Reader& r, const YAML::Node& node) {
 
 ImageSize readSize(const Reader& r, const YAML::Node& n, const std::string& path) {
     if (!n.IsSequence() || n.size() != 2) r.fail(n, path, "expected [width, height] in pixels");
+    r.marks[path] = markOf(n);
     return {int(r.integer(n[0], path + "[0]", 16, 16384)), int(r.integer(n[1], path + "[1]", 16, 16384))};
 }
 
@@ -725,6 +727,8 @@ void validateOutputs(const Experiment& e) {
         for (double t : s->resolvedTimes(e.run.duration)) checkTime(t, "outputs.snapshots.times");
         checkIndices(s->samples, e.run.samples, "outputs.snapshots.samples", "sample");
         checkIndices(s->points, e.pointCount(), "outputs.snapshots.points", "point");
+        if (const std::string problem = snapshotSizeProblem(s->size, 1, s->speedMax); !problem.empty())
+            r.fail(at("outputs.snapshots.size"), "outputs.snapshots.size", problem);
     }
     for (std::size_t k = 0; k < e.outputs.panels.size(); ++k) {
         const PanelOutputs& p = e.outputs.panels[k];
@@ -732,11 +736,17 @@ void validateOutputs(const Experiment& e) {
         checkTime(p.time, path + ".time");
         checkIndices({p.sample}, e.run.samples, path + ".sample", "sample");
         checkIndices(p.points, e.pointCount(), path + ".points", "point");
+        // A panel draws its points side by side: each needs its share of the width.
+        const int scenes = p.points.empty() ? e.pointCount() : int(p.points.size());
+        if (const std::string problem = snapshotSizeProblem(p.size, scenes, p.speedMax); !problem.empty())
+            r.fail(at(path + ".size"), path + ".size", problem);
     }
     auto swept = [&](const std::string& parameter) { return e.axisOf(parameter) >= 0; };
     for (std::size_t k = 0; k < e.outputs.plots.size(); ++k) {
         const PlotOutputs& p = e.outputs.plots[k];
         const std::string path = "outputs.plots[" + std::to_string(k) + "]";
+        if (const std::string problem = plotSizeProblem(p.size); !problem.empty())
+            r.fail(at(path + ".size"), path + ".size", problem);
         const bool needsX = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::BandVsParameter ||
                             p.type == PlotType::OptimumVsParameter;
         if (needsX && p.x.empty()) r.fail(at(path), path + ".x", "missing: the swept parameter to plot against");
@@ -875,6 +885,18 @@ void applyOverrides(Experiment& e, const RunOverrides& o) {
 void validatePoints(const Experiment& e) {
     const auto& marks = e.marks;
     Reader r(e.sourcePath);
+    // Where a field that the sweep does not set is written; at a sweep
+    // point, with the point's index (as outputs.*.points count them) and
+    // values first: a field valid in the base scene can fail where another
+    // axis moves (120 discs fit d = 0.3 m, not d = 1.5 m), and the message
+    // must say at which value. Its mark: the field's line, else the sweep's.
+    auto fieldAt = [&](const std::string& field, int point) -> std::pair<SourceMark, std::string> {
+        auto it = marks.find(field);
+        SourceMark mark = it != marks.end() ? it->second : SourceMark{};
+        if (e.sweep.empty()) return {mark, field};
+        if (it == marks.end()) mark = e.sweep.front().mark;
+        return {mark, "sweep point " + std::to_string(point) + " (" + e.pointLabel(point) + "): " + field};
+    };
     // Blame a swept field's axis, or the field itself, or its section.
     // A union member is blamed only at its own points.
     auto blame = [&](const std::vector<std::string>& fields, int point) -> std::pair<SourceMark, std::string> {
@@ -888,11 +910,9 @@ void validatePoints(const Experiment& e) {
                 return {e.sweep[a].members[settings[a].member].mark,
                         axis + ".union[" + std::to_string(settings[a].member) + "]" + where};
             }
-        for (const std::string& f : fields) {
-            auto it = marks.find("scene." + f);
-            if (it != marks.end()) return {it->second, "scene." + f};
-        }
-        return {SourceMark{}, "scene." + fields.front()};
+        for (const std::string& f : fields)
+            if (marks.count("scene." + f)) return fieldAt("scene." + f, point);
+        return fieldAt("scene." + fields.front(), point);
     };
     // Points that differ only in what placement ignores (count, mass,
     // contact, ...) share one capacity; the lattice work is capped.
@@ -947,7 +967,11 @@ void validatePoints(const Experiment& e) {
         if (h.obstacle) {
             if (h.obstacle->height + 0.5 * h.obstacle->diameter >= 0.5 * h.boxHeight) {
                 auto [m, path] = blame({"obstacle.height", "obstacle.diameter", "obstacle"}, k);
-                r.fail(m, path, "the obstacle reaches past the top of the box");
+                std::ostringstream msg;
+                msg << "the obstacle (D = " << h.obstacle->diameter << " m, H = " << h.obstacle->height
+                    << " m) reaches " << h.obstacle->height + 0.5 * h.obstacle->diameter
+                    << " m above the neck, past the top of the box (box.height / 2 = " << 0.5 * h.boxHeight << " m)";
+                r.fail(m, path, msg.str());
             }
             if (hopper.aperture() <= 0.0) {
                 auto [m, path] = blame({"obstacle.diameter", "obstacle.height", "obstacle"}, k);
@@ -970,8 +994,10 @@ void validatePoints(const Experiment& e) {
         if (capacity < 0) capacity = placementCapacity(hopper, s.particles);
         if (s.particles.count > capacity) {
             auto [m, path] = blame({"particles.count"}, k);
-            r.fail(m, path, std::to_string(s.particles.count) + " particles cannot be placed in this hopper; at most " +
-                                std::to_string(capacity) + " can");
+            std::ostringstream msg;
+            msg << s.particles.count << " discs of diameter " << s.particles.diameter
+                << " m cannot be placed in this hopper; at most " << capacity << " can";
+            r.fail(m, path, msg.str());
         }
         const double tc = sceneCollisionTime(s);
         if (!std::isfinite(tc)) {
@@ -982,16 +1008,16 @@ void validatePoints(const Experiment& e) {
             std::ostringstream msg;
             msg << "dt = " << e.run.dt << " s is above the stability limit t_c / 5 = "
                 << largestStableTimeStep(s) << " s (t_c = " << tc << " s)";
-            auto it = marks.find("run.dt");
-            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.dt", msg.str());
+            auto [m, path] = fieldAt("run.dt", k);
+            r.fail(m, path, msg.str());
         }
         const double dt = resolveTimeStep(s, e.run);
         if (!(e.run.duration / dt <= kMaxStepsPerSample)) {
             std::ostringstream msg;
             msg << e.run.duration << " s at dt = " << dt << " s is " << e.run.duration / dt
                 << " steps per sample; at most " << kMaxStepsPerSample << " are allowed";
-            auto it = marks.find("run.duration");
-            r.fail(it != marks.end() ? it->second : SourceMark{}, "run.duration", msg.str());
+            auto [m, path] = fieldAt("run.duration", k);
+            r.fail(m, path, msg.str());
         }
     }
 }

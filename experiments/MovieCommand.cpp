@@ -7,11 +7,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "AnimatedPng.h"
 #include "Commands.h"
 #include "OutputFiles.h"
+#include "OutputLock.h"
 
 extern char** environ;
 
@@ -94,6 +96,14 @@ int movieCommand(const MovieCommandArgs& args) {
                      "error: %s: no snapshots of point %d, sample %d (snapshots/%s*.png; the run's "
                      "outputs.snapshots chooses them)\n",
                      args.runDir.c_str(), args.point, args.sample, prefix);
+        return kExitBadInput;
+    }
+    // A run still writing its snapshots there holds the folder.
+    std::unique_ptr<OutputLock> lock;
+    try {
+        lock = std::make_unique<OutputLock>(args.runDir, "movie");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
     }
     // The time tag is zero-padded (t0012.340), so names sort in time order.

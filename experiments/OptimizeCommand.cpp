@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "Hdf5Writing.h"
 #include "Hopper.h"
 #include "Optimize.h"
+#include "OutputLock.h"
 #include "ParallelFor.h"
 #include "Runner.h"
 #include "Random.h"
@@ -605,9 +607,20 @@ int optimizeCommand(const OptimizeCommandArgs& args) {
         return kExitFailure;
     }
     outDir = args.outDir.empty() ? "out/" + e.name + "/optimize-" + st.over : args.outDir;
+    // The folder is this search's before anything is written there; the
+    // lock is held to the end.
+    std::unique_ptr<OutputLock> lock;
     {
         std::error_code ec;
         fs::create_directories(outDir, ec);
+        if (!ec) {
+            try {
+                lock = std::make_unique<OutputLock>(outDir, "optimize");
+            } catch (const std::exception& err) {
+                std::fprintf(stderr, "error: %s\n", err.what());
+                return kExitBadInput;
+            }
+        }
         std::ofstream probe(fs::path(outDir) / ".hopperlab-write-test");
         if (ec || !probe) {
             std::fprintf(stderr, "error: %s: --out: cannot create or write the output folder%s\n", outDir.c_str(),

@@ -30,12 +30,25 @@ void writePngAtomically(const std::string& path, const Image& image) {
     FILE* file = std::fopen(temporary.c_str(), "wb");
     if (file == nullptr) throw RenderError("cannot write " + path + ": " + errnoText(errno));
 
+    // Encoding is most of a snapshot's cost (two thirds of a 25-per-second
+    // series of the default scene went into zlib and libpng's filters):
+    // libpng's fast mode, and RGB without the alpha channel when every pixel
+    // is opaque (every figure is), a quarter less data to filter and deflate.
+    bool opaque = true;
+    for (std::size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
+    std::vector<std::uint8_t> rgb;
+    if (opaque) {
+        rgb.reserve(image.rgba.size() / 4 * 3);
+        for (std::size_t i = 0; i < image.rgba.size(); i += 4) rgb.insert(rgb.end(), &image.rgba[i], &image.rgba[i] + 3);
+    }
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     png.width = static_cast<png_uint_32>(image.width);
     png.height = static_cast<png_uint_32>(image.height);
-    png.format = PNG_FORMAT_RGBA;
-    const bool encoded = png_image_write_to_stdio(&png, file, 0, image.rgba.data(), 0, nullptr) != 0;
+    png.format = opaque ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA;
+    png.flags = PNG_IMAGE_FLAG_FAST;
+    const bool encoded =
+        png_image_write_to_stdio(&png, file, 0, opaque ? rgb.data() : image.rgba.data(), 0, nullptr) != 0;
     const std::string pngMessage = png.message;
     png_image_free(&png);
     // Flush errors (a full disk) surface at fflush/fclose, not at fwrite.
