@@ -38,8 +38,14 @@ void writePngAtomically(const std::string& path, const Image& image) {
     for (std::size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
     std::vector<std::uint8_t> rgb;
     if (opaque) {
-        rgb.reserve(image.rgba.size() / 4 * 3);
-        for (std::size_t i = 0; i < image.rgba.size(); i += 4) rgb.insert(rgb.end(), &image.rgba[i], &image.rgba[i] + 3);
+        rgb.resize(image.rgba.size() / 4 * 3);
+        const std::uint8_t* from = image.rgba.data();
+        std::uint8_t* to = rgb.data();
+        for (std::size_t i = 0, n = image.rgba.size() / 4; i < n; ++i, from += 4, to += 3) {
+            to[0] = from[0];
+            to[1] = from[1];
+            to[2] = from[2];
+        }
     }
     png_image png{};
     png.version = PNG_IMAGE_VERSION;

@@ -72,7 +72,7 @@ scene:
   particles: {count: 120}
 run: {duration: 1.2, warmup: 1, samples: 1, seed: 5, band: {snapshots: 4}}
 outputs:
-  snapshots: {every: 0.3, size: [96, 160]}
+  snapshots: {every: 0.3, size: [128, 200]}
 )";
         const Outcome run = hopperlab("run " + (dir / "film.yaml").string() + " --out " + (dir / "run").string() +
                                       " --quiet --jobs 1");
