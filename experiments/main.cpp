@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 
 #include <cmath>
 #include <cstdio>
@@ -136,6 +137,14 @@ constexpr bool kBuiltWithMpi = false;
 // their validation come for free and read the same as every other CLI11 tool).
 int main(int argc, char** argv) {
     using namespace hopperlab;
+    // Every figure allocates its pixel buffers anew (a 700 x 1400 frame: 4 MB
+    // RGBA, 3 MB RGB). Above glibc's default threshold (128 KiB, adapting
+    // up to 32 MiB) each is mmapped and unmapped, so a 25-per-second series
+    // spends a quarter of its drawing time faulting fresh pages in. Kept on
+    // the heap, they are reused: 126,910 page faults and 6.9 s of CPU for
+    // 201 default-scene frames became 12,722 and 5.3 s.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     CLI::App app{"hopperlab: 2D DEM experiments of discs flowing through a hopper"};
     app.require_subcommand(1);
     app.add_flag("--version")->description("Print the version, the git commit, the compiler and whether MPI is in");
