@@ -28,7 +28,7 @@ TEST(BinaryCollision, HeadOnRestitutionMatchesAnalytic) {
     const double expected = restitution(c, 0.5 * kMass);
     const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
     EXPECT_NEAR(o.restitution, expected, 5e-3 * expected);
-    EXPECT_NEAR(expected, 0.78, 0.01);  // SPEC: "restitution about 0.78"
+    EXPECT_NEAR(expected, 0.78, 0.01);  // sim/README.md, "Time step": e = 0.78
 }
 
 TEST(BinaryCollision, HeadOnContactTimeMatchesAnalytic) {
@@ -36,7 +36,7 @@ TEST(BinaryCollision, HeadOnContactTimeMatchesAnalytic) {
     const double expected = collisionTime(c, 0.5 * kMass);
     const BinaryCollisionResult o = collide(c, RunDef{}.dtFraction);
     EXPECT_NEAR(o.contactTime, expected, 6e-3 * expected);
-    EXPECT_NEAR(expected, 6.3e-4, 0.1e-4);  // SPEC: "about 6.3e-4 s"
+    EXPECT_NEAR(expected, 6.3e-4, 0.1e-4);  // sim/README.md, "Time step": t_c = 6.26e-4 s
 }
 
 // Without damping the collision is elastic: kinetic energy after equals

@@ -1,6 +1,6 @@
 #pragma once
 // Synthetic scenes and plot data for the renderer's tests and benchmark:
-// the default hourglass of SPEC section 1 (12 m x 32 m box, 2 m neck at
+// the default hourglass of sim/README.md, "Geometry" (12 m x 32 m box, 2 m neck at
 // y = 16 m, walls at 30 degrees) holding a hexagonal heap of discs of radius
 // 0.1585 m above the neck, a falling jet below it, and a made-up speed field.
 // No simulation is involved, so the pictures are fixed.
