@@ -89,19 +89,20 @@ std::string effectsTable(const char* title, const FactorialEffects& e) {
 
 // The main effects and interactions on G_D as bars: one marker per effect
 // at x = its index, +- its standard error.
-void drawEffects(const FactorialEffects& e, const fs::path& path) {
+void drawEffects(const FactorialEffects& e, const std::string& held, const fs::path& path) {
     using namespace render;
     PlotSpec spec;
     spec.width = 1200;
     spec.height = 760;
-    spec.title = "The obstacle's gain over D against each detail (effect of going low to high)";
-    spec.xLabel = "effect number (legend)";
+    spec.title = "Effect of each detail, low to high, on the obstacle's gain over D" +
+                 (held.empty() ? std::string() : " (" + held + ")");
+    spec.xLabel = "effect number (legend; interactions within 2 standard errors of 0 left out)";
     spec.yLabel = "effect on G_D (s⁻¹)";
-    int k = 0;
+    int k = 0;  // the effects drawn, numbered 1, 2, ...
     for (const std::vector<Effect>* list : {&e.main, &e.interactions})
         for (const Effect& x : *list) {
-            ++k;
             if (list == &e.interactions && std::fabs(x.estimate) < 2.0 * x.stderror) continue;
+            ++k;
             Series s;
             s.kind = SeriesKind::Markers;
             s.label = std::to_string(k) + ": " + effectName(x);
@@ -111,6 +112,9 @@ void drawEffects(const FactorialEffects& e, const fs::path& path) {
             spec.series.push_back(s);
         }
     spec.referenceLines.push_back({0.0, "no effect", -1});
+    // A unit of margin on each side, so the axis ticks whole effect numbers.
+    spec.xMin = 0.0;
+    spec.xMax = k + 1.0;
     const Api& api = renderer();
     Image image;
     std::string error;
@@ -201,11 +205,17 @@ int factorialCommand(const FactorialCommandArgs& args) {
                         "with --confirmed\n", unconfirmed, args.outDir.c_str());
         try {
             const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);
-            md << effectsTable("Effects on the flowrate without obstacle", open);
             const FactorialEffects gd = gainEffects(cells, GainResponse::GainOverD);
             const FactorialEffects gh = gainEffects(cells, GainResponse::GainOverH);
+            std::string values;  // the held factors' settings, "" when every factor varies
+            for (int f : heldFactors(cells))
+                values += (values.empty() ? "" : ", ") + factorSetting(f, cells.front().values[std::size_t(f)]);
+            if (!values.empty())
+                md << "\nHeld over these cells: " << values
+                   << ". The effects below are those of the other factors at these values, not averages over them.\n";
+            md << effectsTable("Effects on the flowrate without obstacle", open);
             md << effectsTable("Effects on the gain over D", gd) << effectsTable("Effects on the gain over H", gh);
-            drawEffects(gd, out / "gain_effects.png");
+            drawEffects(gd, values, out / "gain_effects.png");
             const Effect* largest = &gd.interactions.front();
             for (const Effect& x : gd.interactions)
                 if (std::fabs(x.estimate) > std::fabs(largest->estimate)) largest = &x;

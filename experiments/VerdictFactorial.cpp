@@ -25,22 +25,28 @@ std::vector<double> factorValues(const SceneDef& scene) {
     return v;
 }
 
+}  // namespace
+
+std::string factorSetting(int factor, double value) {
+    const SceneParameter* p = findSceneParameter(verdictFactors()[std::size_t(factor)]);
+    std::ostringstream s;
+    s << p->symbol << " = ";
+    if (!p->word(value).empty())
+        s << p->word(value);
+    else
+        s << value << (std::string(p->unit).empty() ? "" : " " + std::string(p->unit));
+    return s.str();
+}
+
+namespace {
+
 // NaN (wall friction "same") is one value, below every number.
 bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool lessValue(double a, double b) { return std::isnan(b) ? false : std::isnan(a) || a < b; }
 
 std::string cellLabel(const std::vector<double>& values) {
     std::string label;
-    for (std::size_t f = 0; f < values.size(); ++f) {
-        const SceneParameter* p = findSceneParameter(verdictFactors()[f]);
-        std::ostringstream s;
-        s << p->symbol << " = ";
-        if (!p->word(values[f]).empty())
-            s << p->word(values[f]);
-        else
-            s << values[f] << (std::string(p->unit).empty() ? "" : " " + std::string(p->unit));
-        label += (label.empty() ? "" : ", ") + s.str();
-    }
+    for (std::size_t f = 0; f < values.size(); ++f) label += (label.empty() ? "" : ", ") + factorSetting(int(f), values[f]);
     return label;
 }
 
@@ -209,15 +215,28 @@ std::string confirmationYaml(const GainCell& cell, const std::string& name) {
     return text.str();
 }
 
-FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse response) {
+std::vector<int> heldFactors(const std::vector<GainCell>& cells) {
+    std::vector<int> held;
     for (std::size_t f = 0; f < verdictFactors().size(); ++f)
-        if (cells.empty() || cells.front().levels[f] == 0)
-            throw std::invalid_argument("factor " + verdictFactors()[f] +
-                                        " does not take two values over the cells given");
+        if (cells.empty() || cells.front().levels[f] == 0) held.push_back(int(f));
+    return held;
+}
+
+FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse response) {
+    // The factors that take two values; the others are held, and the effects
+    // are those at their one value (heldFactors).
+    std::vector<int> varying;
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f)
+        if (!cells.empty() && cells.front().levels[f] != 0) varying.push_back(int(f));
+    if (varying.size() < 2) {
+        std::string held;
+        for (int f : heldFactors(cells)) held += (held.empty() ? "" : ", ") + verdictFactors()[std::size_t(f)];
+        throw std::invalid_argument("fewer than two factors take two values over the cells given (held: " + held + ")");
+    }
     std::vector<DesignCell> design;
     for (const GainCell& c : cells) {
         DesignCell d;
-        d.levels = c.levels;
+        for (int f : varying) d.levels.push_back(c.levels[std::size_t(f)]);
         switch (response) {
             case GainResponse::OpenFlowrate:
                 // The fresh no-obstacle samples when there are, else the scan's: either is unbiased.
@@ -235,7 +254,12 @@ FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse re
             throw std::invalid_argument("cell " + c.label + " is not confirmed yet");
         design.push_back(d);
     }
-    return twoLevelEffects(int(verdictFactors().size()), design);
+    FactorialEffects effects = twoLevelEffects(int(varying.size()), design);
+    // Back to the indices of verdictFactors().
+    for (std::vector<Effect>* list : {&effects.main, &effects.interactions})
+        for (Effect& e : *list)
+            for (int& f : e.factors) f = varying[std::size_t(f)];
+    return effects;
 }
 
 }  // namespace hopperlab

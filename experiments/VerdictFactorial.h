@@ -64,11 +64,18 @@ void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredRe
 // scan's D).
 std::string confirmationYaml(const GainCell& cell, const std::string& name);
 
-// The main effects and two-factor interactions of the factors on one
-// response of every cell; throws std::invalid_argument unless every factor
-// takes two values, every response is measured (gains: confirmed) and the
-// cells form a full 2^k design or a resolution-V fraction (twoLevelEffects).
+// The main effects and two-factor interactions, on one response of every
+// cell, of the factors that take two values over the cells (at least two);
+// the others are held at their one value (heldFactors) and the effects are
+// those there, not averages over them. Each Effect names factors by their
+// index in verdictFactors(). Throws std::invalid_argument unless every
+// response is measured (gains: confirmed) and the cells form a full 2^k
+// design or a resolution-V fraction in the varying factors (twoLevelEffects).
 enum class GainResponse { OpenFlowrate, GainOverD, GainOverH };
 FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse response);
+// "r_w = 0.1585 m", "μ_w = same": one factor at one value, as cell labels write it.
+std::string factorSetting(int factor, double value);
+// The factors (indices in verdictFactors()) with one value over the cells.
+std::vector<int> heldFactors(const std::vector<GainCell>& cells);
 
 }  // namespace hopperlab

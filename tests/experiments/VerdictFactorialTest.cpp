@@ -131,12 +131,25 @@ TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
     } catch (const std::invalid_argument& err) {
         EXPECT_NE(std::string(err.what()).find("not the scan's best"), std::string::npos) << err.what();
     }
-    // One scan: the wall thickness takes one value, so no effects yet.
+    // One scan: the wall thickness is held (r_w = 0), and the effects are
+    // those of the other four factors there, named by their own indices.
+    EXPECT_EQ(heldFactors(cells), std::vector<int>{0});
+    EXPECT_EQ(factorSetting(0, cells[0].values[0]), "r_w = 0 m");
+    const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);
+    ASSERT_EQ(open.main.size(), 4u);
+    for (int f = 0; f < 4; ++f) EXPECT_EQ(open.main[std::size_t(f)].factors, std::vector<int>{f + 1});
+    ASSERT_EQ(open.interactions.size(), 6u);
+    EXPECT_EQ(open.interactions.front().factors, (std::vector<int>{1, 2}));
+    EXPECT_EQ(open.interactions.back().factors, (std::vector<int>{3, 4}));
+    // Fewer than two varying factors: nothing to contrast.
+    std::vector<GainCell> two(cells.begin(), cells.begin() + 2);
+    for (GainCell& c : two) c.levels = {0, 0, 0, 0, c.levels[4]};
     try {
-        gainEffects(cells, GainResponse::OpenFlowrate);
+        gainEffects(two, GainResponse::OpenFlowrate);
         FAIL();
     } catch (const std::invalid_argument& err) {
-        EXPECT_NE(std::string(err.what()).find("hopper.wall_thickness does not take two values"), std::string::npos);
+        EXPECT_NE(std::string(err.what()).find("fewer than two factors take two values"), std::string::npos)
+            << err.what();
     }
     EXPECT_THROW(gainCells({scans[0], scans[0]}, {"a.h5", "b.h5"}), std::invalid_argument);  // a cell twice
 }

@@ -4,6 +4,9 @@
 #   run.sh [--bin HOPPERLAB] [--out DIR] PART...   run each part's scan, resumable
 #   run.sh [--bin HOPPERLAB] [--out DIR] --confirm  run every confirmation file written so far
 #   run.sh [--bin HOPPERLAB] [--out DIR] --summary  the cell table and effects into record/
+#   run.sh [--bin HOPPERLAB] [--out DIR] --summary PART... --as NAME
+#                                                    the same over those parts alone (a smaller
+#                                                    full factorial), into record/NAME/
 #
 # A PART is a file name of this folder without .yaml (thick_wall_same_rest,
 # ...); each takes about 1.1 core-hours (35-45 min on 2 cores). Results go
@@ -20,12 +23,14 @@ bin="$root/build/experiments/hopperlab"
 out="$root/out/verdict_factorial"
 parts=()
 mode=scan
+name=""
 while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --confirm) mode=confirm; shift ;;
     --summary) mode=summary; shift ;;
+    --as) name="$2"; shift 2 ;;
     -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
@@ -51,12 +56,31 @@ case "$mode" in
     # Paths relative to DIR, so the record names parts, not this machine's folders.
     cd "$out"
     shopt -s nullglob
-    scans=(*/results.h5)
-    confirmed=(confirm/*/results.h5)
+    if ((${#parts[@]})); then
+      [[ -n "$name" ]] || { echo "run.sh: --summary PART... needs --as NAME" >&2; exit 2; }
+      # A part's cells are confirmed in folders named by their slug:
+      # thick_wall_0.5_rest -> rw0.1585_wall0.5_rest_mu*_*.
+      scans=() confirmed=()
+      for part in "${parts[@]}"; do
+        [[ -f "$part/results.h5" ]] || { echo "run.sh: part $part is not finished in $out" >&2; exit 2; }
+        scans+=("$part/results.h5")
+        IFS=_ read -r thickness _ friction refill <<<"$part"
+        [[ "$thickness" == thick ]] && rw=0.1585 || rw=0
+        confirmed+=(confirm/rw${rw}_wall${friction}_${refill}_*/results.h5)
+      done
+      result="factorial_$name" record="$here/record/$name"
+    else
+      scans=(*/results.h5)
+      confirmed=(confirm/*/results.h5)
+      result=factorial record="$here/record"
+    fi
     ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
     args=("${scans[@]}")
     ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
-    "$bin" factorial "${args[@]}" --out factorial
-    mkdir -p "$here/record"
-    cp factorial/factorial.md factorial/factorial.csv "$here/record/" ;;
+    "$bin" factorial "${args[@]}" --out "$result"
+    mkdir -p "$record"
+    cp "$result"/factorial.md "$result"/factorial.csv "$record/"
+    for png in "$result"/gain_effects.png "$result"/gain_interaction.png; do
+      [[ -f "$png" ]] && cp "$png" "$record/"
+    done ;;
 esac
