@@ -57,10 +57,14 @@ std::pair<double, double> speedRange(const std::vector<SnapshotFrame>& frames, c
 
 // One decimal (t = 20.0 s), or as many as the time needs up to three, so
 // the frames of a film at 25 per second (every 0.04 s) each show their own.
+// A frame's time is a whole number of steps (t = 20 may be 19.999994 s),
+// so a time "needs" a decimal when it lies more than 0.1 ms from its
+// rounding: more than a step's rounding (a step is about 1e-5 s), less
+// than any spacing of frames one would ask for.
 std::string timeLabel(double time) {
     int decimals = 1;
-    while (decimals < 3 && std::fabs(time * std::pow(10.0, decimals) - std::round(time * std::pow(10.0, decimals))) > 1e-6)
-        ++decimals;
+    auto rounded = [&](int d) { return std::round(time * std::pow(10.0, d)) / std::pow(10.0, d); };
+    while (decimals < 3 && std::fabs(time - rounded(decimals)) > 1e-4) ++decimals;
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "t = %.*f s", decimals, time);
     return buffer;
