@@ -62,6 +62,12 @@ void readAttributes(hid_t object, const std::string& prefix, Contents& out) {
     H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, nullptr,
                 [](hid_t location, const char* name, const H5A_info_t*, void* data) -> herr_t {
                     auto& c = *static_cast<Context*>(data);
+                    // The dimension-scale links hold object references (read
+                    // here they would be memory addresses, and HDF5's buffers
+                    // for them need reclaiming); which scale each dimension is
+                    // attached to is ResultsLayout.*'s check.
+                    const std::string attribute = name;
+                    if (attribute == "DIMENSION_LIST" || attribute == "REFERENCE_LIST") return 0;
                     const hid_t attr = H5Aopen(location, name, H5P_DEFAULT);
                     const hid_t type = H5Aget_type(attr), space = H5Aget_space(attr);
                     (*c.out)[c.prefix + "@" + name] = readBytes(attr, type, space, true);
@@ -109,20 +115,11 @@ Contents readContents(const fs::path& path) {
 }
 
 // What may differ between two runs of the same experiment: how long they took.
-// The dimension-scale links hold object references, read here as memory
-// addresses; which scale each dimension is attached to is ResultsLayout.*'s check.
-bool isScaleLink(const std::string& key) {
-    auto endsWith = [&](const std::string& tail) {
-        return key.size() >= tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
-    };
-    return endsWith("@DIMENSION_LIST") || endsWith("@REFERENCE_LIST");
-}
-
 // What differs between two runs of the same numbers: their cost and, in the
 // provenance, when and how each was started (the build, host and seeds agree).
 bool isTiming(const std::string& key) {
     return key.rfind("/timing/", 0) == 0 || key == "/@wall_seconds" || key == "/@jobs" || key == "/@created" ||
-           key == "/@command_line" || isScaleLink(key);
+           key == "/@command_line";
 }
 
 struct Outcome {
