@@ -54,7 +54,8 @@ add_executable(experiment_tests
   experiments/ResultsLayoutTest.cpp
   experiments/MovieTest.cpp
   render/GoldenImage.cpp
-  render/ImageCompare.cpp)
+  render/ImageCompare.cpp
+  hardening/Launch.cpp)
 target_link_libraries(experiment_tests PRIVATE hopperlab_experiments GTest::gtest_main)
 target_include_directories(experiment_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(experiment_tests PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
@@ -63,7 +64,7 @@ target_compile_definitions(experiment_tests PRIVATE
   HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HOPPERLAB_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/assets/golden"
   HOPPERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/experiments/output")
-target_include_directories(experiment_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_include_directories(experiment_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render ${CMAKE_CURRENT_SOURCE_DIR}/hardening)
 add_dependencies(experiment_tests hopperlab)
 # MpiTest.cpp runs `mpirun -np 2 hopperlab run` when hopperlab has MPI (the
 # same find_package as experiments/CMakeLists.txt); it skips otherwise.

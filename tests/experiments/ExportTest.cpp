@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -12,6 +11,7 @@
 #include "MadeUpResults.h"
 #include "Random.h"
 #include "ResultsFile.h"
+#include "Launch.h"
 #include "TinyExperiment.h"
 
 // `hopperlab export`: the CSV against values made up by hand
@@ -140,51 +140,31 @@ TEST_F(Export, PerPointRowsAreWhatTheFileStores) {
     }
 }
 
-struct Outcome {
-    int code = -1;
-    std::string output;
-};
-
-Outcome hopperlab(const std::string& args) {
-    Outcome o;
-    FILE* p = popen((std::string(HOPPERLAB_EXE) + " " + args + " 2>&1").c_str(), "r");
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, p)) o.output += buffer;
-    const int status = pclose(p);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
-}
-
-std::string contents(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 TEST_F(Export, TheCommandWritesTheTableAndRefusesWhatWouldLoseData) {
-    Outcome o = hopperlab("export " + results + " --csv");
-    ASSERT_EQ(o.code, 0) << o.output;
-    EXPECT_EQ(o.output, samplesCsv(readResults(results)));
-    o = hopperlab("export " + results + " --per-point --out " + (dir / "points.csv").string());
-    ASSERT_EQ(o.code, 0) << o.output;
-    EXPECT_EQ(contents(dir / "points.csv"), pointsCsv(readResults(results)));
+    Outcome o = runHopperlab({"export", results, "--csv"});
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    EXPECT_EQ(o.out, samplesCsv(readResults(results)));
+    o = runHopperlab({"export", results, "--per-point", "--out", (dir / "points.csv").string()});
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    EXPECT_EQ(readFile((dir / "points.csv").string()), pointsCsv(readResults(results)));
 
-    const std::string before = contents(results);
-    o = hopperlab("export " + results + " --out " + results);
-    EXPECT_EQ(o.code, 2) << o.output;
-    EXPECT_NE(o.output.find("is the results file itself"), std::string::npos) << o.output;
-    EXPECT_EQ(contents(results), before);
+    const std::string before = readFile(results);
+    o = runHopperlab({"export", results, "--out", results});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("is the results file itself"), std::string::npos) << o.err;
+    EXPECT_EQ(readFile(results), before);
 
     fs::create_symlink(results, dir / "link.csv");
-    o = hopperlab("export " + results + " --out " + (dir / "link.csv").string());
-    EXPECT_EQ(o.code, 2) << o.output;
-    EXPECT_EQ(contents(results), before);
+    o = runHopperlab({"export", results, "--out", (dir / "link.csv").string()});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_EQ(readFile(results), before);
 
     std::ofstream(dir / "not.h5") << "not HDF5";
-    o = hopperlab("export " + (dir / "not.h5").string());
-    EXPECT_EQ(o.code, 2) << o.output;
-    EXPECT_NE(o.output.find("not.h5"), std::string::npos) << o.output;
-    o = hopperlab("export " + (dir / "missing.h5").string());
-    EXPECT_EQ(o.code, 2) << o.output;
+    o = runHopperlab({"export", (dir / "not.h5").string()});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("not.h5"), std::string::npos) << o.err;
+    o = runHopperlab({"export", (dir / "missing.h5").string()});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
 }
 
 }  // namespace

@@ -1,14 +1,15 @@
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "AnimatedPng.h"
+#include "Launch.h"
 
 // `hopperlab movie`: a real snapshot series as an animated PNG, checked
 // chunk by chunk against the PNG and APNG specifications (CRCs by zlib,
@@ -17,26 +18,7 @@ namespace hopperlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Outcome {
-    int code = -1;
-    std::string output;
-};
-
-Outcome hopperlab(const std::string& args) {
-    Outcome o;
-    FILE* p = popen((std::string(HOPPERLAB_EXE) + " " + args + " 2>&1").c_str(), "r");
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, p)) o.output += buffer;
-    const int status = pclose(p);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
-}
-
-std::string contents(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+using namespace testing;
 
 std::uint32_t be32(const std::string& s, std::size_t at) {
     const auto* b = reinterpret_cast<const unsigned char*>(s.data() + at);
@@ -74,9 +56,8 @@ run: {duration: 1.2, warmup: 1, samples: 1, seed: 5, band: {snapshots: 4}}
 outputs:
   snapshots: {every: 0.3, size: [128, 200]}
 )";
-        const Outcome run = hopperlab("run " + (dir / "film.yaml").string() + " --out " + (dir / "run").string() +
-                                      " --quiet --jobs 1");
-        ASSERT_EQ(run.code, 0) << run.output;
+        const Outcome run = runHopperlab({"run", (dir / "film.yaml").string(), "--out", (dir / "run").string(), "--quiet", "--jobs", "1"});
+        ASSERT_EQ(run.exitCode, 0) << run.err;
         for (const auto& e : fs::directory_iterator(dir / "run" / "snapshots")) frames.push_back(e.path());
         std::sort(frames.begin(), frames.end());
     }
@@ -88,12 +69,12 @@ outputs:
 TEST_F(Movie, TheSnapshotSeriesBecomesAnAnimatedPngFrameByFrame) {
     ASSERT_EQ(frames.size(), 5u);  // t = 0, 0.3, 0.6, 0.9, 1.2
     const fs::path film = dir / "film.png";
-    const Outcome o = hopperlab("movie " + (dir / "run").string() + " --format apng --fps 10 --out " + film.string());
-    ASSERT_EQ(o.code, 0) << o.output;
-    EXPECT_NE(o.output.find("5 frames at 10 per second"), std::string::npos) << o.output;
-    const std::vector<Chunk> c = chunks(contents(film));
+    const Outcome o = runHopperlab({"movie", (dir / "run").string(), "--format", "apng", "--fps", "10", "--out", film.string()});
+    ASSERT_EQ(o.exitCode, 0) << o.err;
+    EXPECT_NE(o.out.find("5 frames at 10 per second"), std::string::npos) << o.out;
+    const std::vector<Chunk> c = chunks(readFile(film.string()));
     ASSERT_GE(c.size(), 4u);
-    const std::vector<Chunk> first = chunks(contents(frames[0]));
+    const std::vector<Chunk> first = chunks(readFile(frames[0].string()));
     EXPECT_EQ(c[0].type, "IHDR");
     EXPECT_EQ(c[0].data, first[0].data);
     ASSERT_EQ(c[1].type, "acTL");
@@ -124,14 +105,14 @@ TEST_F(Movie, TheSnapshotSeriesBecomesAnAnimatedPngFrameByFrame) {
     EXPECT_EQ(frame, 4);
     for (std::size_t f = 0; f < frames.size(); ++f) {
         std::string idat;
-        for (const Chunk& k : chunks(contents(frames[f])))
+        for (const Chunk& k : chunks(readFile(frames[f].string())))
             if (k.type == "IDAT") idat += k.data;
         EXPECT_EQ(data[f], idat) << frames[f];
     }
 }
 
 TEST_F(Movie, FramesOfAnotherSizeOrDamagedAreRefused) {
-    std::string a = contents(frames[0]), b = contents(frames[1]);
+    std::string a = readFile(frames[0].string()), b = readFile(frames[1].string());
     std::string wider = b;
     wider[16 + 3] = char(wider[16 + 3] + 2);  // IHDR width + 2, its CRC made right again
     const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(wider.data() + 12), 17);
@@ -153,20 +134,20 @@ TEST_F(Movie, FramesOfAnotherSizeOrDamagedAreRefused) {
 }
 
 TEST_F(Movie, WithoutSnapshotsOrFfmpegItSaysWhatIsMissing) {
-    Outcome o = hopperlab("movie " + (dir / "run").string() + " --point 3");
-    EXPECT_EQ(o.code, 2) << o.output;
-    EXPECT_NE(o.output.find("no snapshots of point 3, sample 0"), std::string::npos) << o.output;
-    o = hopperlab("movie " + (dir / "nowhere").string());
-    EXPECT_EQ(o.code, 2) << o.output;
+    Outcome o = runHopperlab({"movie", (dir / "run").string(), "--point", "3"});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("no snapshots of point 3, sample 0"), std::string::npos) << o.err;
+    o = runHopperlab({"movie", (dir / "nowhere").string()});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
     const bool ffmpeg = std::system("command -v ffmpeg > /dev/null 2>&1") == 0;
-    o = hopperlab("movie " + (dir / "run").string() + " --format mp4 --out " + (dir / "film.mp4").string());
+    o = runHopperlab({"movie", (dir / "run").string(), "--format", "mp4", "--out", (dir / "film.mp4").string()});
     if (!ffmpeg) {
-        EXPECT_EQ(o.code, 2) << o.output;
-        EXPECT_NE(o.output.find("needs the ffmpeg program"), std::string::npos) << o.output;
+        EXPECT_EQ(o.exitCode, 2) << o.err;
+        EXPECT_NE(o.err.find("needs the ffmpeg program"), std::string::npos) << o.err;
         EXPECT_FALSE(fs::exists(dir / "film.mp4"));
     } else {
-        ASSERT_EQ(o.code, 0) << o.output;
-        EXPECT_EQ(contents(dir / "film.mp4").substr(4, 4), "ftyp");  // an ISO media file
+        ASSERT_EQ(o.exitCode, 0) << o.err;
+        EXPECT_EQ(readFile((dir / "film.mp4").string()).substr(4, 4), "ftyp");  // an ISO media file
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "Provenance.h"
 #include "Random.h"
+#include "Launch.h"
 #include "TinyExperiment.h"
 
 // Provenance in results.h5 and the one-sample rerun `run FILE --point P
@@ -18,21 +19,7 @@ namespace hopperlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Outcome {
-    int code = -1;
-    std::string output;
-};
-
-Outcome hopperlab(const std::string& args) {
-    Outcome o;
-    FILE* p = popen((std::string(HOPPERLAB_EXE) + " " + args + " 2>&1").c_str(), "r");
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, p)) o.output += buffer;
-    const int status = pclose(p);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
-}
+using namespace testing;
 
 template <typename T>
 std::vector<T> dataset(const fs::path& file, const char* path, hid_t type) {
@@ -90,11 +77,11 @@ protected:
 // Sample 2 of point 1, rerun alone, gives that sample's numbers bit for bit:
 // its seed, its flowrate and every band snapshot.
 TEST_F(Replay, OneSampleAloneReproducesItBitForBit) {
-    const Outcome full = hopperlab("run " + yaml + " --out " + (dir / "full").string() + " --quiet --jobs 2");
-    ASSERT_EQ(full.code, 0) << full.output;
-    const Outcome one = hopperlab("run " + yaml + " --point 1 --sample 2 --out " + (dir / "one").string() +
-                                  " --quiet --jobs 1");
-    ASSERT_EQ(one.code, 0) << one.output;
+    const Outcome full = runHopperlab({"run", yaml, "--out", (dir / "full").string(), "--quiet", "--jobs", "2"});
+    ASSERT_EQ(full.exitCode, 0) << full.err;
+    const Outcome one = runHopperlab({"run", yaml, "--point", "1", "--sample", "2", "--out", (dir / "one").string(), "--quiet",
+                                      "--jobs", "1"});
+    ASSERT_EQ(one.exitCode, 0) << one.err;
     const fs::path a = dir / "full" / "results.h5", b = dir / "one" / "results.h5";
 
     const auto seeds = dataset<std::uint64_t>(a, "/samples/seed", H5T_NATIVE_UINT64);
@@ -127,16 +114,16 @@ TEST_F(Replay, OneSampleAloneReproducesItBitForBit) {
 
 // Every results file names the build and the run that wrote it.
 TEST_F(Replay, ResultsNameTheBuildAndTheRun) {
-    const Outcome run = hopperlab("run " + yaml + " --out " + (dir / "full").string() + " --quiet --jobs 1 --samples 1");
-    ASSERT_EQ(run.code, 0) << run.output;
+    const Outcome run = runHopperlab({"run", yaml, "--out", (dir / "full").string(), "--quiet", "--jobs", "1", "--samples", "1"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     const fs::path file = dir / "full" / "results.h5";
-    const Outcome version = hopperlab("--version");
-    EXPECT_NE(version.output.find("hopperlab " + attribute(file, "hopperlab_version") + " (git " +
+    const Outcome version = runHopperlab({"--version"});
+    EXPECT_NE(version.out.find("hopperlab " + attribute(file, "hopperlab_version") + " (git " +
                                   attribute(file, "git_commit")),
               std::string::npos)
-        << version.output;
-    EXPECT_NE(version.output.find("compiler: " + attribute(file, "compiler")), std::string::npos);
-    EXPECT_NE(version.output.find("flags: " + attribute(file, "build_flags")), std::string::npos);
+        << version.out;
+    EXPECT_NE(version.out.find("compiler: " + attribute(file, "compiler")), std::string::npos);
+    EXPECT_NE(version.out.find("flags: " + attribute(file, "build_flags")), std::string::npos);
     EXPECT_TRUE(std::regex_match(attribute(file, "created"), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
         << attribute(file, "created");
     char host[256] = {};
@@ -149,16 +136,16 @@ TEST_F(Replay, ResultsNameTheBuildAndTheRun) {
 }
 
 TEST_F(Replay, APointOrSampleOutsideTheExperimentIsRefused) {
-    Outcome o = hopperlab("run " + yaml + " --point 2 --sample 0 --out " + (dir / "x").string() + " --quiet");
-    EXPECT_EQ(o.code, 2);
-    EXPECT_NE(o.output.find("--point 2: " + yaml + " has 2 point(s), 0 to 1"), std::string::npos) << o.output;
-    o = hopperlab("run " + yaml + " --point 0 --sample 3 --out " + (dir / "x").string() + " --quiet");
-    EXPECT_EQ(o.code, 2);
-    EXPECT_NE(o.output.find("--sample 3: each point of " + yaml + " has 3 sample(s), 0 to 2"), std::string::npos)
-        << o.output;
-    o = hopperlab("run " + yaml + " --point 0 --out " + (dir / "x").string() + " --quiet");
-    EXPECT_EQ(o.code, 2) << o.output;
-    EXPECT_NE(o.output.find("--sample"), std::string::npos) << o.output;
+    Outcome o = runHopperlab({"run", yaml, "--point", "2", "--sample", "0", "--out", (dir / "x").string(), "--quiet"});
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_NE(o.err.find("--point 2: " + yaml + " has 2 point(s), 0 to 1"), std::string::npos) << o.err;
+    o = runHopperlab({"run", yaml, "--point", "0", "--sample", "3", "--out", (dir / "x").string(), "--quiet"});
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_NE(o.err.find("--sample 3: each point of " + yaml + " has 3 sample(s), 0 to 2"), std::string::npos)
+        << o.err;
+    o = runHopperlab({"run", yaml, "--point", "0", "--out", (dir / "x").string(), "--quiet"});
+    EXPECT_EQ(o.exitCode, 2) << o.err;
+    EXPECT_NE(o.err.find("--sample"), std::string::npos) << o.err;
     EXPECT_FALSE(fs::exists(dir / "x" / "results.h5"));
 }
 
