@@ -398,22 +398,11 @@ std::vector<std::string> readStrings(hid_t file, const std::string& path, const 
     return v;
 }
 
-std::vector<std::uint64_t> readSeeds(hid_t file, const std::string& fileName, std::size_t expected) {
-    if (H5Lexists(file, "/samples/seed", H5P_DEFAULT) <= 0) return {};
-    Handle set(H5Dopen2(file, "/samples/seed", H5P_DEFAULT), H5Dclose, "/samples/seed");
-    Handle space(H5Dget_space(set.id), H5Sclose, "/samples/seed");
-    const hssize_t n = H5Sget_simple_extent_npoints(space.id);
-    if (n < 0 || std::size_t(n) != expected)
-        throw std::runtime_error(fileName + ": /samples/seed has " + std::to_string(n) + " values, expected " +
-                                 std::to_string(expected));
-    std::vector<std::uint64_t> v(expected);
-    if (expected) check(H5Dread(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "/samples/seed");
-    return v;
-}
-
-// An optional dataset of 64-bit integers (empty when the file predates it).
-std::vector<long long> readOptionalIntegers(hid_t file, const std::string& path, const std::string& fileName,
-                                            std::size_t expected) {
+// An optional dataset of 64-bit integers, read as `memType` (empty when
+// the file predates it): the seeds, the discharge curves.
+template <typename T>
+std::vector<T> readOptionalIntegers(hid_t file, const std::string& path, const std::string& fileName,
+                                    std::size_t expected, hid_t memType) {
     if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return {};
     Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, path.c_str());
     Handle space(H5Dget_space(set.id), H5Sclose, path.c_str());
@@ -421,8 +410,8 @@ std::vector<long long> readOptionalIntegers(hid_t file, const std::string& path,
     if (n < 0 || std::size_t(n) != expected)
         throw std::runtime_error(fileName + ": " + path + " has " + std::to_string(n) + " values, expected " +
                                  std::to_string(expected));
-    std::vector<long long> v(expected);
-    if (expected) check(H5Dread(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path);
+    std::vector<T> v(expected);
+    if (expected) check(H5Dread(set.id, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path);
     return v;
 }
 
@@ -485,10 +474,10 @@ StoredResults readResults(const std::string& path) {
     r.hydrodynamicFlowrate = readDoubles(file.id, "/band/J", path, P);
     for (double f : readDoubles(file.id, "/samples/failed", path, PS)) r.failed.push_back(f != 0.0 ? 1 : 0);
     r.failure = readStrings(file.id, "/samples/failure", path, PS);
-    r.seeds = readSeeds(file.id, path, PS);
+    r.seeds = readOptionalIntegers<std::uint64_t>(file.id, "/samples/seed", path, PS, H5T_NATIVE_UINT64);
     if (H5Lexists(file.id, "/snapshot", H5P_DEFAULT) > 0)
         r.snapshotTimes = readDoubles(file.id, "/snapshot", path, r.snapshots);
-    r.refillsAtSnapshot = readOptionalIntegers(file.id, "/samples/refills", path, PSK);
+    r.refillsAtSnapshot = readOptionalIntegers<long long>(file.id, "/samples/refills", path, PSK, H5T_NATIVE_LLONG);
     return r;
 }
 
