@@ -34,7 +34,12 @@ add_library(hopperlab_experiments STATIC
   Runner.cpp
   SceneParameters.cpp
   Statistics.cpp
-  Steadiness.cpp)
+  Steadiness.cpp
+  Trajectory.cpp
+  TrajectoryCost.cpp
+  TrajectoryCapture.cpp
+  ExtxyzTrajectory.cpp
+  H5mdTrajectory.cpp)
 target_include_directories(hopperlab_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hopperlab_experiments PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hopperlab_experiments PUBLIC hopperlab_sim hopperlab_render_loader Threads::Threads

@@ -8,6 +8,7 @@
 #include "OutputFiles.h"
 #include "Placement.h"
 #include "TimeStep.h"
+#include "TrajectoryCost.h"
 
 namespace hopperlab {
 
@@ -107,12 +108,38 @@ int checkCommand(const CheckCommandArgs& args) {
                         formatBytes(figureBytes).c_str());
         }
     }
+    // Trajectories are written by the sample threads while they run; their
+    // writing is measured with the real writer (milliseconds).
+    const TrajectoryCount trajectories = countTrajectories(e);
+    double trajectorySeconds = 0.0, trajectoryBytes = 0.0;
+    if (trajectories.files > 0) {
+        const std::string format = trajectoryFormatName(e.outputs.trajectory->format);
+        try {
+            const TrajectoryCost cost = measureTrajectoryCost(e);
+            trajectorySeconds = cost.seconds(trajectories);
+            trajectoryBytes = cost.bytes(trajectories);
+            std::printf("trajectories: %.0f %s file(s), %.0f frame(s), %.3g disc-frames: writing them takes about %s "
+                        "during the simulation and about %s of disk (measured with the writer: %.3g ns and %.1f B per "
+                        "disc-frame, %.3g ms and %.0f B per file)\n",
+                        trajectories.files, format.c_str(), trajectories.frames, trajectories.discFrames,
+                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str(),
+                        1e9 * cost.secondsPerDiscFrame, cost.bytesPerDiscFrame, 1e3 * cost.secondsPerFile,
+                        cost.bytesPerFile);
+        } catch (const std::exception& err) {
+            trajectorySeconds = kSlowestTrajectory.seconds(trajectories);
+            trajectoryBytes = kSlowestTrajectory.bytes(trajectories);
+            std::printf("trajectories: %.0f %s file(s), %.3g disc-frames; not measured (%s): at most %s and %s\n",
+                        trajectories.files, format.c_str(), trajectories.discFrames, err.what(),
+                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str());
+        }
+    }
     const std::string outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
-    const double diskNeeded = resultsBytes(e) + figureBytes;
+    const double diskNeeded = resultsBytes(e) + figureBytes + trajectoryBytes;
     const double diskFree = freeDiskBytes(outDir);
-    std::printf("estimated disk: about %s (results and journal %s, figures %s); free at %s: %s\n",
+    std::printf("estimated disk: about %s (results and journal %s, figures %s, trajectories %s); free at %s: %s\n",
                 formatBytes(diskNeeded).c_str(), formatBytes(resultsBytes(e)).c_str(), formatBytes(figureBytes).c_str(),
-                outDir.c_str(), diskFree > 0.0 ? formatBytes(diskFree).c_str() : "unknown");
+                formatBytes(trajectoryBytes).c_str(), outDir.c_str(),
+                diskFree > 0.0 ? formatBytes(diskFree).c_str() : "unknown");
 
     const MemoryEstimate m = estimateMemory(e, jobs);
     const double available = availableMemoryBytes();
@@ -123,7 +150,7 @@ int checkCommand(const CheckCommandArgs& args) {
                 formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
                 m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
                 available > 0.0 ? formatBytes(available).c_str() : "unknown");
-    const bool overTime = measured + drawSeconds > budget * 3600.0;
+    const bool overTime = measured + drawSeconds + trajectorySeconds > budget * 3600.0;
     const bool overMemory = available > 0.0 && m.total() > available;
     const bool overDisk = diskFree > 0.0 && diskNeeded > diskFree;
     std::string exceeded;
@@ -131,7 +158,7 @@ int checkCommand(const CheckCommandArgs& args) {
                                      std::pair{overDisk, "disk"}})
         if (over) exceeded += std::string(exceeded.empty() ? "" : ", ") + what;
     std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS), simulation and figures %s: %s\n", budget,
-                formatDuration(measured + drawSeconds).c_str(),
+                formatDuration(measured + drawSeconds + trajectorySeconds).c_str(),
                 exceeded.empty() ? "within; 'hopperlab run' will start it"
                                  : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
     return kExitDone;

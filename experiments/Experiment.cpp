@@ -1,5 +1,6 @@
 #include "Experiment.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "Random.h"
@@ -23,6 +24,22 @@ std::vector<double> SnapshotOutputs::resolvedTimes(double duration) const {
     std::vector<double> t;
     for (long k = 0; k * *every <= duration * (1 + 1e-12); ++k) t.push_back(k * *every);
     return t;
+}
+
+std::vector<double> TrajectoryOutputs::resolvedTimes(double duration) const {
+    std::vector<double> t;
+    for (long k = 0; k * every <= duration * (1 + 1e-12); ++k) t.push_back(k * every);
+    return t;
+}
+
+std::vector<std::pair<int, int>> TrajectoryOutputs::tasks(int pointCount) const {
+    std::vector<std::pair<int, int>> out;
+    if (points.empty())
+        for (int p = 0; p < pointCount; ++p)
+            for (int s : samples) out.emplace_back(p, s);
+    for (int p : points)
+        for (int s : samples) out.emplace_back(p, s);
+    return out;
 }
 
 int SweepAxis::size() const {
@@ -126,6 +143,17 @@ Experiment replaySample(const Experiment& e, int point, int sample) {
     one.run.samples = 1;
     one.replayOf = SampleOrigin{point, sample};
     one.outputs.snapshots.reset();
+    // A trajectory that the whole run would write of this sample is written
+    // of its replay too (under the sample's own name, TrajectoryCapture.h).
+    if (const auto& t = e.outputs.trajectory) {
+        const auto tasks = t->tasks(e.pointCount());
+        one.outputs.trajectory.reset();
+        if (std::find(tasks.begin(), tasks.end(), std::pair{point, sample}) != tasks.end()) {
+            one.outputs.trajectory = *t;
+            one.outputs.trajectory->points = {0};
+            one.outputs.trajectory->samples = {0};
+        }
+    }
     one.outputs.panels.clear();
     one.outputs.plots.clear();
     return one;

@@ -3,6 +3,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "SceneDef.h"
@@ -88,9 +89,31 @@ struct PlotOutputs {
     ImageSize size{1000, 700};
 };
 
+// Particle trajectories of chosen samples, for OVITO, ASE or one's own
+// analysis: every disc's id, position, velocity, angular velocity and radius
+// every `every` seconds from t = 0, one file per (point, sample) in
+// trajectories/ (README.md, "Trajectories").
+enum class TrajectoryFormat {
+    H5md,    // H5MD 1.1 (HDF5): trajectories/point<P>_sample<S>.h5
+    Extxyz,  // extended XYZ (text): trajectories/point<P>_sample<S>.xyz
+};
+
+struct TrajectoryOutputs {
+    double every = 0.05;                // s, simulated
+    std::vector<int> samples = {0};     // which samples of each point
+    std::vector<int> points;            // empty: every point
+    TrajectoryFormat format = TrajectoryFormat::H5md;
+
+    // 0, every, 2 every, ... up to the duration.
+    std::vector<double> resolvedTimes(double duration) const;
+    // The (point, sample) pairs written, for an experiment of `points` points.
+    std::vector<std::pair<int, int>> tasks(int points) const;
+};
+
 struct OutputsDef {
     std::string resultsFile = "results.h5";
     std::optional<SnapshotOutputs> snapshots;
+    std::optional<TrajectoryOutputs> trajectory;
     std::vector<PanelOutputs> panels;
     std::vector<PlotOutputs> plots;
 

@@ -601,6 +601,31 @@ SnapshotOutputs readSnapshots(const Reader& r, const YAML::Node& node) {
     return s;
 }
 
+const std::vector<std::pair<std::string, TrajectoryFormat>>& trajectoryFormatNames() {
+    static const std::vector<std::pair<std::string, TrajectoryFormat>> names = {
+        {"h5md", TrajectoryFormat::H5md}, {"extxyz", TrajectoryFormat::Extxyz}};
+    return names;
+}
+
+TrajectoryOutputs readTrajectory(const Reader& r, const YAML::Node& node) {
+    const std::string path = "outputs.trajectory";
+    r.expectMap(node, path, {"every", "samples", "points", "format"});
+    TrajectoryOutputs t;
+    if (!node["every"]) r.fail(node, path, "missing 'every': the seconds between two frames written");
+    t.every = r.checked(node["every"], path + ".every", ValueRule::Positive);
+    r.marks[path + ".every"] = markOf(node["every"]);
+    if (node["samples"]) t.samples = readIndices(r, node["samples"], path + ".samples");
+    if (node["points"]) t.points = readIndices(r, node["points"], path + ".points");
+    if (node["format"]) {
+        const std::string name = r.text(node["format"], path + ".format");
+        bool known = false;
+        for (const auto& [word, format] : trajectoryFormatNames())
+            if (word == name) t.format = format, known = true;
+        if (!known) r.fail(node["format"], path + ".format", "unknown format '" + name + "'; expected h5md or extxyz");
+    }
+    return t;
+}
+
 PanelOutputs readPanel(const Reader& r, const YAML::Node& node, const std::string& path) {
     r.expectMap(node, path, {"time", "sample", "points", "size", "speed_max"});
     PanelOutputs p;
@@ -636,6 +661,12 @@ const std::vector<std::pair<std::string, Integrator>>& integratorNames() {
 std::string integratorName(Integrator integrator) {
     for (const auto& [name, i] : integratorNames())
         if (i == integrator) return name;
+    return "?";
+}
+
+std::string trajectoryFormatName(TrajectoryFormat format) {
+    for (const auto& [name, f] : trajectoryFormatNames())
+        if (f == format) return name;
     return "?";
 }
 
@@ -675,7 +706,7 @@ PlotOutputs readPlot(const Reader& r, const YAML::Node& node, const std::string&
 }
 
 void readOutputs(const Reader& r, const YAML::Node& node, OutputsDef& out) {
-    r.expectMap(node, "outputs", {"results", "snapshots", "panels", "plots"});
+    r.expectMap(node, "outputs", {"results", "snapshots", "trajectory", "panels", "plots"});
     if (node["results"]) {
         out.resultsFile = r.text(node["results"], "outputs.results");
         if (out.resultsFile.empty() || out.resultsFile.find('/') != std::string::npos)
@@ -684,6 +715,7 @@ void readOutputs(const Reader& r, const YAML::Node& node, OutputsDef& out) {
             r.fail(node["results"], "outputs.results", "expected a plain file name such as results.h5, not " + problem);
     }
     if (node["snapshots"]) out.snapshots = readSnapshots(r, node["snapshots"]);
+    if (node["trajectory"]) out.trajectory = readTrajectory(r, node["trajectory"]);
     auto list = [&](const char* key) {
         const YAML::Node& n = node[key];
         if (!n.IsSequence()) r.fail(n, std::string("outputs.") + key, "expected a list");
@@ -729,6 +761,12 @@ void validateOutputs(const Experiment& e) {
         checkIndices(s->points, e.pointCount(), "outputs.snapshots.points", "point");
         if (const std::string problem = snapshotSizeProblem(s->size, 1, s->speedMax); !problem.empty())
             r.fail(at("outputs.snapshots.size"), "outputs.snapshots.size", problem);
+    }
+    if (const auto& t = e.outputs.trajectory) {
+        if (e.run.duration / t->every >= 100000)
+            r.fail(at("outputs.trajectory.every"), "outputs.trajectory.every", "more than 100000 frames per sample");
+        checkIndices(t->samples, e.run.samples, "outputs.trajectory.samples", "sample");
+        checkIndices(t->points, e.pointCount(), "outputs.trajectory.points", "point");
     }
     for (std::size_t k = 0; k < e.outputs.panels.size(); ++k) {
         const PanelOutputs& p = e.outputs.panels[k];
@@ -1120,6 +1158,14 @@ std::string resolvedYaml(const Experiment& e) {
         out << YAML::Key << "size" << YAML::Value;
         size(s->size);
         if (s->speedMax) out << YAML::Key << "speed_max" << YAML::Value << *s->speedMax;
+        out << YAML::EndMap;
+    }
+    if (const auto& t = e.outputs.trajectory) {
+        out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
+        out << YAML::Key << "every" << YAML::Value << t->every;
+        indices("samples", t->samples);
+        indices("points", t->points);
+        out << YAML::Key << "format" << YAML::Value << trajectoryFormatName(t->format);
         out << YAML::EndMap;
     }
     if (!e.outputs.panels.empty()) {

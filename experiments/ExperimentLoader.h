@@ -31,6 +31,8 @@ std::string integratorName(Integrator integrator);
 
 // "flowrate_vs_parameter", ... as written in YAML.
 std::string plotTypeName(PlotType type);
+// "h5md" or "extxyz", as outputs.trajectory.format writes it.
+std::string trajectoryFormatName(TrajectoryFormat format);
 
 // The experiment with every default filled in, as YAML: what actually ran.
 std::string resolvedYaml(const Experiment& experiment);

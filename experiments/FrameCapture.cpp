@@ -106,9 +106,10 @@ FrameCapture::FrameCapture(const Experiment& e) {
 void FrameCapture::configure(int point, int sample, SampleHooks& hooks) {
     const auto it = wanted_.find({point, sample});
     if (it == wanted_.end()) return;
-    hooks.frameTimes = it->second;
+    FrameHook& hook = hooks.frames.emplace_back();
+    hook.times = it->second;
     const std::string caption = captions_[point];
-    hooks.onFrame = [this, point, sample, caption](const World& world, const Hopper& hopper) {
+    hook.onFrame = [this, point, sample, caption](const World& world, const Hopper& hopper) {
         render::SnapshotFrame frame = frameOf(world, hopper, caption, bandHalfHeight_);
         const double neck = hopper.neckHeight();
         const double wallTop = hopper.tanAngle() > 0.0

@@ -1,6 +1,7 @@
 #pragma once
 // Writing HDF5 files: the handful of helpers results.h5 (ResultsFile.cpp)
-// and optimize.h5 (OptimizeCommand.cpp) share. Include only from those two:
+// optimize.h5 (OptimizeCommand.cpp) and the H5MD trajectories
+// (H5mdTrajectory.cpp) share. Include only from those three:
 // everything else in hopperlab stays free of HDF5.
 #include <hdf5.h>
 #include <hdf5_hl.h>
@@ -103,6 +104,13 @@ inline void integerAttribute(hid_t object, const char* name, long long value) {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
     Handle attr(H5Acreate2(object, name, H5T_STD_I64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
     check(H5Awrite(attr.id, H5T_NATIVE_LLONG, &value), name);
+}
+
+// A 64-bit unsigned integer (a seed).
+inline void unsignedAttribute(hid_t object, const char* name, std::uint64_t value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name, H5T_STD_U64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, H5T_NATIVE_UINT64, &value), name);
 }
 
 // One dimension of a dataset: its length and the dimension scale (a 1-D

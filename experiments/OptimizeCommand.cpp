@@ -251,23 +251,26 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         stringAttribute(file, "parameter", st.parameter->path);
         stringAttribute(file, "command", st.commandLine);
         provenanceAttributes(file, st.provenance);
+        // Format 2: counts, flags and the seed as integers (format 1: doubles).
+        integerAttribute(file, "format_version", 2);
+        stringAttribute(file, "Conventions", "CF-1.8");
         numberAttribute(file, "range_lo", st.settings.lo);
         numberAttribute(file, "range_hi", st.settings.hi);
         numberAttribute(file, "resolution", r.plan.resolution);
         numberAttribute(file, "budget", r.budget);
-        numberAttribute(file, "samples_used", r.samplesUsed);
-        numberAttribute(file, "samples_per_point", st.settings.samplesPerPoint);
+        integerAttribute(file, "samples_used", (long long)r.samplesUsed);
+        integerAttribute(file, "samples_per_point", (long long)st.settings.samplesPerPoint);
         numberAttribute(file, "duration", e.run.duration);
         numberAttribute(file, "warmup", e.run.warmup);
-        numberAttribute(file, "seed", double(e.run.seed));
-        numberAttribute(file, "jobs", st.jobs);
+        unsignedAttribute(file, "seed", e.run.seed);
+        integerAttribute(file, "jobs", (long long)st.jobs);
         numberAttribute(file, "wall_seconds", st.wallSeconds);
         numberAttribute(file, "best_value", *r.points[r.best].value);
         numberAttribute(file, "fitted_optimum", r.peak.ok ? r.peak.location : NAN);
         numberAttribute(file, "fitted_optimum_error", r.peak.ok ? r.peak.locationError : NAN);
         numberAttribute(file, "fitted_peak_flowrate", r.peak.ok ? r.peak.value : NAN);
         numberAttribute(file, "fitted_peak_flowrate_error", r.peak.ok ? r.peak.valueError : NAN);
-        numberAttribute(file, "interior", r.interior ? 1 : 0);
+        integerAttribute(file, "interior", r.interior ? 1 : 0);
         numberAttribute(file, "q_best", r.bestFlowrate.mean);
         numberAttribute(file, "q_best_stderr", r.bestFlowrate.stderror);
         numberAttribute(file, "q_none", r.referenceFlowrate.mean);
@@ -275,7 +278,7 @@ void writeOptimizeFile(const std::string& path, const Study& st, const OptimizeR
         numberAttribute(file, "difference", r.verdict.difference);
         numberAttribute(file, "combined_stderr", r.verdict.combinedError);
         numberAttribute(file, "sigmas", r.verdict.sigmas);
-        numberAttribute(file, "beats_no_obstacle", r.verdict.beats ? 1 : 0);
+        integerAttribute(file, "beats_no_obstacle", r.verdict.beats ? 1 : 0);
         stringAttribute(file, "verdict", verdictLine(st, r));
 
         const hsize_t P = r.points.size();

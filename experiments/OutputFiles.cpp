@@ -33,6 +33,7 @@ void validateOutputNames(const Experiment& e) {
     const std::string& results = e.outputs.resultsFile;
     claim("report.md", "the run's report", "outputs.results");
     if (e.outputs.snapshots) claim("snapshots", "outputs.snapshots (its folder)", "outputs.snapshots.times");
+    if (e.outputs.trajectory) claim("trajectories", "outputs.trajectory (its folder)", "outputs.trajectory.every");
     claim(results, "outputs.results", "outputs.results");
     claim(results + ".journal", "the journal of outputs.results", "outputs.results");
     claim(results + ".partial", "the partial file of outputs.results", "outputs.results");
@@ -62,13 +63,19 @@ void validateOutputNames(const Experiment& e) {
                 fail("outputs.snapshots.times", message);
             }
         }
-        for (const auto& [list, path] : {std::pair{&s->samples, "outputs.snapshots.samples"},
-                                        std::pair{&s->points, "outputs.snapshots.points"}}) {
-            std::set<int> seen;
-            for (int i : *list)
-                if (!seen.insert(i).second)
-                    fail(path, std::to_string(i) + " is listed twice (its frames would be written twice)");
-        }
+    }
+    auto listedOnce = [&](const std::vector<int>& list, const std::string& path, const char* what) {
+        std::set<int> seen;
+        for (int i : list)
+            if (!seen.insert(i).second) fail(path, std::to_string(i) + " is listed twice (its " + what + " would be written twice)");
+    };
+    if (const auto& s = e.outputs.snapshots) {
+        listedOnce(s->samples, "outputs.snapshots.samples", "frames");
+        listedOnce(s->points, "outputs.snapshots.points", "frames");
+    }
+    if (const auto& t = e.outputs.trajectory) {
+        listedOnce(t->samples, "outputs.trajectory.samples", "trajectory");
+        listedOnce(t->points, "outputs.trajectory.points", "trajectory");
     }
 }
 

@@ -6,8 +6,8 @@ namespace hopperlab {
 struct Experiment;
 
 // No two outputs of one run share a name in the output folder: the results
-// file, its journal and partial file, report.md, the snapshots/ folder,
-// every plot, panel and snapshot file. Two snapshot or panel times that
+// file, its journal and partial file, report.md, the snapshots/ and
+// trajectories/ folders, every plot, panel and snapshot file. Two snapshot or panel times that
 // round to the same file name (1 ms) are a clash too. Throws InputError at
 // the later of the two fields.
 void validateOutputNames(const Experiment& e);

@@ -25,6 +25,8 @@
 #include "RunReport.h"
 #include "Runner.h"
 #include "SampleJournal.h"
+#include "TrajectoryCapture.h"
+#include "TrajectoryCost.h"
 
 namespace hopperlab {
 
@@ -97,12 +99,25 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
     // Only a run that might not fit is worth measuring (up to 2 s of
     // simulation, about a second of drawing): at the slowest rates first.
     DrawCost draw = kSlowestDraw;
+    // Trajectories are written by the sample threads as they run, one
+    // file at a time at worst: their whole writing time adds to the wall.
+    const TrajectoryCount trajectories = countTrajectories(e);
+    TrajectoryCost trajectory = kSlowestTrajectory;
     double simulation = particleSteps / (kSlowestRate * workers);
-    const bool mightNotFit = simulation + draw.seconds(figures) > budget * 3600.0 ||
-                             (freeDisk > 0.0 && resultsBytes(e) + draw.bytes(figures) > freeDisk);
+    const bool mightNotFit =
+        simulation + draw.seconds(figures) + trajectory.seconds(trajectories) > budget * 3600.0 ||
+        (freeDisk > 0.0 && resultsBytes(e) + draw.bytes(figures) + trajectory.bytes(trajectories) > freeDisk);
     if (mightNotFit) {
         double wall = 0.0;
         simulation = particleSteps / calibrateRate(e, 2.0, wall) / workers;
+        if (trajectories.files > 0) {
+            try {
+                trajectory = measureTrajectoryCost(e);
+            } catch (const std::exception&) {
+                // Judged at the slowest rates; the run itself says why it cannot write.
+            }
+        }
+        simulation += trajectory.seconds(trajectories);
         if (figures.files() > 0) {
             try {
                 draw = measureDrawCost(e);
@@ -121,16 +136,21 @@ static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads
             problems.push_back(what + ", more than the budget of " + formatDuration(budget * 3600.0) +
                                " (--budget, HOPPERLAB_BUDGET_HOURS)");
         }
-        const double disk = resultsBytes(e) + draw.bytes(figures);
+        const double disk = resultsBytes(e) + draw.bytes(figures) + trajectory.bytes(trajectories);
         if (freeDisk > 0.0 && disk > freeDisk)
             problems.push_back("needs about " + formatBytes(disk) + " of disk (" +
                                (figures.files() > 0 ? wholeNumber(figures.files()) + " PNG figure(s) " +
                                                           formatBytes(draw.bytes(figures)) + ", "
                                                     : std::string()) +
+                               (trajectories.files > 0 ? wholeNumber(trajectories.files) + " trajectory file(s) " +
+                                                             formatBytes(trajectory.bytes(trajectories)) + ", "
+                                                       : std::string()) +
                                "results and journal " + formatBytes(resultsBytes(e)) + "), more than the " +
                                formatBytes(freeDisk) + " free at " + outDir);
         if (figures.files() > 0)
             howToLower += ", or draw fewer or smaller figures (outputs.snapshots: times or every, samples, points, size)";
+        if (trajectories.files > 0)
+            howToLower += ", or write fewer trajectory frames (outputs.trajectory: every, samples, points)";
     }
     if (problems.empty()) return std::nullopt;
     std::string what = "this run";
@@ -189,9 +209,9 @@ static void removeLeftoversOfKilledRuns(const fs::path& outDir) {
     }
 }
 
-// Frames and panels of an earlier run that this run did not write (other
-// times, points or samples): removed, so the folder holds one run's
-// figures, and said so. Other files are left alone.
+// Frames, panels and trajectories of an earlier run that this run did not
+// write (other times, points or samples): removed, so the folder holds one
+// run's, and said so. Other files are left alone.
 static void removeStaleFrames(const fs::path& outDir, const std::vector<std::string>& written) {
     const std::set<std::string> kept(written.begin(), written.end());
     std::vector<fs::path> stale;
@@ -204,6 +224,13 @@ static void removeStaleFrames(const fs::path& outDir, const std::vector<std::str
         if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "point") &&
             !kept.count("snapshots/" + entry.path().filename().string()))
             stale.push_back(entry.path());
+    // Trajectories: trajectories/point<P>_sample<S>.h5 or .xyz.
+    for (const auto& entry : fs::directory_iterator(outDir / "trajectories", ec)) {
+        const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
+        if (entry.is_regular_file() && name.rfind("point", 0) == 0 && (ext == ".h5" || ext == ".xyz") &&
+            !kept.count("trajectories/" + name))
+            stale.push_back(entry.path());
+    }
     for (const auto& entry : fs::directory_iterator(outDir, ec))
         if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "panel_sample") &&
             !kept.count(entry.path().filename().string()))
@@ -211,7 +238,7 @@ static void removeStaleFrames(const fs::path& outDir, const std::vector<std::str
     std::size_t removed = 0;
     for (const fs::path& p : stale) removed += fs::remove(p, ec) ? 1 : 0;
     if (removed > 0)
-        std::fprintf(stderr, "note: removed %zu snapshot or panel file(s) of an earlier run from %s (first: %s)\n",
+        std::fprintf(stderr, "note: removed %zu snapshot, panel or trajectory file(s) of an earlier run from %s (first: %s)\n",
                      removed, outDir.string().c_str(), stale.front().filename().string().c_str());
 }
 
@@ -346,10 +373,12 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         for (const std::string name : {experiment.outputs.resultsFile, experiment.outputs.resultsFile + ".journal",
                                        std::string("report.md")})
             refuseNonRegularOutput((fs::path(outDir) / name).string());
-        const fs::path snapshots = fs::path(outDir) / "snapshots";
-        if (fs::is_symlink(snapshots) || (fs::exists(snapshots) && !fs::is_directory(snapshots)))
-            throw std::runtime_error(snapshots.string() + ": is a symbolic link or a file where the snapshots folder "
-                                                          "belongs (remove it, or choose another --out)");
+        for (const char* folder : {"snapshots", "trajectories"}) {
+            const fs::path at = fs::path(outDir) / folder;
+            if (fs::is_symlink(at) || (fs::exists(at) && !fs::is_directory(at)))
+                throw std::runtime_error(at.string() + ": is a symbolic link or a file where the " + folder +
+                                         " folder belongs (remove it, or choose another --out)");
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
@@ -366,11 +395,17 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         }
     }
     FrameCapture capture(experiment);
+    const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
+    // Trajectories are written as their samples run, into the staging
+    // folder, and move into place with the figures.
+    TrajectoryCapture trajectories(experiment, (staging / "trajectories").string(), args.provenance);
     RunOptions options;
-    // Frames stay in this process: Runner.cpp keeps the tasks that draw them here.
-    if (!capture.empty())
+    // Frames stay in this process: Runner.cpp keeps the tasks that draw or
+    // write them here.
+    if (!capture.empty() || !trajectories.empty())
         options.configureHooks = [&](int point, int sample, SampleHooks& hooks) {
             capture.configure(point, sample, hooks);
+            trajectories.configure(point, sample, hooks);
         };
     // No more threads than samples that can run at once (ranks share theirs out).
     options.jobs = session ? jobs : std::max(1, concurrentTasks(experiment, jobs));
@@ -384,7 +419,6 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
                      experiment.name.c_str(), experiment.pointCount(), experiment.run.samples,
                      experiment.run.duration, options.jobs);
     const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
-    const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
     // Every finished sample goes to the journal at once (fsync), so a killed
     // run loses only the samples in flight; --resume reads them back.
     std::unique_ptr<SampleJournal> journal;
@@ -418,6 +452,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 #endif
     std::string partial;
     try {
+        if (!trajectories.empty()) fs::create_directories(staging / "trajectories");
         ExperimentResult result = runExperiment(experiment, options);
         result.provenance = args.provenance;
 #ifdef HOPPERLAB_WITH_MPI
@@ -437,6 +472,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
             // replace an earlier run's, and no journal holds failures to resume.
             printSummaryTable(stdout, experiment, result);
             journal->remove();
+            fs::remove_all(staging);
             std::fprintf(stderr, "error: every sample failed: %s; nothing written to %s\n", failure.c_str(),
                          outDir.c_str());
 #ifdef HOPPERLAB_WITH_MPI
@@ -446,20 +482,24 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         }
         partial = writeResultsPartial(resultsPath, experiment, result);
         printSummaryTable(stdout, experiment, result);
+        const std::vector<std::string> trajectoryFiles = trajectories.finish();
         std::vector<std::string> figures;
         if (experiment.outputs.wantsFigures()) {
-            fs::remove_all(staging);
             fs::create_directories(staging);
             figures = writeSnapshotFigures(experiment, capture, staging.string());
             if (!experiment.outputs.plots.empty())
                 for (const std::string& name : writePlots(readResults(partial), staging.string()))
                     figures.push_back(name);
+        }
+        if (fs::exists(staging)) {
             moveFigures(staging, outDir);
             fs::remove_all(staging);
         }
         commitResults(partial, resultsPath);
         journal->remove();  // the results file now holds every sample
-        removeStaleFrames(outDir, figures);
+        std::vector<std::string> outputs = figures;
+        outputs.insert(outputs.end(), trajectoryFiles.begin(), trajectoryFiles.end());
+        removeStaleFrames(outDir, outputs);
         std::printf("results: %s\n", resultsPath.c_str());
         // The headline numbers beside the results, from the file just written.
         const StoredResults written = readResults(resultsPath);
@@ -474,6 +514,8 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
                              experiment.pointLabel(c.point).c_str(), c.difference, c.stderror, c.secondHalf,
                              c.firstHalf);
         for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
+        for (const std::string& name : trajectoryFiles)
+            std::printf("trajectory: %s\n", (fs::path(outDir) / name).string().c_str());
     } catch (const std::exception& e) {
         std::error_code ignored;
         fs::remove_all(staging, ignored);

@@ -124,13 +124,13 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
     ProgressLine progress(points, samples, double(points) * samples * e.run.duration);
     if (options.progress) progress.start();
 
-    // Tasks that draw frames run here (their frames stay in this process);
+    // Tasks with frame hooks (figures, trajectories) run here: their frames stay in this process;
     // the rest may also go to other processes through options.remote.
     std::vector<int> localOnly, shared;
     for (int task = 0; task < points * samples; ++task) {
         SampleHooks probe;
         if (options.configureHooks) options.configureHooks(task / samples, task % samples, probe);
-        (probe.frameTimes.empty() ? shared : localOnly).push_back(task);
+        (probe.frames.empty() ? shared : localOnly).push_back(task);
     }
     std::atomic<std::size_t> nextLocal{0}, nextShared{0};
     std::atomic<bool> stop{false};

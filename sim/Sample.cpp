@@ -41,11 +41,16 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
     const long long totalSteps = stepsFor(run.duration, result.dt);
     const long long warmupSteps = stepsFor(run.warmup, result.dt);
     const std::vector<long long> bandSteps = bandSnapshotSteps(run, result.dt);
-    std::vector<long long> frameSteps;
-    for (double t : hooks.frameTimes) frameSteps.push_back(stepsFor(t, result.dt));
-    std::sort(frameSteps.begin(), frameSteps.end());
+    // Each frame hook's steps in order, and the next one due.
+    std::vector<std::vector<long long>> frameSteps;
+    for (const FrameHook& hook : hooks.frames) {
+        std::vector<long long>& steps = frameSteps.emplace_back();
+        for (double t : hook.times) steps.push_back(stepsFor(t, result.dt));
+        std::sort(steps.begin(), steps.end());
+    }
+    std::vector<std::size_t> nextFrame(hooks.frames.size(), 0);
 
-    std::size_t nextBand = 0, nextFrame = 0;
+    std::size_t nextBand = 0;
     long long nextSecond = 1;
     long long refillsAtWarmup = 0, lastProgress = 0;
     auto observe = [&](long long step) {
@@ -61,10 +66,11 @@ SampleResult runSample(const SceneDef& scene, const RunDef& run, std::uint64_t s
             result.refillsAtSnapshot.push_back(world.refills());
             ++nextBand;
         }
-        while (nextFrame < frameSteps.size() && frameSteps[nextFrame] == step) {
-            if (hooks.onFrame) hooks.onFrame(world, hopper);
-            ++nextFrame;
-        }
+        for (std::size_t h = 0; h < hooks.frames.size(); ++h)
+            while (nextFrame[h] < frameSteps[h].size() && frameSteps[h][nextFrame[h]] == step) {
+                if (hooks.frames[h].onFrame) hooks.frames[h].onFrame(world, hopper);
+                ++nextFrame[h];
+            }
     };
     const EnergyGuard energyGuard(world);
     auto guardsTrip = [&] {

@@ -29,11 +29,18 @@ struct SampleResult {
     double dt = 0.0;
 };
 
+// An observer of a running sample: called at each of `times` (s, simulated,
+// each rounded to its step) with the world as it is after that step.
+struct FrameHook {
+    std::vector<double> times;
+    std::function<void(const World&, const Hopper&)> onFrame;
+};
+
 // Optional hooks into a running sample; all may be left empty.
 struct SampleHooks {
-    // Called at each of `frameTimes` (s, simulated) with the world as it is.
-    std::vector<double> frameTimes;
-    std::function<void(const World&, const Hopper&)> onFrame;
+    // Each with its own times: the frames drawn as figures, the frames
+    // written as trajectories.
+    std::vector<FrameHook> frames;
     // Called every few thousand steps with the simulated seconds since the
     // last call, for progress reports.
     std::function<void(double simulatedSeconds)> onProgress;

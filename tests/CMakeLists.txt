@@ -53,6 +53,7 @@ add_executable(experiment_tests
   experiments/SteadinessTest.cpp
   experiments/ResultsLayoutTest.cpp
   experiments/MovieTest.cpp
+  experiments/TrajectoryTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp
   hardening/Launch.cpp)

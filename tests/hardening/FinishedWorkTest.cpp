@@ -130,7 +130,7 @@ TEST_F(FinishedWork, FramesOfAnEarlierRunAreRemovedAndSaidSo) {
     EXPECT_FALSE(fs::exists(out / "snapshots/point000_sample000_t0001.000.png"));
     EXPECT_TRUE(fs::exists(out / "snapshots/point000_sample000_t0002.000.png"));
     EXPECT_TRUE(fs::exists(out / "snapshots/notes.txt"));  // not a frame: left alone
-    EXPECT_NE(o.err.find("note: removed 1 snapshot or panel file(s) of an earlier run from " + out.string() +
+    EXPECT_NE(o.err.find("note: removed 1 snapshot, panel or trajectory file(s) of an earlier run from " + out.string() +
                          " (first: point000_sample000_t0001.000.png)"),
               std::string::npos)
         << o.err;

@@ -1,0 +1,34 @@
+#include "Trajectory.h"
+
+#include <cstdio>
+
+namespace hopperlab {
+
+TrajectoryFrame trajectoryFrameOf(const World& world) {
+    const Particles& p = world.particles();
+    TrajectoryFrame f;
+    f.step = world.steps();
+    f.time = world.time();
+    f.id.assign(p.id.begin(), p.id.end());
+    f.x = p.x;
+    f.y = p.y;
+    f.vx = p.vx;
+    f.vy = p.vy;
+    f.omega = p.omega;
+    f.radius = p.radius;
+    return f;
+}
+
+std::unique_ptr<TrajectoryWriter> openTrajectory(TrajectoryFormat format, const std::string& path,
+                                                 const TrajectoryHeader& header) {
+    return format == TrajectoryFormat::H5md ? openH5mdTrajectory(path, header) : openExtxyzTrajectory(path, header);
+}
+
+std::string trajectoryFileName(TrajectoryFormat format, int point, int sample) {
+    char name[64];
+    std::snprintf(name, sizeof name, "point%03d_sample%03d.%s", point, sample,
+                  format == TrajectoryFormat::H5md ? "h5" : "xyz");
+    return name;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,3 @@
+run: {duration: 10, warmup: 2}
+outputs:
+  trajectory: {samples: [0]}
