@@ -34,6 +34,7 @@ add_library(hopperlab_experiments STATIC
   Runner.cpp
   SceneParameters.cpp
   Statistics.cpp
+  StoredResults.cpp
   Steadiness.cpp
   Trajectory.cpp
   TrajectoryCost.cpp

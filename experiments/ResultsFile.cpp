@@ -221,8 +221,11 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
     }
 }
 
-void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
-    const hsize_t P = r.points.size(), S = hsize_t(e.run.samples), K = hsize_t(e.run.band.snapshots);
+// Everything but `complete`: the run's attributes, the axes, the stored
+// numbers (`stored`, built from `r` by storedResultsOf) and their analysis.
+void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const StoredResults& stored,
+              const ResultsAnalysis& analysis) {
+    const hsize_t P = r.points.size(), S = hsize_t(e.run.samples);
     stringAttribute(file, "experiment", resolvedYaml(e));
     stringAttribute(file, "experiment_source", e.sourceText);
     stringAttribute(file, "experiment_file", e.sourcePath);
@@ -240,8 +243,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
     stringAttribute(file, "Conventions", "CF-1.8");
 
     // The axes every dataset is attached to (netCDF-4 dimension scales).
-    std::vector<double> times;
-    for (hsize_t b = 0; b < K; ++b) times.push_back(bandSnapshotTime(e.run, int(b)));
+    const std::vector<double>& times = stored.snapshotTimes;
     const Dim point = indexScale(file, "/point", P, "the sweep point (0-based, as --point takes it)");
     const Dim sample = indexScale(file, "/sample", S, "the sample of a point (0-based, as --sample takes it)");
     const Dim snapshot = valueScale(file, "/snapshot", times, "s",
@@ -269,43 +271,31 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
             if (s.member >= 0) m += (m.empty() ? "" : ", ") + s.parameter;
         members.push_back(m);
     }
+    // What is not part of the stored results: labels, time steps, counts, cost.
     std::vector<std::string> labels;
-    std::vector<double> dt, aperture, clearAperture, apertureOverD, mean, stderror, valid, density, velocity, J;
-    std::vector<double> qs(P * S, NAN), wall(P * S, NAN), failed(P * S, 0.0);
-    std::vector<double> bandRho(P * S * K, NAN), bandV(P * S * K, NAN);
-    std::vector<long long> curve(P * S * K, -1);
-    std::vector<std::string> failure(P * S);
-    std::vector<std::uint64_t> seeds(P * S);
+    std::vector<double> dt, valid, wall(P * S, NAN);
     for (hsize_t k = 0; k < P; ++k) {
         const PointResult& p = r.points[k];
-        const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
         labels.push_back(p.label);
         dt.push_back(p.dt);
-        aperture.push_back(p.aperture);
-        clearAperture.push_back(p.clearAperture);
-        apertureOverD.push_back(p.aperture / p.scene.particles.diameter);
-        mean.push_back(s.flowrate.mean);
-        stderror.push_back(s.flowrate.stderror);
-        valid.push_back(s.flowrate.count);
-        density.push_back(s.bandDensity);
-        velocity.push_back(s.bandVelocity);
-        J.push_back(s.hydrodynamicFlowrate);
-        for (hsize_t j = 0; j < S; ++j) {
-            const SampleResult& sr = p.samples[j];
-            wall[k * S + j] = sr.wallSeconds;
-            failed[k * S + j] = sr.failed ? 1.0 : 0.0;
-            failure[k * S + j] = sr.failure;
-            seeds[k * S + j] = e.seedOf(int(k), int(j));
-            if (sr.failed) continue;
-            qs[k * S + j] = sr.flowrate;
-            for (hsize_t b = 0; b < K && b < sr.bandDensity.size(); ++b) {
-                bandRho[(k * S + j) * K + b] = sr.bandDensity[b];
-                bandV[(k * S + j) * K + b] = sr.bandVelocity[b];
-            }
-            for (hsize_t b = 0; b < K && b < sr.refillsAtSnapshot.size(); ++b)
-                curve[(k * S + j) * K + b] = sr.refillsAtSnapshot[b];
-        }
+        valid.push_back(summarize(p.samples, p.scene.hopper.neckWidth).flowrate.count);
+        for (hsize_t j = 0; j < S; ++j) wall[k * S + j] = p.samples[j].wallSeconds;
     }
+    const std::vector<double>& aperture = stored.aperture;
+    const std::vector<double>& clearAperture = stored.clearAperture;
+    const std::vector<double>& apertureOverD = stored.apertureOverD;
+    const std::vector<double>& qs = stored.flowrateSamples;
+    const std::vector<double>& mean = stored.flowrateMean;
+    const std::vector<double>& stderror = stored.flowrateStderr;
+    const std::vector<double>& bandRho = stored.bandDensity;
+    const std::vector<double>& bandV = stored.bandVelocity;
+    const std::vector<long long>& curve = stored.refillsAtSnapshot;
+    const std::vector<double>& density = stored.bandDensityMean;
+    const std::vector<double>& velocity = stored.bandVelocityMean;
+    const std::vector<double>& J = stored.hydrodynamicFlowrate;
+    const std::vector<int>& failed = stored.failed;
+    const std::vector<std::string>& failure = stored.failure;
+    const std::vector<std::uint64_t>& seeds = stored.seeds;
     strings(file, "/points/label", {point}, labels, "the swept values of each point");
     strings(file, "/points/member", {point}, members,
             "the parameter of the union member each point belongs to (several: comma-separated; empty without union)");
@@ -336,30 +326,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r) {
                      "the sample's random seed (initial placement and refills); 'hopperlab run FILE --point P "
                      "--sample S' reruns sample S of point P alone with it");
 
-    // The analysis of exactly what readResults will give back: the stored
-    // experiment (parsed from its resolved YAML) and the numbers written.
-    StoredResults stored;
-    try {
-        stored.experiment = parseExperiment(resolvedYaml(e), e.sourcePath + " (experiment)");
-    } catch (const InputError& ex) {
-        throw std::runtime_error(std::string("the resolved experiment does not load: ") + ex.what());
-    }
-    stored.points = int(P);
-    stored.samples = int(S);
-    stored.snapshots = int(K);
-    stored.flowrateMean = mean;
-    stored.flowrateStderr = stderror;
-    stored.flowrateSamples = qs;
-    stored.apertureOverD = apertureOverD;
-    stored.bandDensity = bandRho;
-    stored.bandVelocity = bandV;
-    stored.bandDensityMean = density;
-    stored.bandVelocityMean = velocity;
-    stored.hydrodynamicFlowrate = J;
-    stored.failed.assign(failed.begin(), failed.end());
-    stored.snapshotTimes = times;
-    stored.refillsAtSnapshot = curve;
-    writeAnalysisGroup(file, analyzeResults(stored));
+    writeAnalysisGroup(file, analysis);
 }
 
 std::vector<double> readDoubles(hid_t file, const std::string& path, const std::string& fileName,
@@ -521,9 +488,10 @@ std::string hdf5::writePartialFile(const std::string& path, const std::function<
     return partial;
 }
 
-std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r) {
+std::string writeResultsPartial(const std::string& path, const Experiment& e, const ExperimentResult& r,
+                                const StoredResults& stored, const ResultsAnalysis& analysis) {
     return writePartialFile(path, [&](hid_t file) {
-        writeAll(file, e, r);
+        writeAll(file, e, r, stored, analysis);
         integerAttribute(file, "complete", 1);
     });
 }
@@ -543,7 +511,8 @@ void commitResults(const std::string& partial, const std::string& path) {
 }
 
 void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
-    commitResults(writeResultsPartial(path, e, r), path);
+    const StoredResults stored = storedResultsOf(e, r);
+    commitResults(writeResultsPartial(path, e, r, stored, analyzeResults(stored)), path);
 }
 
 void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {

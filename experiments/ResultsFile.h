@@ -22,9 +22,12 @@ void writeResults(const std::string& path, const Experiment& experiment,
 // must not replace an earlier file if they fail: the complete file, synced
 // to disk, under `path + ".partial"` (returned; removed again on an error,
 // whose message names `path` and the system's reason, e.g. "No space left
-// on device"), then its rename into place.
+// on device"), then its rename into place. `stored` and `analysis` are
+// the run's own (storedResultsOf, analyzeResults), which its figures and
+// report use too: one summary and one analysis per run.
 std::string writeResultsPartial(const std::string& path, const Experiment& experiment,
-                                const ExperimentResult& result);
+                                const ExperimentResult& result, const StoredResults& stored,
+                                const ResultsAnalysis& analysis);
 void commitResults(const std::string& partial, const std::string& path);
 
 // Replaces /analysis in a complete results file (`hopperlab plot`): into a

@@ -480,7 +480,10 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 #endif
             return kExitFailure;
         }
-        partial = writeResultsPartial(resultsPath, experiment, result);
+        // One summary and one analysis serve the results file, the figures and the report.
+        const StoredResults stored = storedResultsOf(experiment, result);
+        const ResultsAnalysis analysis = analyzeResults(stored);
+        partial = writeResultsPartial(resultsPath, experiment, result, stored, analysis);
         printSummaryTable(stdout, experiment, result);
         const std::vector<std::string> trajectoryFiles = trajectories.finish();
         std::vector<std::string> figures;
@@ -488,7 +491,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
             fs::create_directories(staging);
             figures = writeSnapshotFigures(experiment, capture, staging.string());
             if (!experiment.outputs.plots.empty())
-                for (const std::string& name : writePlots(readResults(partial), staging.string()))
+                for (const std::string& name : writePlots(stored, analysis, staging.string()))
                     figures.push_back(name);
         }
         if (fs::exists(staging)) {
@@ -501,11 +504,9 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         outputs.insert(outputs.end(), trajectoryFiles.begin(), trajectoryFiles.end());
         removeStaleFrames(outDir, outputs);
         std::printf("results: %s\n", resultsPath.c_str());
-        // The headline numbers beside the results, from the file just written.
-        const StoredResults written = readResults(resultsPath);
-        const ResultsAnalysis analysis = analyzeResults(written);
+        // The headline numbers beside the results.
         std::printf("report: %s\n",
-                    (fs::path(outDir) / writeRunReport(written, analysis, figures, outDir)).string().c_str());
+                    (fs::path(outDir) / writeRunReport(stored, analysis, figures, outDir)).string().c_str());
         for (const SteadinessCheck& c : analysis.steadiness)
             if (c.drifts())
                 std::fprintf(stderr,

@@ -4,12 +4,16 @@
 #include <vector>
 
 #include "Experiment.h"
+#include "Runner.h"
 
 namespace hopperlab {
 
-// What the plots and `hopperlab export` need, as read back from results.h5:
-// the figures are always drawn from the file, so `hopperlab plot` redraws
-// exactly what `run` drew.
+// A run's measurements as results.h5 stores them: what the analysis, the
+// plots, report.md and `hopperlab export` work from. `run` builds it once in
+// memory (storedResultsOf) and writes the file, the figures and the report
+// from it; `plot` and `export` read it back (readResults, ResultsFile.h),
+// and ResultsRoundTrip.* checks that the two are the same, so `plot`
+// redraws exactly what `run` drew.
 struct StoredResults {
     Experiment experiment;  // parsed from the file's `experiment` attribute
     int points = 0, samples = 0, snapshots = 0;
@@ -28,5 +32,11 @@ struct StoredResults {
     std::vector<long long> refillsAtSnapshot;
     double neckWidth(int point) const { return experiment.sceneAt(point).hopper.neckWidth; }
 };
+
+// The stored form of a run's result: the experiment parsed back from its
+// resolved YAML, the per-point summaries (Statistics.h) and every sample's
+// numbers, NaN (or -1 for the discharge curve) where a sample failed.
+// Throws std::runtime_error if the resolved experiment does not load.
+StoredResults storedResultsOf(const Experiment& experiment, const ExperimentResult& result);
 
 }  // namespace hopperlab

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "Hopper.h"
 #include "Random.h"
+#include "ExperimentLoader.h"
 #include "ResultsFile.h"
 #include "Statistics.h"
 #include "TimeStep.h"
@@ -100,6 +102,49 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
         EXPECT_NEAR(r.bandVelocityMean[k], v, 1e-12 * std::fabs(v)) << k;
         EXPECT_NEAR(r.hydrodynamicFlowrate[k], rho * v * 2.0, 1e-12 * std::fabs(rho * v * 2.0)) << k;
     }
+}
+
+// `run` draws its figures and writes report.md from the results it holds
+// in memory (storedResultsOf), `plot` from the file: the two must agree
+// in every field, bit for bit, or `plot` would redraw something else.
+TEST(ResultsRoundTrip, TheFileReadBackIsTheRunsInMemoryResultsBitForBit) {
+    const fs::path dir = fs::temp_directory_path() / ("hopperlab-inmemory-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const Experiment e = testing::tinyExperiment();
+    const ExperimentResult result = madeUpResult(e);
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, e, result);
+    const StoredResults file = readResults(path);
+    fs::remove_all(dir);
+    const StoredResults memory = storedResultsOf(e, result);
+
+    EXPECT_EQ(resolvedYaml(file.experiment), resolvedYaml(memory.experiment));
+    EXPECT_EQ(file.points, memory.points);
+    EXPECT_EQ(file.samples, memory.samples);
+    EXPECT_EQ(file.snapshots, memory.snapshots);
+    auto expectSameDoubles = [](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+        ASSERT_EQ(a.size(), b.size()) << what;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << what << "[" << i << "]";
+    };
+    expectSameDoubles(file.flowrateMean, memory.flowrateMean, "flowrateMean");
+    expectSameDoubles(file.flowrateStderr, memory.flowrateStderr, "flowrateStderr");
+    expectSameDoubles(file.flowrateSamples, memory.flowrateSamples, "flowrateSamples");
+    expectSameDoubles(file.aperture, memory.aperture, "aperture");
+    expectSameDoubles(file.clearAperture, memory.clearAperture, "clearAperture");
+    expectSameDoubles(file.apertureOverD, memory.apertureOverD, "apertureOverD");
+    expectSameDoubles(file.bandDensity, memory.bandDensity, "bandDensity");
+    expectSameDoubles(file.bandVelocity, memory.bandVelocity, "bandVelocity");
+    expectSameDoubles(file.bandDensityMean, memory.bandDensityMean, "bandDensityMean");
+    expectSameDoubles(file.bandVelocityMean, memory.bandVelocityMean, "bandVelocityMean");
+    expectSameDoubles(file.hydrodynamicFlowrate, memory.hydrodynamicFlowrate, "hydrodynamicFlowrate");
+    expectSameDoubles(file.snapshotTimes, memory.snapshotTimes, "snapshotTimes");
+    EXPECT_EQ(file.failed, memory.failed);
+    EXPECT_EQ(file.failure, memory.failure);
+    EXPECT_EQ(file.seeds, memory.seeds);
+    EXPECT_EQ(file.refillsAtSnapshot, memory.refillsAtSnapshot);
+    // Failed samples and a NaN band velocity are in the made-up data, so the NaN paths are compared too.
+    EXPECT_NE(std::count(memory.failed.begin(), memory.failed.end(), 1), 0);
 }
 
 // J = <rho> <V> W: the product of the time (and sample) averages, rho over
