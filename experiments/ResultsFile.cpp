@@ -70,7 +70,7 @@ void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
                                "neighbours; the ends are never peaks), chosen from the same samples that measure it");
 }
 
-// /analysis: the fits and optima of analyzeResults (README, "Results
+// /analysis: the fits and optima of analyzeResults (experiments/README.md, "Results
 // file"), as tables: one row per fitted group, its swept values under
 // sweep/<parameter>.
 void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
@@ -238,7 +238,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const 
     numberAttribute(file, "wall_seconds", r.wallSeconds);
     provenanceAttributes(file, r.provenance);
     // 2: dimension scales, integer counts and flags, UTF-8 variable-length
-    // strings, /samples/seed and /samples/refills (README, "Results file").
+    // strings, /samples/seed and /samples/refills (experiments/README.md, "Results file").
     integerAttribute(file, "format_version", kResultsFormatVersion);
     stringAttribute(file, "Conventions", "CF-1.8");
 

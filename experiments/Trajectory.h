@@ -11,7 +11,7 @@
 namespace hopperlab {
 
 // Every disc of a running sample at one step, as a trajectory file stores
-// it (README.md, "Trajectories"). The engine renumbers its
+// it (experiments/README.md, "Trajectories"). The engine renumbers its
 // discs to keep neighbours close in memory, so the order changes from frame
 // to frame; `id` (the disc's index when it was placed) does not.
 struct TrajectoryFrame {

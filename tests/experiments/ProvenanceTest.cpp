@@ -14,7 +14,7 @@
 #include "TinyExperiment.h"
 
 // Provenance in results.h5 and the one-sample rerun `run FILE --point P
-// --sample S` (README, "Results file").
+// --sample S` (experiments/README.md, "Results file").
 namespace hopperlab {
 namespace {
 

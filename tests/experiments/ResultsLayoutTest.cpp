@@ -11,7 +11,7 @@
 #include "ResultsFile.h"
 #include "TinyExperiment.h"
 
-// results.h5 as netCDF-4 / xarray readers need it (README, "Results file"):
+// results.h5 as netCDF-4 / xarray readers need it (experiments/README.md, "Results file"):
 // every dimension of every dataset attached to a dimension scale, counts
 // and flags as integers, every text a variable-length UTF-8 string. Checked
 // with the HDF5 C API (H5DS*), so CI needs no Python.
