@@ -92,10 +92,15 @@ struct DrawCost {
     double bytes(const FigureCount& f) const { return f.files() * bytesPerFile + f.pixels * bytesPerPixel; }
 };
 // Slower and larger than any drawing here can be: a second per file and
-// 2 us per pixel (about 200 and 10-25 times what the renderer took on the
-// 2-core development machine, loaded, README "Hostile input"), and PNG stored
+// 2 us per pixel (about 2000 and 70 times what drawing and writing took on
+// the 2-core development machine, loaded, README "Hostile input"), and PNG stored
 // without compression (4 bytes of RGBA per pixel, a filter byte per row,
-// headers). A run that fits even at these needs no measurement.
+// headers). The writer stores a block that would not compress
+// (render/ScanlineDeflate.h), so a file is never more than its raw scanlines
+// (3 bytes a pixel when opaque, as every figure is; 4 with alpha), 5 bytes
+// per stored piece of up to 65535 of them, 12 per IDAT chunk (one per 256 KiB
+// or more) and 51 for signature, header, zlib framing and end. A run that
+// fits even at these needs no measurement.
 constexpr DrawCost kSlowestDraw{1.0, 2e-6, 4096.0, 4.01, {}, {}};
 // Measured with the real renderer (DrawCost.cpp): the first swept point's
 // starting discs, coloured by varied speeds as a flowing heap is, drawn as a

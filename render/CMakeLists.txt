@@ -9,6 +9,7 @@
 
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY NAMES OSMesa OSMesa16 REQUIRED)
 
@@ -33,13 +34,14 @@ add_library(hopperlab_render MODULE
   PlotLegend.cpp
   PlotRenderer.cpp
   Png.cpp
+  ScanlineDeflate.cpp
   Renderer.cpp
   ShapeShader.cpp
   SnapshotRenderer.cpp
 )
 target_include_directories(hopperlab_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OSMESA_INCLUDE_DIR})
 target_compile_definitions(hopperlab_render PRIVATE HOPPERLAB_ASSETS_DIR="${HOPPERLAB_ASSETS_DIR}")
-target_link_libraries(hopperlab_render PRIVATE hopperlab_render_ticks ${OSMESA_LIBRARY} Freetype::Freetype PNG::PNG
+target_link_libraries(hopperlab_render PRIVATE hopperlab_render_ticks ${OSMESA_LIBRARY} Freetype::Freetype PNG::PNG ZLIB::ZLIB
                       ${CMAKE_DL_LIBS})
 # Next to the hopperlab executable, where the loader looks first. Only the
 # entry point is exported; --no-undefined catches a missing library at link

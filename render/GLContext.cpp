@@ -38,7 +38,9 @@ bool GLContext::begin(int width, int height) {
         if (context_ == nullptr) throw RenderError("OSMesa could not create an offscreen GL 2.1 context");
         created = true;
     }
-    buffer_.assign(4 * static_cast<size_t>(width) * static_cast<size_t>(height), 0);
+    // Not cleared here: every image starts with a glClear of the whole buffer
+    // (Canvas), so a film's frames of one size reuse it as it is.
+    buffer_.resize(4 * static_cast<size_t>(width) * static_cast<size_t>(height));
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
         throw RenderError("OSMesa could not bind a " + std::to_string(width) + "x" +
                           std::to_string(height) + " buffer");
@@ -54,14 +56,18 @@ Image GLContext::readBack() {
     Image image;
     image.width = width_;
     image.height = height_;
-    image.rgba.resize(buffer_.size());
-    // OSMesa's row 0 is the bottom of the picture; PNG's is the top.
+    // One pass, row by row while the row is in cache, and no zero-filled
+    // buffer first: OSMesa's row 0 is the bottom of the picture, PNG's is the
+    // top; blending leaves the destination alpha below 1 in places, and the
+    // pictures are opaque.
+    image.rgba.reserve(buffer_.size());
     const size_t rowBytes = 4 * static_cast<size_t>(width_);
     for (int row = 0; row < height_; ++row) {
-        std::memcpy(&image.rgba[row * rowBytes], &buffer_[(height_ - 1 - row) * rowBytes], rowBytes);
+        const std::uint8_t* from = &buffer_[(height_ - 1 - row) * rowBytes];
+        image.rgba.insert(image.rgba.end(), from, from + rowBytes);
+        std::uint8_t* to = image.rgba.data() + row * rowBytes;
+        for (size_t i = 3; i < rowBytes; i += 4) to[i] = 255;
     }
-    // Blending leaves the destination alpha below 1 in places; the pictures are opaque.
-    for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
     return image;
 }
 

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)
 include(GoogleTest)
 
 if(NOT DEFINED HOPPERLAB_ASSETS_DIR)
@@ -20,7 +21,7 @@ add_executable(render_tests
   SnapshotPixelTest.cpp
   TicksTest.cpp
 )
-target_link_libraries(render_tests PRIVATE hopperlab_render_testdata hopperlab_render_ticks GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE hopperlab_render_testdata hopperlab_render_ticks ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   HOPPERLAB_GOLDEN_DIR="${HOPPERLAB_ASSETS_DIR}/golden"
   HOPPERLAB_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
