@@ -18,7 +18,7 @@
 # experiments/compare/run.sh and scaling.sh (Speed, the LAMMPS cross-check),
 # `hopperlab accuracy experiments/error_vs_runtime.yaml` (Accuracy and cost),
 # the study files of experiments/study/ (Reproduction record), and the
-# farm-bench commands quoted under Trajectories and the movie command.
+# timed runs (/usr/bin/time -v) quoted under Trajectories and the movie command.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
