@@ -8,6 +8,8 @@
 //   /particles/all/angular_velocity  value [F][N] (rad s-1, counter-clockwise)
 //   /particles/all/radius            value [F][N] (m)
 //   /particles/all/id                value [F][N]: the disc's identity across frames
+//   /particles/all/image             value [F][N][2]: periods crossed (x: always 0; y: net,
+//                                    so the unwrapped position is position + image * edges)
 //   /parameters            point, sample, seed, point_label, dt, experiment (YAML)
 //
 // Every element shares position's step and time (hard links, as H5MD
@@ -167,9 +169,12 @@ public:
         append(sets_[2].id, path_ + " angular_velocity", frames_, H5T_NATIVE_DOUBLE, f.omega.data());
         append(sets_[3].id, path_ + " radius", frames_, H5T_NATIVE_DOUBLE, f.radius.data());
         append(sets_[4].id, path_ + " id", frames_, H5T_NATIVE_INT64, f.id.data());
+        images_.assign(2 * n, 0);
+        for (std::size_t i = 0; i < n; ++i) images_[2 * i + 1] = f.image[i];
+        append(sets_[5].id, path_ + " image", frames_, H5T_NATIVE_INT32, images_.data());
         const long long step = f.step;
-        append(sets_[5].id, path_ + " step", frames_, H5T_NATIVE_LLONG, &step);
-        append(sets_[6].id, path_ + " time", frames_, H5T_NATIVE_DOUBLE, &f.time);
+        append(sets_[6].id, path_ + " step", frames_, H5T_NATIVE_LLONG, &step);
+        append(sets_[7].id, path_ + " time", frames_, H5T_NATIVE_DOUBLE, &f.time);
         ++frames_;
     }
 
@@ -212,7 +217,8 @@ private:
                                     {"velocity", H5T_IEEE_F64LE, {n, 2}, "m s-1"},
                                     {"angular_velocity", H5T_IEEE_F64LE, {n}, "rad s-1"},
                                     {"radius", H5T_IEEE_F64LE, {n}, "m"},
-                                    {"id", H5T_STD_I64LE, {n}, nullptr}};
+                                    {"id", H5T_STD_I64LE, {n}, nullptr},
+                                    {"image", H5T_STD_I32LE, {n, 2}, nullptr}};
         for (const Element& e : elements) {
             const std::string base = std::string("particles/all/") + e.name;
             Handle value = growing(file, base + "/value", e.type, e.frame);
@@ -236,10 +242,11 @@ private:
 
     std::string path_;
     std::optional<Handle> file_;
-    std::vector<Handle> sets_;  // position, velocity, angular_velocity, radius, id, step, time
+    std::vector<Handle> sets_;  // position, velocity, angular_velocity, radius, id, image, step, time
     std::size_t particles_ = 0;
     hsize_t frames_ = 0;
     std::vector<double> pairs_;
+    std::vector<std::int32_t> images_;
 };
 
 }  // namespace

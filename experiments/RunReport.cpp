@@ -13,6 +13,8 @@
 #include "FrameCapture.h"
 #include "OutputFiles.h"
 #include "SceneParameters.h"
+#include "Trajectory.h"
+#include "ExperimentLoader.h"
 
 namespace hopperlab {
 
@@ -219,6 +221,25 @@ void writeFigures(std::ostream& md, const Experiment& e, const std::vector<std::
     }
 }
 
+// The trajectory files of outputs.trajectory that are in the folder (run
+// writes them before the report; plot finds the run's), one line each.
+void writeTrajectories(std::ostream& md, const Experiment& e, const std::string& outDir) {
+    const auto& t = e.outputs.trajectory;
+    if (!t) return;
+    std::vector<std::pair<std::string, std::string>> found;  // file, point label
+    for (const auto& [point, sample] : t->tasks(e.pointCount())) {
+        const int namedPoint = e.replayOf ? e.replayOf->point : point;
+        const int namedSample = e.replayOf ? e.replayOf->sample : sample;
+        const std::string file = "trajectories/" + trajectoryFileName(t->format, namedPoint, namedSample);
+        if (fs::exists(fs::path(outDir) / file))
+            found.emplace_back(file, e.pointLabel(point) + ", sample " + std::to_string(namedSample));
+    }
+    if (found.empty()) return;
+    md << "\n## Trajectories\n\n" << found.size() << " file(s), " << trajectoryFormatName(t->format)
+       << ", every disc every " << format("%g", t->every) << " s (experiments/README.md, \"Trajectories\"):\n\n";
+    for (const auto& [file, label] : found) md << "- [" << label << "](" << file << ")\n";
+}
+
 }  // namespace
 
 std::string writeRunReport(const StoredResults& r, const std::vector<std::string>& figures, const std::string& outDir) {
@@ -249,6 +270,7 @@ std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, con
     writeZones(md, a.zones);
     writeCriticalDensity(md, a.velocityDensity);
     writeFigures(md, e, figures, outDir);
+    writeTrajectories(md, e, outDir);
     md << "\n## Flowrate per point\n\n| point | A/d | Q (1/s) | J = rho V W (1/s) | rho (1/m^2) | V (m/s) |\n"
           "|---|---|---|---|---|---|\n";
     for (int k = 0; k < r.points; ++k) {

@@ -16,6 +16,7 @@ TrajectoryFrame trajectoryFrameOf(const World& world) {
     f.vy = p.vy;
     f.omega = p.omega;
     f.radius = p.radius;
+    for (double w : world.wraps()) f.image.push_back(std::int32_t(w));
     return f;
 }
 

@@ -22,6 +22,8 @@ struct TrajectoryFrame {
     std::vector<double> vx, vy;  // m/s
     std::vector<double> omega;   // rad/s, counter-clockwise
     std::vector<double> radius;  // m
+    // Periods of Ly crossed in y, net: the unwrapped height is y + image Ly.
+    std::vector<std::int32_t> image;
     std::size_t size() const { return id.size(); }
 };
 

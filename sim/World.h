@@ -81,6 +81,10 @@ public:
     double time() const { return double(steps_) * def_.dt; }
     long long steps() const { return steps_; }
 
+    // Per disc, in the engine's order: the net periods its centre has crossed
+    // in y (a refill through y = 0 counts -1), so its unwrapped height is
+    // y + wraps * Ly (H5MD's `image`).
+    const std::vector<double>& wraps() const { return wraps_; }
     // Net number of downward crossings of y = 0 (each one a refill); an
     // upward crossing of y = Ly counts -1, so this is the net flux.
     long long refills() const { return refills_; }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,16 +28,17 @@ namespace {
 namespace fs = std::filesystem;
 
 // 1000 discs (the engine renumbers them from 1000 on, World.h), frames
-// every 0.2 s of a 0.6 s sample: 4 frames, the first at the placement, the
-// later ones after the discs were renumbered.
+// every second of a 3 s sample: 4 frames, the first at the placement, the
+// later ones after the discs were renumbered, the last after the first
+// discs have left through y = 0 and come back at the top (their image).
 Experiment trajectoryExperiment(const char* format) {
     const std::string yaml = std::string(R"(
 name: trajectory
 scene:
   particles: {count: 1000}
-run: {duration: 0.6, warmup: 0.2, samples: 2, seed: 11, band: {snapshots: 5}}
+run: {duration: 3, warmup: 1, samples: 2, seed: 11, band: {snapshots: 5}}
 outputs:
-  trajectory: {every: 0.2, samples: [1], format: )") + format + "}\n";
+  trajectory: {every: 1, samples: [1], format: )") + format + "}\n";
     return parseExperiment(yaml, "trajectory.yaml");
 }
 
@@ -64,6 +66,7 @@ struct ReadFrame {
     double time = 0.0;
     std::vector<long long> id;
     std::vector<double> x, y, vx, vy, omega, radius;
+    std::vector<long long> imageY;  // H5MD only: periods crossed in y
 };
 
 // The oracle: sample 1 of point 0 stepped here, frame by frame, compared
@@ -77,7 +80,7 @@ void expectFramesAreTheEngineState(const Experiment& e, const std::vector<ReadFr
     bool renumbered = false;
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const ReadFrame& f = frames[k];
-        const long long step = stepsFor(0.2 * double(k), dt);
+        const long long step = stepsFor(1.0 * double(k), dt);
         ASSERT_EQ(f.step, step) << "frame " << k;
         EXPECT_DOUBLE_EQ(f.time, double(step) * dt);
         while (world.steps() < step) world.step();
@@ -96,6 +99,7 @@ void expectFramesAreTheEngineState(const Experiment& e, const std::vector<ReadFr
             EXPECT_EQ(f.vy[j], p.vy[i]);
             EXPECT_EQ(f.omega[j], p.omega[i]);
             EXPECT_EQ(f.radius[j], p.radius[i]);
+            if (!f.imageY.empty()) EXPECT_EQ(double(f.imageY[j]), world.wraps()[std::size_t(i)]);
         }
     }
     // Otherwise the ids would not have been put to the test.
@@ -187,7 +191,7 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
     EXPECT_EQ(edges, (std::vector<double>{e.scene.hopper.boxWidth, e.scene.hopper.boxHeight}));
 
     // Every element's step and time are position's (hard links).
-    for (const char* element : {"velocity", "angular_velocity", "radius", "id"})
+    for (const char* element : {"velocity", "angular_velocity", "radius", "id", "image"})
         EXPECT_EQ(readIntegers(file, (std::string("particles/all/") + element + "/step").c_str()),
                   readIntegers(file, "particles/all/position/step"))
             << element;
@@ -201,6 +205,8 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
     const std::vector<double> radius = readDoubles(file, "particles/all/radius/value", dims);
     const std::vector<double> time = readDoubles(file, "particles/all/position/time", dims);
     const std::vector<long long> id = readIntegers(file, "particles/all/id/value");
+    const std::vector<long long> image = readIntegers(file, "particles/all/image/value");
+    ASSERT_EQ(image.size(), 2 * F * N);
     const std::vector<long long> step = readIntegers(file, "particles/all/position/step");
     H5Fclose(file);
 
@@ -218,8 +224,13 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
             f.vy.push_back(velocity[2 * at + 1]);
             f.omega.push_back(omega[at]);
             f.radius.push_back(radius[at]);
+            EXPECT_EQ(image[2 * at], 0);  // x is not periodic
+            f.imageY.push_back(image[2 * at + 1]);
         }
     }
+    // Discs have crossed y = 0 by the last frame, so the images are put to the test.
+    EXPECT_NE(std::count(frames.back().imageY.begin(), frames.back().imageY.end(), 0LL),
+              (std::ptrdiff_t)frames.back().imageY.size());
     expectFramesAreTheEngineState(e, frames);
 }
 
@@ -269,7 +280,7 @@ TEST(Trajectory, ExtendedXyzFramesAreTheEngineStateIdsIncluded) {
 
 TEST(Trajectory, CountAndMeasuredCostFollowTheOutputs) {
     Experiment e = trajectoryExperiment("h5md");
-    // One file (point 0, sample 1), frames at 0, 0.2, 0.4, 0.6 s of 1000 discs.
+    // One file (point 0, sample 1), frames at 0, 1, 2, 3 s of 1000 discs.
     TrajectoryCount c = countTrajectories(e);
     EXPECT_EQ(c.files, 1.0);
     EXPECT_EQ(c.frames, 4.0);
@@ -337,6 +348,10 @@ TEST(Trajectory, RunWritesThemBesideTheResultsAndReplacesAnEarlierRunsSet) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(out) / "trajectories/point000_sample001.h5"));
     for (const auto& entry : fs::directory_iterator(out))
         EXPECT_EQ(entry.path().filename().string().rfind(".hopperlab-staging", 0), std::string::npos) << entry.path();
+    // report.md links them.
+    const std::string report = testing::readFile((fs::path(out) / "report.md").string());
+    EXPECT_NE(report.find("## Trajectories"), std::string::npos) << report;
+    EXPECT_NE(report.find("(trajectories/point000_sample001.h5)"), std::string::npos) << report;
 
     writeYaml("[1]");
     r = testing::runHopperlab({"run", yaml.string(), "--out", out, "--quiet", "--jobs", "2"});
