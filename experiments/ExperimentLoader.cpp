@@ -95,6 +95,11 @@ void checkText(const std::string& text, const std::string& file) {
             }
             i += std::size_t(extra);
             c = 'a';  // a letter as far as YAML is concerned
+        } else if (c == '\r' && at(i + 1) != '\n') {
+            // A carriage return alone is a line break to yaml-cpp but not to
+            // this scan (it would miss a ',' outside [...] on the next line,
+            // on which yaml-cpp 0.7 loops forever: " : \r[\n," hangs it).
+            fail(line, column, "a carriage return without a line feed; experiment files use LF or CRLF line endings");
         } else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
             char code[16];
             std::snprintf(code, sizeof code, "U+%04X", c);
