@@ -228,11 +228,10 @@ void writeTrajectories(std::ostream& md, const Experiment& e, const std::string&
     if (!t) return;
     std::vector<std::pair<std::string, std::string>> found;  // file, point label
     for (const auto& [point, sample] : t->tasks(e.pointCount())) {
-        const int namedPoint = e.replayOf ? e.replayOf->point : point;
-        const int namedSample = e.replayOf ? e.replayOf->sample : sample;
-        const std::string file = "trajectories/" + trajectoryFileName(t->format, namedPoint, namedSample);
+        const std::string file = trajectoryPath(e, point, sample);
         if (fs::exists(fs::path(outDir) / file))
-            found.emplace_back(file, e.pointLabel(point) + ", sample " + std::to_string(namedSample));
+            found.emplace_back(file, e.pointLabel(point) + ", sample " +
+                                         std::to_string(trajectoryNameOf(e, point, sample).sample));
     }
     if (found.empty()) return;
     md << "\n## Trajectories\n\n" << found.size() << " file(s), " << trajectoryFormatName(t->format)

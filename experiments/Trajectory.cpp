@@ -32,4 +32,13 @@ std::string trajectoryFileName(TrajectoryFormat format, int point, int sample) {
     return name;
 }
 
+SampleOrigin trajectoryNameOf(const Experiment& e, int point, int sample) {
+    return e.replayOf ? *e.replayOf : SampleOrigin{point, sample};
+}
+
+std::string trajectoryPath(const Experiment& e, int point, int sample) {
+    const SampleOrigin name = trajectoryNameOf(e, point, sample);
+    return "trajectories/" + trajectoryFileName(e.outputs.trajectory->format, name.point, name.sample);
+}
+
 }  // namespace hopperlab

@@ -64,5 +64,10 @@ std::unique_ptr<TrajectoryWriter> openExtxyzTrajectory(const std::string& path, 
 
 // "point003_sample001.h5" / ".xyz": the file of one sample in trajectories/.
 std::string trajectoryFileName(TrajectoryFormat format, int point, int sample);
+// The sample task (point, sample) of `experiment` writes its trajectory as:
+// itself, or for a replay (`run --point P --sample S`) the replayed sample.
+SampleOrigin trajectoryNameOf(const Experiment& experiment, int point, int sample);
+// "trajectories/<name>": that task's file, relative to the output folder.
+std::string trajectoryPath(const Experiment& experiment, int point, int sample);
 
 }  // namespace hopperlab

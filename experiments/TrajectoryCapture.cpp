@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
+namespace fs = std::filesystem;
+
 #include "ExperimentLoader.h"
 #include "TimeStep.h"
 
@@ -22,9 +24,8 @@ void TrajectoryCapture::configure(int point, int sample, SampleHooks& hooks) {
     const Experiment& e = experiment_;
     const TrajectoryFormat format = e.outputs.trajectory->format;
     // A replay writes its one sample under the replayed sample's name.
-    const int namedPoint = e.replayOf ? e.replayOf->point : point;
-    const int namedSample = e.replayOf ? e.replayOf->sample : sample;
-    const std::string name = trajectoryFileName(format, namedPoint, namedSample);
+    const SampleOrigin named = trajectoryNameOf(e, point, sample);
+    const std::string path = trajectoryPath(e, point, sample);
     const std::size_t frames = it->second.size();
 
     TrajectoryHeader header;
@@ -33,8 +34,8 @@ void TrajectoryCapture::configure(int point, int sample, SampleHooks& hooks) {
     header.boxWidth = scene.hopper.boxWidth;
     header.boxHeight = scene.hopper.boxHeight;
     header.largestDiameter = scene.particles.diameter * (1.0 + scene.particles.polydispersity);
-    header.point = namedPoint;
-    header.sample = namedSample;
+    header.point = named.point;
+    header.sample = named.sample;
     header.seed = e.seedOf(point, sample);
     header.pointLabel = e.pointLabel(point);
     header.dt = resolveTimeStep(scene, e.run);
@@ -44,7 +45,7 @@ void TrajectoryCapture::configure(int point, int sample, SampleHooks& hooks) {
     hook.times = it->second;
     // Shared by the hook's calls: how many frames this sample has written.
     auto count = std::make_shared<std::size_t>(0);
-    hook.onFrame = [this, point, sample, name, header, frames, format, count](const World& world, const Hopper&) {
+    hook.onFrame = [this, point, sample, path, header, frames, format, count](const World& world, const Hopper&) {
         const std::pair<int, int> key{point, sample};
         TrajectoryWriter* writer = nullptr;
         {
@@ -52,11 +53,12 @@ void TrajectoryCapture::configure(int point, int sample, SampleHooks& hooks) {
             if (firstError_) return;  // the run fails at finish(); no point going on
             auto found = open_.find(key);
             if (found == open_.end()) {
-                const std::string path = folder_ + "/" + name;
+                // trajectories/<name> in the folder that stands for the output folder.
+                const std::string file = folder_ + "/" + fs::path(path).filename().string();
                 // A resumed or repeated task starts its file again.
-                ::unlink(path.c_str());
+                ::unlink(file.c_str());
                 try {
-                    found = open_.emplace(key, openTrajectory(format, path, header)).first;
+                    found = open_.emplace(key, openTrajectory(format, file, header)).first;
                 } catch (...) {
                     firstError_ = std::current_exception();
                     return;
@@ -70,7 +72,7 @@ void TrajectoryCapture::configure(int point, int sample, SampleHooks& hooks) {
                 writer->close();
                 std::lock_guard<std::mutex> lock(mutex_);
                 open_.erase(key);
-                written_.push_back("trajectories/" + name);
+                written_.push_back(path);
             }
         } catch (...) {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -84,9 +86,7 @@ std::vector<std::string> TrajectoryCapture::finish() {
     for (auto& [key, writer] : open_) {
         try {
             writer->close();
-            const int point = experiment_.replayOf ? experiment_.replayOf->point : key.first;
-            const int sample = experiment_.replayOf ? experiment_.replayOf->sample : key.second;
-            written_.push_back("trajectories/" + trajectoryFileName(experiment_.outputs.trajectory->format, point, sample));
+            written_.push_back(trajectoryPath(experiment_, key.first, key.second));
         } catch (...) {
             if (!firstError_) firstError_ = std::current_exception();
         }
