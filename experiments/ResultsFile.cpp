@@ -4,6 +4,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -17,7 +18,6 @@
 #include "ExperimentLoader.h"
 #include "Probes.h"
 #include "SceneParameters.h"
-#include "Statistics.h"
 
 namespace hopperlab {
 
@@ -278,7 +278,8 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const 
         const PointResult& p = r.points[k];
         labels.push_back(p.label);
         dt.push_back(p.dt);
-        valid.push_back(summarize(p.samples, p.scene.hopper.neckWidth).flowrate.count);
+        // Valid: the samples that did not fail (the flowrate's count in storedResultsOf).
+        valid.push_back(double(S - std::count(stored.failed.begin() + k * S, stored.failed.begin() + (k + 1) * S, 1)));
         for (hsize_t j = 0; j < S; ++j) wall[k * S + j] = p.samples[j].wallSeconds;
     }
     const std::vector<double>& aperture = stored.aperture;
