@@ -34,16 +34,19 @@ fs::path freshFolder(const std::string& name) {
     return folder;
 }
 
-TEST(Png, RoundTripKeepsEveryPixel) {
-    const fs::path path = freshFolder("png_round_trip") / "board.png";
-    const Image written = checkerboard();
+// Written, read back: the same size and every pixel the same.
+void expectRoundTrip(const Image& written, const fs::path& path) {
     std::string error;
     ASSERT_TRUE(renderApi().writePng(path.string(), written, &error)) << error;
     Image read;
     ASSERT_TRUE(renderApi().readPng(path.string(), &read, &error)) << error;
     EXPECT_EQ(read.width, written.width);
     EXPECT_EQ(read.height, written.height);
-    EXPECT_EQ(read.rgba, written.rgba);
+    EXPECT_TRUE(read.rgba == written.rgba) << path;
+}
+
+TEST(Png, RoundTripKeepsEveryPixel) {
+    expectRoundTrip(checkerboard(), freshFolder("png_round_trip") / "board.png");
 }
 
 // A drawing-like image: flat background, flat-coloured discs with soft
@@ -65,16 +68,6 @@ Image madeUp(int width, int height, bool translucent, unsigned seed) {
         }
     }
     return image;
-}
-
-void expectRoundTrip(const Image& written, const fs::path& path) {
-    std::string error;
-    ASSERT_TRUE(renderApi().writePng(path.string(), written, &error)) << error;
-    Image read;
-    ASSERT_TRUE(renderApi().readPng(path.string(), &read, &error)) << error;
-    EXPECT_EQ(read.width, written.width);
-    EXPECT_EQ(read.height, written.height);
-    EXPECT_TRUE(read.rgba == written.rgba) << path;
 }
 
 // The writer's own compression (render/ScanlineDeflate.h): copies from the
