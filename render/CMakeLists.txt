@@ -54,7 +54,7 @@ set_target_properties(hopperlab_render PROPERTIES
 target_link_options(hopperlab_render PRIVATE "LINKER:--no-undefined")
 
 add_library(hopperlab_render_loader STATIC RenderModule.cpp)
-target_include_directories(hopperlab_render_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hopperlab_render_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(hopperlab_render_loader PRIVATE
   HOPPERLAB_RENDER_MODULE_NAME="$<TARGET_FILE_NAME:hopperlab_render>"
   HOPPERLAB_RENDER_MODULE_BUILD_PATH="$<TARGET_FILE:hopperlab_render>")

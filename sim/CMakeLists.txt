@@ -13,7 +13,8 @@ add_library(hopperlab_sim STATIC
   SpatialOrder.cpp
   TimeStep.cpp
   World.cpp)
-target_include_directories(hopperlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# "sim/World.h" from outside the engine, bare names inside it.
+target_include_directories(hopperlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # `#pragma omp simd` on the integration loops (their max/min reductions do
 # not vectorize otherwise); no OpenMP runtime, no threads.
 target_compile_options(hopperlab_sim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)

@@ -100,3 +100,14 @@ target_compile_definitions(hardening_tests PRIVATE
   HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(hardening_tests hopperlab)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The layers of experiments/ link only downward (tests/layering/CheckLayers.cmake),
+# and the check refuses a tree whose runner includes a figure header, a bare
+# name and HDF5.
+add_test(NAME Layering.EveryIncludeGoesDown
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/CheckLayers.cmake)
+add_test(NAME Layering.ACheckOfAClimbingTreeFails
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/climbing
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/CheckLayers.cmake)
+set_tests_properties(Layering.ACheckOfAClimbingTreeFails PROPERTIES
+  PASS_REGULAR_EXPRESSION "Runner.cpp:2: includes figures/Plot.h, a header of figures/, which is above execution/.*Runner.cpp:3: includes \"Bare.h\" without its layer.*Runner.cpp:4: includes hdf5.h, but only experiments/results/ uses hdf5")

@@ -16,11 +16,11 @@
 #include <filesystem>
 #include <string>
 
-#include "ExperimentLoader.h"
-#include "Hopper.h"
-#include "Placement.h"
-#include "Random.h"
-#include "TimeStep.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Hopper.h"
+#include "sim/Placement.h"
+#include "sim/Random.h"
+#include "sim/TimeStep.h"
 
 using namespace hopperlab;
 

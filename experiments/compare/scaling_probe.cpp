@@ -23,11 +23,11 @@
 #include <cstring>
 #include <string>
 
-#include "ExperimentLoader.h"
-#include "Hopper.h"
-#include "Random.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Hopper.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 using namespace hopperlab;
 

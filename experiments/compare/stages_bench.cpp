@@ -24,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "ContactForces.h"
-#include "ExperimentLoader.h"
-#include "Hopper.h"
-#include "Random.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "sim/ContactForces.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Hopper.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 using namespace hopperlab;
 

@@ -2,9 +2,9 @@
 
 #include <set>
 
-#include "CostEstimate.h"
-#include "Random.h"
-#include "Sample.h"
+#include "execution/CostEstimate.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

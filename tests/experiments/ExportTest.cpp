@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "Export.h"
+#include "results/Export.h"
 #include "MadeUpResults.h"
-#include "Random.h"
-#include "ResultsFile.h"
+#include "sim/Random.h"
+#include "results/ResultsFile.h"
 #include "Launch.h"
 #include "TinyExperiment.h"
 

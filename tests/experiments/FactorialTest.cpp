@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "Factorial.h"
+#include "results/Factorial.h"
 
 namespace hopperlab {
 namespace {

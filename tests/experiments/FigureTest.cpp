@@ -3,9 +3,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "Analysis.h"
-#include "ExperimentLoader.h"
-#include "Figures.h"
+#include "results/Analysis.h"
+#include "experiment/ExperimentLoader.h"
+#include "figures/Figures.h"
 #include "GoldenImage.h"
 
 namespace hopperlab {

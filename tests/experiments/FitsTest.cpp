@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "Fits.h"
-#include "Random.h"
+#include "results/Fits.h"
+#include "sim/Random.h"
 
 namespace hopperlab {
 namespace {

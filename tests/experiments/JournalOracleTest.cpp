@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "SampleJournal.h"
+#include "execution/SampleJournal.h"
 
 // The journal checked against literal values, field by field, and its
 // layout against the documented one (SampleJournal.h), so that a field the

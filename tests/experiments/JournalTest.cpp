@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "Runner.h"
-#include "SampleJournal.h"
+#include "execution/Runner.h"
+#include "execution/SampleJournal.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 
 namespace hopperlab {
 namespace {

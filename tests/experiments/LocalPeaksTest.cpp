@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "LocalPeaks.h"
+#include "results/LocalPeaks.h"
 
 namespace hopperlab {
 namespace {

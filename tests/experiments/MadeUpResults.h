@@ -5,9 +5,9 @@
 // of the CSV export, no simulation involved.
 #include <cmath>
 
-#include "Hopper.h"
-#include "Runner.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "execution/Runner.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab::testing {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "AnimatedPng.h"
+#include "figures/AnimatedPng.h"
 #include "Launch.h"
 
 // `hopperlab movie`: a real snapshot series as an animated PNG, checked

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "ExperimentLoader.h"
-#include "Random.h"
-#include "SampleJournal.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Random.h"
+#include "execution/SampleJournal.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

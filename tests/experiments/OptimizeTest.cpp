@@ -12,8 +12,8 @@
 #include <set>
 #include <sstream>
 
-#include "Optimize.h"
-#include "Random.h"
+#include "studies/Optimize.h"
+#include "sim/Random.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <regex>
 
-#include "Provenance.h"
-#include "Random.h"
+#include "execution/Provenance.h"
+#include "sim/Random.h"
 #include "Launch.h"
 #include "TinyExperiment.h"
 

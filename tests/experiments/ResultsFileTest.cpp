@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "ResultsFile.h"
-#include "RunReport.h"
-#include "Statistics.h"
+#include "results/ResultsFile.h"
+#include "figures/RunReport.h"
+#include "results/Statistics.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "MadeUpResults.h"
-#include "ResultsFile.h"
+#include "results/ResultsFile.h"
 #include "TinyExperiment.h"
 
 // results.h5 as netCDF-4 / xarray readers need it (experiments/README.md, "Results file"):

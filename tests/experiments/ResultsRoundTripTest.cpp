@@ -5,12 +5,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "Hopper.h"
-#include "Random.h"
-#include "ExperimentLoader.h"
-#include "ResultsFile.h"
-#include "Statistics.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "sim/Random.h"
+#include "experiment/ExperimentLoader.h"
+#include "results/ResultsFile.h"
+#include "results/Statistics.h"
+#include "sim/TimeStep.h"
 #include "MadeUpResults.h"
 #include "TinyExperiment.h"
 

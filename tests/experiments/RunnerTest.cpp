@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "Runner.h"
-#include "Statistics.h"
+#include "execution/Runner.h"
+#include "results/Statistics.h"
 #include "TinyExperiment.h"
 
 namespace hopperlab {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "ExperimentLoader.h"
-#include "Hopper.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Hopper.h"
 
 // The scene options of the fidelity study in YAML: wall thickness, wall
 // friction, damping mass and refill, each readable, sweepable and written

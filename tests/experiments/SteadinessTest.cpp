@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "Probes.h"
-#include "Random.h"
-#include "Sample.h"
-#include "Steadiness.h"
+#include "sim/Probes.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "results/Steadiness.h"
 #include "TinyExperiment.h"
 
 // The discharge curve N(t) and the steadiness check built on it.

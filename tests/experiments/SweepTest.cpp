@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "ExperimentLoader.h"
-#include "Random.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Random.h"
 
 namespace hopperlab {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 
 namespace hopperlab::testing {
 

@@ -9,13 +9,13 @@
 #include <map>
 #include <sstream>
 
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 #include "Launch.h"
-#include "Hopper.h"
-#include "Runner.h"
-#include "TimeStep.h"
-#include "TrajectoryCapture.h"
-#include "TrajectoryCost.h"
+#include "sim/Hopper.h"
+#include "execution/Runner.h"
+#include "sim/TimeStep.h"
+#include "results/TrajectoryCapture.h"
+#include "results/TrajectoryCost.h"
 
 // outputs.trajectory (experiments/README.md, "Trajectories"): a frame
 // written is the engine's state at its step, disc by disc through the ids,

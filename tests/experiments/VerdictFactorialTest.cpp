@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ExperimentLoader.h"
-#include "Statistics.h"
-#include "VerdictFactorial.h"
+#include "experiment/ExperimentLoader.h"
+#include "results/Statistics.h"
+#include "results/VerdictFactorial.h"
 
 // The verdict factorial end to end on synthetic results with known effects:
 // scans whose best points are known, confirmations written by

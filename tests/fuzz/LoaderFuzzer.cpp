@@ -9,7 +9,7 @@
 #include <exception>
 #include <string>
 
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -10,10 +10,10 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 #include "Launch.h"
-#include "Runner.h"
-#include "SampleJournal.h"
+#include "execution/Runner.h"
+#include "execution/SampleJournal.h"
 
 namespace hopperlab::testing {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "ExperimentLoader.h"
+#include "experiment/ExperimentLoader.h"
 
 namespace hopperlab {
 namespace {

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "Hopper.h"
-#include "Probes.h"
-#include "Random.h"
-#include "Sample.h"
+#include "sim/Hopper.h"
+#include "sim/Probes.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
 
 // The velocity-density band at the neck (Probes.h) from hand-placed discs,
 // and the counted flowrate Q against the hydrodynamic J = rho V W of a

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "BinaryCollision.h"
-#include "ContactLaw.h"
+#include "sim/BinaryCollision.h"
+#include "sim/ContactLaw.h"
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

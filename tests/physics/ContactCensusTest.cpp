@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

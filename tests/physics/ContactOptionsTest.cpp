@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "BinaryCollision.h"
-#include "ContactLaw.h"
+#include "sim/BinaryCollision.h"
+#include "sim/ContactLaw.h"
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 // The scene options of the contact law that the published text leaves open:
 // a separate wall friction and the mass in the dashpot (sim/README.md,

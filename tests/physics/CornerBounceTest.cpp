@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "ContactLaw.h"
-#include "Hopper.h"
+#include "sim/ContactLaw.h"
+#include "sim/Hopper.h"
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "Hopper.h"
-#include "Random.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "Guards.h"
-#include "Hopper.h"
-#include "Random.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "sim/Guards.h"
+#include "sim/Hopper.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 // Stiff and extreme scenes (sim/README.md, "Time step"): each either runs correctly or
 // stops with a clear message, never writes blown-up numbers as data.

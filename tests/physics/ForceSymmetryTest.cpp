@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Hopper.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

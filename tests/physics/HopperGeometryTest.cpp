@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "Hopper.h"
+#include "sim/Hopper.h"
 
 namespace hopperlab {
 namespace {

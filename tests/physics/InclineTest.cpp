@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "BinaryCollision.h"
-#include "ContactLaw.h"
+#include "sim/BinaryCollision.h"
+#include "sim/ContactLaw.h"
 #include "TestWorlds.h"
 
 // Orders of accuracy on a smooth problem: a disc resting on a wall under

@@ -5,11 +5,11 @@
 #include <set>
 #include <utility>
 
-#include "Hopper.h"
-#include "NeighborList.h"
-#include "Random.h"
-#include "Sample.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "sim/NeighborList.h"
+#include "sim/Random.h"
+#include "sim/Sample.h"
+#include "sim/TimeStep.h"
 
 // The neighbour list against a brute force written here (not the one in
 // NeighborList.h), at a build and along a flowing sample.

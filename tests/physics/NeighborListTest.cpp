@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Hopper.h"
-#include "NeighborList.h"
-#include "Random.h"
+#include "sim/Hopper.h"
+#include "sim/NeighborList.h"
+#include "sim/Random.h"
 
 namespace hopperlab {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "Placement.h"
+#include "sim/Placement.h"
 
 namespace hopperlab {
 namespace {

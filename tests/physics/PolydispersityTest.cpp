@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "BinaryCollision.h"
-#include "ContactLaw.h"
-#include "Placement.h"
-#include "TimeStep.h"
+#include "sim/BinaryCollision.h"
+#include "sim/ContactLaw.h"
+#include "sim/Placement.h"
+#include "sim/TimeStep.h"
 
 // Polydisperse placement (diameters uniform in d (1 +- p), mass with area)
 // and the time step it implies (the lightest pair sets t_c).

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numeric>
 
-#include "Hopper.h"
-#include "Sample.h"
-#include "SpatialOrder.h"
-#include "TimeStep.h"
+#include "sim/Hopper.h"
+#include "sim/Sample.h"
+#include "sim/SpatialOrder.h"
+#include "sim/TimeStep.h"
 
 namespace hopperlab {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ContactLaw.h"
+#include "sim/ContactLaw.h"
 #include "TestWorlds.h"
 
 // The tangential (Cundall-Strack) spring at its Coulomb cap, by hand, and an

@@ -1,5 +1,5 @@
 #pragma once
-#include "World.h"
+#include "sim/World.h"
 
 namespace hopperlab::testing {
 

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "ContactLaw.h"
-#include "Hopper.h"
-#include "Placement.h"
+#include "sim/ContactLaw.h"
+#include "sim/Hopper.h"
+#include "sim/Placement.h"
 #include "TestWorlds.h"
-#include "TimeStep.h"
+#include "sim/TimeStep.h"
 
 // Walls with a thickness r_w (HopperDef::wallThickness): every wall is the
 // capsule of radius r_w around its core segment and every convex corner is

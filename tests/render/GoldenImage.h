@@ -16,7 +16,7 @@
 #include <string>
 
 #include "ImageCompare.h"
-#include "RenderApi.h"
+#include "render/RenderApi.h"
 
 namespace hopperlab::render::testing {
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "RenderApi.h"
+#include "render/RenderApi.h"
 
 namespace hopperlab::render::testing {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "RenderModule.h"
+#include "render/RenderModule.h"
 
 namespace hopperlab::render {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "RenderModule.h"
+#include "render/RenderModule.h"
 #include "SyntheticHopper.h"
 
 int main(int argc, char** argv) {

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "RenderApi.h"
-#include "RenderModule.h"
+#include "render/RenderApi.h"
+#include "render/RenderModule.h"
 
 namespace hopperlab::render::testing {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "RenderApi.h"
+#include "render/RenderApi.h"
 
 namespace hopperlab::render::testing {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "Ticks.h"
+#include "render/Ticks.h"
 
 namespace hopperlab::render {
 namespace {

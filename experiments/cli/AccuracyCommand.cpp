@@ -1,0 +1,55 @@
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "studies/Accuracy.h"
+#include "cli/AccuracyCommand.h"
+#include "cli/Commands.h"
+#include "experiment/ExperimentLoader.h"
+#include "figures/Figures.h"
+#include "execution/OutputLock.h"
+
+namespace hopperlab {
+
+namespace fs = std::filesystem;
+
+// Runs an experiment file's `accuracy:` study and writes its report.
+int accuracyCommand(const AccuracyCommandArgs& args) {
+    Experiment e;
+    std::string outDir;
+    try {
+        e = loadExperiment(args.experimentFile);
+        applyOverrides(e, {args.samples, args.duration});
+        if (!e.accuracy)
+            throw InputError(e.sourcePath, {}, "accuracy", "missing: this command needs an 'accuracy:' section");
+        outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
+        std::error_code ec;
+        fs::create_directories(outDir, ec);
+        if (ec) throw InputError(outDir, {}, "--out", "cannot create the output folder: " + ec.message());
+    } catch (const InputError& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    std::unique_ptr<OutputLock> lock;  // held to the end
+    try {
+        lock = std::make_unique<OutputLock>(outDir, "accuracy");
+    } catch (const std::exception& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    try {
+        renderer();  // fail before the study, not after
+        const AccuracyReport report = runAccuracyStudy(e, defaultJobs(args.jobs), !args.quiet);
+        for (const std::string& name : writeAccuracyReport(report, e, outDir))
+            std::printf("wrote %s\n", (fs::path(outDir) / name).string().c_str());
+        std::ifstream md(fs::path(outDir) / "accuracy.md");
+        std::printf("\n%s", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
+    } catch (const std::exception& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitFailure;
+    }
+    return kExitDone;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,168 @@
+#include <algorithm>
+#include <cstdio>
+
+#include "cli/Commands.h"
+#include "execution/CostEstimate.h"
+#include "experiment/ExperimentLoader.h"
+#include "sim/Hopper.h"
+#include "experiment/OutputNames.h"
+#include "execution/DurableFile.h"
+#include "sim/Placement.h"
+#include "sim/TimeStep.h"
+#include "results/TrajectoryCost.h"
+
+namespace hopperlab {
+
+int checkCommand(const CheckCommandArgs& args) {
+    Experiment e;
+    double budget = 0.0;
+    try {
+        e = loadExperiment(args.experimentFile);
+        applyOverrides(e, {args.samples, args.duration});
+        validateOutputNames(e);
+        budget = budgetHours(args.budgetHours);
+    } catch (const InputError& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
+    int labelWidth = 40;
+    for (int k = 0; k < e.pointCount(); ++k) labelWidth = std::max(labelWidth, int(e.pointLabel(k).size()));
+    // A is the nominal aperture (to the walls' core lines), A_clear the gap
+    // to their surface; they differ by the wall thickness.
+    std::printf("%-*s %8s %7s %11s %11s %11s %11s %9s\n", labelWidth, "point", "A (m)", "A/d", "A_clear (m)",
+                "t_c (s)", "dt (s)", "steps", "capacity");
+    for (int k = 0; k < e.pointCount(); ++k) {
+        const SceneDef s = e.sceneAt(k);
+        const Hopper hopper(s.hopper);
+        const double dt = resolveTimeStep(s, e.run);
+        std::printf("%-*s %8.4f %7.3f %11.4f %11.4g %11.4g %11lld %9d\n", labelWidth, e.pointLabel(k).c_str(),
+                    hopper.aperture(), hopper.aperture() / s.particles.diameter, hopper.clearAperture(),
+                    sceneCollisionTime(s),
+                    dt, stepsFor(e.run.duration, dt), placementCapacity(hopper, s.particles));
+    }
+    const double particleSteps = totalParticleSteps(e);
+    double calibrationWall = 0.0;
+    const double rate = calibrateRate(e, 2.0, calibrationWall);
+    const int jobs = defaultJobs(args.jobs);
+    const int workers = concurrentTasks(e, jobs);
+    const double seconds = particleSteps / rate / workers;
+    std::printf("\npoints: %d, samples per point: %d, particle-steps in all: %.3g\n", e.pointCount(),
+                e.run.samples, particleSteps);
+    std::printf("calibration: %.3g particle-steps/s on one thread (point 0, %.2f s wall)\n", rate,
+                calibrationWall);
+    std::printf("estimated cost: at least %.0f s wall on %d thread(s) (%.0f core-seconds); steady flow "
+                "costs up to ~1.6x the calibration\n",
+                seconds, workers, seconds * workers);
+
+    double measured = seconds;
+    if (args.probes > 0) {
+        std::printf("\nprobing: sample 0 of %d point(s), %g s each, on %d thread(s)...\n",
+                    int(probePoints(e.pointCount(), args.probes).size()), e.run.duration, jobs);
+        std::fflush(stdout);
+        const ProbeEstimate p = probeCost(e, args.probes, jobs);
+        const int width = labelWidth;
+        std::printf("%-*s %10s %12s %10s\n", width, "probe point", "wall (s)", "ns/p-step", "Q (1/s)");
+        for (const ProbeSample& s : p.probes) {
+            if (!s.failure.empty())
+                std::printf("%-*s failed: %s\n", width, e.pointLabel(s.point).c_str(), s.failure.c_str());
+            else
+                std::printf("%-*s %10.2f %12.2f %10.2f\n", width, e.pointLabel(s.point).c_str(), s.wallSeconds,
+                            1e9 * s.wallSeconds / s.particleSteps, s.flowrate);
+        }
+        if (p.coreSeconds > 0.0) {
+            measured = p.coreSeconds / workers;
+            std::printf("measured cost: %.3g +- %.2g ns per particle-step (the probes' wall over their particle-steps, standard error) "
+                        "-> %s +- %s on %d thread(s) (%.3g +- %.2g core-hours); the probes took %.0f s wall\n",
+                        p.nsPerParticleStep, p.nsError, formatDuration(measured).c_str(),
+                        formatDuration(p.coreSecondsError / workers).c_str(), workers, p.coreSeconds / 3600.0,
+                        p.coreSecondsError / 3600.0, p.wallSeconds);
+        } else {
+            std::printf("measured cost: none, every probe failed; the calibration floor above stands\n");
+        }
+    }
+
+    // Figures are drawn one at a time after the simulation: their time adds
+    // to the wall time, their PNGs to the disk. The cost is measured with
+    // the real renderer on a frame like the run's (about a second).
+    const FigureCount figures = countFigures(e);
+    double drawSeconds = 0.0, figureBytes = 0.0;
+    if (figures.files() > 0) {
+        try {
+            const DrawCost draw = measureDrawCost(e);
+            drawSeconds = draw.seconds(figures);
+            figureBytes = draw.bytes(figures);
+            std::printf("figures: %.0f frame(s) and panel(s), %.0f plot file(s), up to %d x %d px, %.3g megapixels in "
+                        "all: drawing and writing them takes about %s, one at a time after the simulation, and about "
+                        "%s of PNG (measured on %d x %d and %d x %d px test frames: %.3g ms per file + %.3g ns per pixel, "
+                        "%.0f B per file + %.3g B per pixel)\n",
+                        figures.frames, figures.plots, figures.largest.width, figures.largest.height,
+                        figures.pixels / 1e6, formatDuration(drawSeconds).c_str(), formatBytes(figureBytes).c_str(),
+                        draw.small.width, draw.small.height, draw.large.width, draw.large.height,
+                        1e3 * draw.secondsPerFile, 1e9 * draw.secondsPerPixel, draw.bytesPerFile, draw.bytesPerPixel);
+        } catch (const std::exception& err) {
+            // The renderer's own error comes again, and stops, when a run starts.
+            drawSeconds = kSlowestDraw.seconds(figures);
+            figureBytes = kSlowestDraw.bytes(figures);
+            std::printf("figures: %.0f file(s), %.3g megapixels; not measured (%s): at most %s and %s\n",
+                        figures.files(), figures.pixels / 1e6, err.what(), formatDuration(drawSeconds).c_str(),
+                        formatBytes(figureBytes).c_str());
+        }
+    }
+    // Trajectories are written by the sample threads while they run; their
+    // writing is measured with the real writer (milliseconds).
+    const TrajectoryCount trajectories = countTrajectories(e);
+    double trajectorySeconds = 0.0, trajectoryBytes = 0.0;
+    if (trajectories.files > 0) {
+        const std::string format = trajectoryFormatName(e.outputs.trajectory->format);
+        try {
+            const TrajectoryCost cost = measureTrajectoryCost(e);
+            trajectorySeconds = cost.seconds(trajectories);
+            trajectoryBytes = cost.bytes(trajectories);
+            std::printf("trajectories: %.0f %s file(s), %.0f frame(s), %.3g disc-frames: writing them takes about %s "
+                        "during the simulation and about %s of disk (measured with the writer: %.3g ns and %.1f B per "
+                        "disc-frame, %.3g ms and %.0f B per file)\n",
+                        trajectories.files, format.c_str(), trajectories.frames, trajectories.discFrames,
+                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str(),
+                        1e9 * cost.secondsPerDiscFrame, cost.bytesPerDiscFrame, 1e3 * cost.secondsPerFile,
+                        cost.bytesPerFile);
+        } catch (const std::exception& err) {
+            trajectorySeconds = kSlowestTrajectory.seconds(trajectories);
+            trajectoryBytes = kSlowestTrajectory.bytes(trajectories);
+            std::printf("trajectories: %.0f %s file(s), %.3g disc-frames; not measured (%s): at most %s and %s\n",
+                        trajectories.files, format.c_str(), trajectories.discFrames, err.what(),
+                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str());
+        }
+    }
+    const std::string outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
+    const double diskNeeded = resultsBytes(e) + figureBytes + trajectoryBytes;
+    const double diskFree = freeDiskBytes(outDir);
+    std::printf("estimated disk: about %s (results and journal %s, figures %s, trajectories %s); free at %s: %s\n",
+                formatBytes(diskNeeded).c_str(), formatBytes(resultsBytes(e)).c_str(), formatBytes(figureBytes).c_str(),
+                formatBytes(trajectoryBytes).c_str(), outDir.c_str(),
+                diskFree > 0.0 ? formatBytes(diskFree).c_str() : "unknown");
+
+    const MemoryEstimate m = estimateMemory(e, jobs);
+    const double available = availableMemoryBytes();
+    std::printf("estimated memory: about %s: discs and neighbour lists %s (%d sample(s) at once), band "
+                "snapshots %s ([P, S, K] = [%d, %d, %d]), %.0f captured frame(s) %s, drawing %s; "
+                "available: %s\n",
+                formatBytes(m.total()).c_str(), formatBytes(m.particleBytes).c_str(), m.liveSamples,
+                formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
+                m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
+                available > 0.0 ? formatBytes(available).c_str() : "unknown");
+    const bool overTime = measured + drawSeconds + trajectorySeconds > budget * 3600.0;
+    const bool overMemory = available > 0.0 && m.total() > available;
+    const bool overDisk = diskFree > 0.0 && diskNeeded > diskFree;
+    std::string exceeded;
+    for (const auto& [over, what] : {std::pair{overTime, "time"}, std::pair{overMemory, "memory"},
+                                     std::pair{overDisk, "disk"}})
+        if (over) exceeded += std::string(exceeded.empty() ? "" : ", ") + what;
+    std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS), simulation and figures %s: %s\n", budget,
+                formatDuration(measured + drawSeconds + trajectorySeconds).c_str(),
+                exceeded.empty() ? "within; 'hopperlab run' will start it"
+                                 : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
+    return kExitDone;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,102 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "execution/Provenance.h"
+
+namespace hopperlab {
+
+// Exit codes of every command.
+constexpr int kExitDone = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+// --jobs accepts 1 .. kMaxJobsFlag; more threads than kThreadsPerCore per
+// core (or than the tasks that can run at once) are not started: they would
+// only share the same cores (defaultJobs, RunCommand.cpp).
+constexpr int kMaxJobsFlag = 65536;
+constexpr int kThreadsPerCore = 4;
+// The threads a command runs: `requested` (0: every core), at most
+// kThreadsPerCore per core, with a note on stderr when capped.
+int defaultJobs(int requested);
+
+struct RunCommandArgs {
+    std::string experimentFile;
+    std::string outDir;          // default: out/<experiment name>
+    int jobs = 0;                // 0: all cores
+    std::optional<int> samples;
+    std::optional<double> duration;
+    bool quiet = false;
+    std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
+    bool yes = false;                   // start even beyond the time or memory budget
+    bool resume = false;                // keep the samples journalled by an interrupted run
+    bool fresh = false;                 // discard them (without either, a journal with samples stops the run)
+    // --point P --sample S: rerun that one sample alone, with its seed.
+    std::optional<int> point;
+    std::optional<int> sample;
+    Provenance provenance;              // stamped into results.h5
+};
+int runCommand(const RunCommandArgs& args);
+
+struct CheckCommandArgs {
+    std::string experimentFile;
+    std::optional<int> samples;
+    std::optional<double> duration;
+    int jobs = 0;
+    std::optional<double> budgetHours;
+    int probes = 0;  // --probe K: measure the cost on K full samples (0: calibration only)
+    std::string outDir;  // whose free disk the estimate compares with; default out/<experiment name>
+};
+int checkCommand(const CheckCommandArgs& args);
+
+struct PlotCommandArgs {
+    std::string resultsFile;
+    std::string outDir;  // default: the results file's folder
+};
+int plotCommand(const PlotCommandArgs& args);
+
+// `optimize`: the obstacle diameter or height with the highest flowrate
+// within a budget of samples, against no obstacle (OptimizeCommand.cpp).
+struct OptimizeCommandArgs {
+    std::string experimentFile;
+    std::string over = "diameter";  // or "height"
+    std::string range;              // "LO:HI" in m; empty: 1:3 for D, 1.5:6 for H, narrowed to what fits
+    int budget = 64;                // samples in all, the no-obstacle reference included
+    int samplesPerPoint = 4;
+    std::optional<double> duration;
+    std::optional<double> angle;    // overrides hopper.angle
+    int jobs = 0;                   // 0: all cores
+    std::string outDir;             // default: out/<experiment name>/optimize-<over>
+    bool quiet = false;
+    std::optional<double> maxHours; // time budget as for run's --budget
+    bool yes = false;
+    Provenance provenance;          // stamped into optimize.h5
+};
+int optimizeCommand(const OptimizeCommandArgs& args);
+
+// `export`: a results file as a CSV table (Export.h).
+struct ExportCommandArgs {
+    std::string resultsFile;
+    bool perPoint = false;  // one row per point instead of per (point, sample)
+    std::string outFile;    // empty or "-": standard output
+};
+int exportCommand(const ExportCommandArgs& args);
+
+// `movie`: a run's snapshot series of one (point, sample) as a film
+// (MovieCommand.cpp; AnimatedPng.h).
+struct MovieCommandArgs {
+    std::string runDir;   // the run's --out, holding snapshots/
+    int point = 0;
+    int sample = 0;
+    int fps = 25;
+    std::string format;   // "mp4" (through ffmpeg) or "apng"; empty: mp4 when ffmpeg is on PATH
+    std::string outFile;  // default: <runDir>/movie_point<P>_sample<S>.{mp4,png}
+};
+int movieCommand(const MovieCommandArgs& args);
+
+struct BenchCommandArgs {
+    double duration = 60.0;
+};
+int benchCommand(const BenchCommandArgs& args);
+
+}  // namespace hopperlab

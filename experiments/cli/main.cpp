@@ -1,0 +1,316 @@
+#include <CLI/CLI.hpp>
+#include <malloc.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli/AccuracyCommand.h"
+#include "cli/Commands.h"
+#include "cli/FactorialCommand.h"
+
+namespace {
+
+// Every numeric flag is checked as a YAML field is: a finite number within
+// a range, named in a one-line message (NaN, infinities, negatives and
+// absurd magnitudes never reach the command). CLI11 runs validators on the
+// text, before conversion, so "nan", "1e999" and "9999999999" get the same
+// message as "0".
+CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whole = false) {
+    auto show = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", v);
+        return std::string(b);
+    };
+    const std::string expected = "expected " + what + " in [" + show(lo) + ", " + show(hi) + "]";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const char* begin = text.c_str();
+            char* end = nullptr;
+            errno = 0;
+            const double v = std::strtod(begin, &end);
+            // Decimal notation only (strtod would also take hex and "infinity").
+            bool ok = end != begin && *end == '\0' && errno != ERANGE && std::isfinite(v) && v >= lo && v <= hi &&
+                      text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+            if (ok && whole) ok = text.find_first_not_of("0123456789+") == std::string::npos;
+            return ok ? std::string() : expected + ", got '" + text + "'";
+        },
+        "", "numberIn");
+}
+
+// Levenshtein distance, for "did you mean".
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// The closest of `names` to `typed`, if close enough to be a typo.
+std::string closest(const std::string& typed, const std::vector<std::string>& names) {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, typed.size() / 3) + 1;
+    for (const std::string& n : names) {
+        const std::size_t d = editDistance(typed, n);
+        if (d < bestDistance || (n.rfind(typed, 0) == 0 && typed.size() >= 3 && d < bestDistance + 8)) {
+            best = n;
+            bestDistance = d;
+        }
+    }
+    return best;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+// An unknown command, or an unknown flag of a known one, named with the
+// nearest known one; "" when the command line has neither.
+std::string unknownWord(CLI::App& app, int argc, char** argv) {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    int first = 1;
+    while (first < argc && argv[first][0] == '-') ++first;  // --help, --version
+    if (first >= argc) return "";
+    const std::string command = argv[first];
+    CLI::App* sub = nullptr;
+    for (CLI::App* s : app.get_subcommands({}))
+        if (s->get_name() == command) sub = s;
+    if (!sub) {
+        const std::string near = closest(command, commands);
+        return "unknown command '" + command + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+               " (commands: " + joined(commands) + "; hopperlab --help)";
+    }
+    std::vector<std::string> flags, takingValue;
+    for (const CLI::Option* o : sub->get_options()) {
+        std::vector<std::string> names;
+        for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+        for (const std::string& n : o->get_snames()) names.push_back("-" + n);
+        flags.insert(flags.end(), names.begin(), names.end());
+        if (o->get_expected_min() > 0) takingValue.insert(takingValue.end(), names.begin(), names.end());
+    }
+    for (int k = first + 1; k < argc; ++k) {
+        std::string word = argv[k];
+        if (word == "--") break;
+        // "--jobs -inf": the value of a flag is not a flag.
+        if (std::find(takingValue.begin(), takingValue.end(), word) != takingValue.end()) {
+            ++k;
+            continue;
+        }
+        if (word.size() < 2 || word[0] != '-' || (word[1] != '-' && std::isdigit((unsigned char)word[1])) ||
+            (word[1] == '.' ))
+            continue;
+        if (const auto eq = word.find('='); eq != std::string::npos) word.resize(eq);
+        if (word[1] != '-' && word.size() > 2) word.resize(2);  // -j4
+        if (std::find(flags.begin(), flags.end(), word) != flags.end()) continue;
+        std::vector<std::string> longFlags;
+        for (const std::string& f : flags)
+            if (f.rfind("--", 0) == 0) longFlags.push_back(f);
+        const std::string near = closest(word, longFlags);
+        return "hopperlab " + command + ": unknown flag '" + word + "'" +
+               (near.empty() ? "" : "; did you mean '" + near + "'?") + " (hopperlab " + command + " --help)";
+    }
+    return "";
+}
+
+#ifdef HOPPERLAB_WITH_MPI
+constexpr bool kBuiltWithMpi = true;
+#else
+constexpr bool kBuiltWithMpi = false;
+#endif
+
+}  // namespace
+
+// The command line (CLI11: subcommands, --help on each, typed options and
+// their validation come for free and read the same as every other CLI11 tool).
+int main(int argc, char** argv) {
+    using namespace hopperlab;
+    // Every figure allocates its pixel buffers anew (a 700 x 1400 frame: 4 MB
+    // RGBA, 3 MB RGB). Above glibc's default threshold (128 KiB, adapting
+    // up to 32 MiB) each is mmapped and unmapped, so a 25-per-second series
+    // spends a quarter of its drawing time faulting fresh pages in. Kept on
+    // the heap, they are reused: 126,910 page faults and 6.9 s of CPU for
+    // 201 default-scene frames became 12,722 and 5.3 s.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    CLI::App app{"hopperlab: 2D DEM experiments of discs flowing through a hopper"};
+    app.require_subcommand(1);
+    app.add_flag("--version")->description("Print the version, the git commit, the compiler and whether MPI is in");
+    // Every parse error on one line, with where to read on.
+    app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+        std::string where = "hopperlab";
+        for (const CLI::App* sub : a->get_subcommands()) where += " " + sub->get_name();
+        return "error: " + std::string(e.what()) + " (" + where + " --help)\n";
+    });
+    const CLI::Validator jobsRange = numberIn(1, kMaxJobsFlag, "a whole number of threads", true);
+    const CLI::Validator samplesRange = numberIn(1, 1e6, "a whole number of samples", true);
+    const CLI::Validator durationRange = numberIn(1e-6, 1e7, "a number of simulated seconds");
+    const CLI::Validator hoursRange = numberIn(1e-9, 1e6, "a number of hours");
+
+    RunCommandArgs run;
+    auto* runCmd = app.add_subcommand("run", "Run an experiment and write results.h5 and its table");
+    runCmd->add_option("file", run.experimentFile, "Experiment YAML file")->required();
+    runCmd->add_option("--out", run.outDir, "Output folder (default: out/<experiment name>)");
+    runCmd->add_option("--jobs,-j", run.jobs, "Threads (default: all cores); results do not depend on it")
+        ->check(jobsRange);
+    runCmd->add_option("--samples", run.samples, "Override run.samples")->check(samplesRange);
+    runCmd->add_option("--duration", run.duration, "Override run.duration (s)")->check(durationRange);
+    runCmd->add_flag("--quiet,-q", run.quiet, "No progress line");
+    runCmd->add_option("--budget", run.budgetHours,
+                       "Refuse a run estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
+        ->check(hoursRange);
+    runCmd->add_flag("--resume", run.resume,
+                     "Keep the samples an interrupted run of the same experiment finished; run the rest");
+    runCmd->add_flag("--fresh", run.fresh,
+                     "Discard the samples an interrupted run finished (its journal) and start again")
+        ->excludes("--resume");
+    runCmd->add_flag("--yes,-y", run.yes, "Start even if the time or memory estimate exceeds the budget");
+    runCmd->add_option("--point", run.point,
+                       "With --sample: rerun sample S of point P alone, with its seed (default --out: "
+                       "out/<experiment name>/point<P>_sample<S>)")
+        ->check(numberIn(0, 1e9, "a point index from 0", true));
+    runCmd->add_option("--sample", run.sample, "With --point: the sample to rerun")
+        ->check(numberIn(0, 1e9, "a sample index from 0", true));
+    runCmd->get_option("--point")->needs("--sample");
+    runCmd->get_option("--sample")->needs("--point");
+
+    CheckCommandArgs check;
+    auto* checkCmd = app.add_subcommand(
+        "check", "Validate an experiment; print the resolved scene, A, A/d, t_c, dt, steps and cost");
+    checkCmd->add_option("file", check.experimentFile, "Experiment YAML file")->required();
+    checkCmd->add_option("--samples", check.samples, "Override run.samples")->check(samplesRange);
+    checkCmd->add_option("--duration", check.duration, "Override run.duration (s)")->check(durationRange);
+    checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(jobsRange);
+    checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
+        ->check(hoursRange);
+    checkCmd->add_option("--out", check.outDir,
+                         "Output folder whose free disk space the estimate compares with (default: out/<experiment "
+                         "name>); nothing is written there");
+    checkCmd->add_option("--probe", check.probes,
+                         "Measure the cost: run sample 0 of K points spread over the sweep in full, on --jobs "
+                         "threads, and scale their cost per particle-step to every point and sample")
+        ->check(numberIn(1, 100000, "a whole number of probes", true));
+
+    PlotCommandArgs plot;
+    auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");
+    plotCmd->add_option("results", plot.resultsFile, "results.h5 written by hopperlab run")->required();
+    plotCmd->add_option("--out", plot.outDir, "Output folder (default: the results file's folder)");
+
+    AccuracyCommandArgs accuracy;
+    auto* accuracyCmd = app.add_subcommand(
+        "accuracy", "Flowrate and collision error against dt, integrator and cost (the file's accuracy: section)");
+    accuracyCmd->add_option("file", accuracy.experimentFile, "Experiment YAML file with an accuracy: section")
+        ->required();
+    accuracyCmd->add_option("--out", accuracy.outDir, "Output folder (default: out/<experiment name>)");
+    accuracyCmd->add_option("--jobs,-j", accuracy.jobs, "Threads (default: all cores)")->check(jobsRange);
+    accuracyCmd->add_option("--samples", accuracy.samples, "Override run.samples")->check(samplesRange);
+    accuracyCmd->add_option("--duration", accuracy.duration, "Override run.duration (s)")->check(durationRange);
+    accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "No progress line");
+
+    OptimizeCommandArgs optimize;
+    auto* optimizeCmd = app.add_subcommand(
+        "optimize", "Search the obstacle diameter or height for the highest flowrate within a budget of samples, "
+                    "and compare the best with no obstacle");
+    optimizeCmd->add_option("file", optimize.experimentFile, "Experiment YAML file (its scene; an obstacle sweep is ignored)")
+        ->required();
+    optimizeCmd->add_option("--over", optimize.over, "The parameter searched (default: diameter)")
+        ->check(CLI::IsMember({"diameter", "height"}));
+    optimizeCmd->add_option("--range", optimize.range,
+                            "LO:HI in m (default 1:3 for the diameter, 1.5:6 for the height, narrowed to obstacles that fit)");
+    optimizeCmd->add_option("--budget", optimize.budget,
+                            "Samples in all, the no-obstacle reference included; never exceeded (default 64)")
+        ->check(numberIn(1, 1e7, "a whole number of samples", true));
+    optimizeCmd->add_option("--samples-per-point", optimize.samplesPerPoint,
+                            "Samples of each new point (default 4, at least 2)")
+        ->check(numberIn(2, 1e6, "a whole number of samples", true));
+    optimizeCmd->add_option("--duration", optimize.duration, "Override run.duration (s)")->check(durationRange);
+    optimizeCmd->add_option("--angle", optimize.angle, "Override hopper.angle (degrees from the vertical)")
+        ->check(numberIn(0, 90, "an angle in degrees from the vertical"));
+    optimizeCmd->add_option("--jobs,-j", optimize.jobs, "Threads (default: all cores); results do not depend on it")
+        ->check(jobsRange);
+    optimizeCmd->add_option("--out", optimize.outDir, "Output folder (default: out/<experiment name>/optimize-<over>)");
+    optimizeCmd->add_flag("--quiet,-q", optimize.quiet, "No progress lines");
+    optimizeCmd->add_option("--max-hours", optimize.maxHours,
+                            "Refuse a search estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
+        ->check(hoursRange);
+    optimizeCmd->add_flag("--yes,-y", optimize.yes, "Start even if the time estimate exceeds --max-hours");
+
+    BenchCommandArgs bench;
+    auto* benchCmd = app.add_subcommand(
+        "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
+    benchCmd->add_option("--duration", bench.duration,
+                         "Simulated seconds, more than the 5 s warm-up (default 60)")
+        ->check(numberIn(5.001, 3600, "a number of simulated seconds"));
+
+    ExportCommandArgs exportArgs;
+    auto* exportCmd = app.add_subcommand(
+        "export", "A results file as a CSV table: one row per (point, sample), or per point with --per-point");
+    exportCmd->add_option("results", exportArgs.resultsFile, "results.h5 written by hopperlab run")->required();
+    exportCmd->add_flag("--csv")->description("The format (CSV, the only one; the default)");
+    exportCmd->add_flag("--per-point", exportArgs.perPoint,
+                        "One row per point: mean, standard error and band averages, as results.h5 stores them");
+    exportCmd->add_option("--out,-o", exportArgs.outFile, "Write the table here (default: standard output)");
+
+    MovieCommandArgs movie;
+    auto* movieCmd = app.add_subcommand(
+        "movie", "A run's snapshot series of one point and sample as a film: MP4 through ffmpeg, or an animated PNG");
+    movieCmd->add_option("dir", movie.runDir, "The run's output folder (it holds snapshots/)")->required();
+    movieCmd->add_option("--point", movie.point, "The point (default 0)")
+        ->check(numberIn(0, 1e9, "a point index from 0", true));
+    movieCmd->add_option("--sample", movie.sample, "The sample (default 0)")
+        ->check(numberIn(0, 1e9, "a sample index from 0", true));
+    movieCmd->add_option("--fps", movie.fps, "Frames per second (default 25)")
+        ->check(numberIn(1, 1000, "a whole number of frames per second", true));
+    movieCmd->add_option("--format", movie.format, "mp4 (needs ffmpeg) or apng (default: mp4 if ffmpeg is on PATH)")
+        ->check(CLI::IsMember({"mp4", "apng"}));
+    movieCmd->add_option("--out,-o", movie.outFile, "The film (default: DIR/movie_point<P>_sample<S>.mp4 or .png)");
+
+    FactorialCommandArgs factorial;
+    auto* factorialCmd = app.add_subcommand(
+        "factorial", "The verdict factorial from finished scans: per cell the gain of the best obstacle over none, "
+                     "the confirmation files to re-measure it with fresh seeds, and the effects of each detail");
+    factorialCmd->add_option("scans", factorial.scans, "results.h5 of the scan files")->required();
+    factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
+    factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
+
+    const Provenance provenance = provenanceOfThisRun({argv, argv + argc}, kBuiltWithMpi);
+    run.provenance = optimize.provenance = provenance;
+    if (argc == 2 && std::string(argv[1]) == "--version") {
+        std::fputs(versionText(provenance).c_str(), stdout);
+        return kExitDone;
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() != 0) {
+            const std::string word = unknownWord(app, argc, argv);
+            if (!word.empty()) {
+                std::fprintf(stderr, "error: %s\n", word.c_str());
+                return kExitBadInput;
+            }
+        }
+        const int code = app.exit(e);
+        return code == 0 ? kExitDone : kExitBadInput;
+    }
+    if (*runCmd) return runCommand(run);
+    if (*checkCmd) return checkCommand(check);
+    if (*plotCmd) return plotCommand(plot);
+    if (*accuracyCmd) return accuracyCommand(accuracy);
+    if (*optimizeCmd) return optimizeCommand(optimize);
+    if (*factorialCmd) return factorialCommand(factorial);
+    if (*exportCmd) return exportCommand(exportArgs);
+    if (*movieCmd) return movieCommand(movie);
+    return benchCommand(bench);
+}

@@ -1,0 +1,117 @@
+#include "execution/OutputLock.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "experiment/OutputNames.h"
+
+#include "execution/DurableFile.h"
+
+namespace hopperlab {
+
+namespace {
+
+std::string readAll(int fd) {
+    std::string text;
+    char buf[512];
+    for (off_t at = 0;;) {
+        const ssize_t n = ::pread(fd, buf, sizeof buf, at);
+        if (n <= 0 || text.size() > 4096) break;
+        text.append(buf, std::size_t(n));
+        at += n;
+    }
+    return text;
+}
+
+// "pid 1234\nhost node07\n..." as key -> value.
+std::map<std::string, std::string> fieldsOf(const std::string& text) {
+    std::map<std::string, std::string> fields;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        const auto space = line.find(' ');
+        if (space != std::string::npos) fields[line.substr(0, space)] = line.substr(space + 1);
+    }
+    return fields;
+}
+
+std::string hostName() {
+    char host[256] = {};
+    if (::gethostname(host, sizeof host - 1) != 0) return "unknown host";
+    return host;
+}
+
+std::string nowUtc() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
+    return text;
+}
+
+}  // namespace
+
+OutputLock::OutputLock(const std::string& dir, const std::string& command) {
+    const std::string path = (dir.empty() ? std::string(".") : dir) + "/" + kFileName;
+    // Never through a link, never a fifo or device (O_NONBLOCK: opening a
+    // fifo must not wait for a writer).
+    refuseNonRegularOutput(path);
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
+    if (fd_ < 0) throw std::runtime_error(path + ": cannot create the lock file of the output folder: " +
+                                          std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd_);
+        throw std::runtime_error(path + ": is not a regular file (remove it, or choose another --out)");
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        const int error = errno;
+        if (error != EWOULDBLOCK) {
+            ::close(fd_);
+            throw std::runtime_error(path + ": cannot lock the output folder: " + std::strerror(error));
+        }
+        // The holder writes who it is just after locking: give it a moment.
+        std::map<std::string, std::string> holder;
+        for (int attempt = 0; attempt < 20; ++attempt) {
+            holder = fieldsOf(readAll(fd_));
+            if (holder.count("pid")) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        ::close(fd_);
+        const std::string who =
+            holder.count("pid") ? "hopperlab " + (holder.count("command") ? holder["command"] : std::string("?")) +
+                                      " (pid " + holder["pid"] + " on " +
+                                      (holder.count("host") ? holder["host"] : std::string("unknown host")) +
+                                      (holder.count("started") ? ", since " + holder["started"] : std::string()) + ")"
+                                : "another process (it holds " + path + ")";
+        throw OutputInUse(dir + " is in use by " + who + "; wait for it to finish, or choose another --out");
+    }
+    const std::string text = "pid " + std::to_string(::getpid()) + "\nhost " + hostName() + "\ncommand " + command +
+                             "\nstarted " + nowUtc() + "\n";
+    // What an earlier holder wrote goes first; a failure to say who holds
+    // the lock does not stop the command (the lock itself is what counts).
+    if (::ftruncate(fd_, 0) == 0) {
+        const ssize_t written = ::pwrite(fd_, text.data(), text.size(), 0);
+        (void)written;
+    }
+}
+
+OutputLock::~OutputLock() {
+    if (fd_ < 0) return;
+    // A finished command leaves an empty file: no stale pid to mislead.
+    const int ignored = ::ftruncate(fd_, 0);
+    (void)ignored;
+    ::close(fd_);
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,12 @@
+# Everything drawn or written for a reader: plots, snapshot series and
+# panels (through the render module, loaded at run time), report.md, the
+# summary table, animated PNGs and the drawing-cost probe.
+add_library(hopperlab_figures STATIC
+  AnimatedPng.cpp
+  DrawCost.cpp
+  FrameCapture.cpp
+  PlotFigures.cpp
+  Report.cpp
+  RunReport.cpp
+  SnapshotFigures.cpp)
+target_link_libraries(hopperlab_figures PUBLIC hopperlab_results hopperlab_render_loader)

@@ -1,0 +1,511 @@
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "results/Analysis.h"
+#include "experiment/ExperimentLoader.h"
+#include "figures/Figures.h"
+#include "results/Fits.h"
+#include "experiment/SceneParameters.h"
+#include "results/Statistics.h"
+
+namespace hopperlab {
+
+namespace fs = std::filesystem;
+using render::PlotSpec;
+using render::ReferenceLine;
+using render::Series;
+using render::SeriesKind;
+
+namespace {
+
+constexpr int kBlack = render::kBlackColor;  // fits, time averages, a lone reference
+
+bool hasObstacleAxis(const Experiment& e) {
+    for (const std::string& p : e.sweptParameters())
+        if (p.rfind("obstacle.", 0) == 0) return true;
+    return false;
+}
+
+std::set<std::string> obstacleParameters(const Experiment& e) {
+    std::set<std::string> parameters;
+    for (const std::string& p : e.sweptParameters())
+        if (p.rfind("obstacle.", 0) == 0) parameters.insert(p);
+    return parameters;
+}
+
+struct Quantity {
+    std::string name;  // legend and axis
+    std::function<MeanError(int point)> at;
+};
+
+// The significant local flowrate peaks along x (LocalPeaks.h), as large
+// open black markers over the curves, one legend entry for all; nothing
+// when there are none, so plots without peaks are drawn as before.
+void addSignificantPeaks(PlotSpec& spec, const ResultsAnalysis& analysis, const std::string& x) {
+    render::Series peaks;
+    peaks.kind = SeriesKind::Markers;
+    peaks.fill = render::MarkerFill::Open;
+    peaks.colorIndex = kBlack;
+    peaks.markerIndex = 3;  // diamond
+    for (const OptimumSummary& o : analysis.optima) {
+        if (o.parameter != x) continue;
+        for (const LocalPeak& lp : o.localPeaks)
+            if (lp.significant()) {
+                peaks.x.push_back(lp.x);
+                peaks.y.push_back(lp.value);
+            }
+    }
+    if (peaks.x.empty()) return;
+    peaks.label = "local peak (prominence > 2 errors)";
+    spec.series.push_back(peaks);
+}
+
+// A/d is the nominal aperture (to the walls' core lines); with thick walls
+// the label says so and gives the clear aperture's offset, which is the
+// same at every point of one wall thickness.
+std::string apertureAxisLabel(const Experiment& e) {
+    std::set<double> thickness;
+    for (int k = 0; k < e.pointCount(); ++k) {
+        const SceneDef s = e.sceneAt(k);
+        if (s.hopper.wallThickness > 0.0) thickness.insert(s.hopper.wallThickness / s.particles.diameter);
+    }
+    if (thickness.empty()) return "aperture A/d";
+    char label[160];
+    if (thickness.size() == 1)
+        std::snprintf(label, sizeof label, "nominal aperture A/d, to the walls' core lines (clear: A/d − %.3g)",
+                      *thickness.begin());
+    else
+        std::snprintf(label, sizeof label, "nominal aperture A/d, to the walls' core lines (clear: A/d − r_w/d)");
+    return label;
+}
+
+// One curve per group of `quantity` against x (an axis value or A/d); the
+// points of a group that have no obstacle give a dashed reference line.
+void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGroup>& groups,
+               const std::function<double(int)>& xOf, const Quantity& q, SeriesKind kind,
+               render::MarkerFill fill, int colorOffset, const std::string& suffix,
+               bool referenceLines = true) {
+    const Experiment& e = r.experiment;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        Series s;
+        s.kind = kind;
+        s.fill = fill;
+        s.colorIndex = render::curveColor(int(g) + colorOffset);
+        s.markerIndex = (int(g) + colorOffset) % render::kMarkerCount;
+        s.label = groups[g].label.empty() ? q.name : groups[g].label;
+        if (!suffix.empty()) s.label += suffix;
+        std::vector<std::tuple<double, double, double>> xy;
+        for (int point : groups[g].points) {
+            const MeanError m = q.at(point);
+            const double x = xOf(point);
+            if (!e.sceneAt(point).hopper.obstacle && hasObstacleAxis(e) && !std::isfinite(x)) {
+                if (referenceLines && std::isfinite(m.mean))
+                    spec.referenceLines.push_back(
+                        {m.mean, "no obstacle" + (groups[g].reference.empty() ? "" : ", " + groups[g].reference) + suffix,
+                         s.colorIndex});
+                continue;
+            }
+            if (std::isfinite(x) && std::isfinite(m.mean)) xy.emplace_back(x, m.mean, m.stderror);
+        }
+        std::sort(xy.begin(), xy.end());
+        for (const auto& [x, y, err] : xy) {
+            s.x.push_back(x);
+            s.y.push_back(y);
+            s.yerr.push_back(std::isfinite(err) ? err : 0.0);
+        }
+        if (!s.x.empty()) spec.series.push_back(std::move(s));
+    }
+}
+
+// The analysis's zone fit of each series (one per group that has points,
+// in order), drawn as a dashed line, with its breakpoints as vertical
+// markers for the first group. Zones: the study's three.
+void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::string& unit) {
+    const std::size_t count = spec.series.size();
+    if (fits.size() != count) return;  // not the analysis of these curves
+    for (std::size_t k = 0; k < count; ++k) {
+        const Series s = spec.series[k];  // a copy: push_back below may move the series
+        const PiecewiseLinearFit& fit = fits[k].fit;
+        if (!fit.ok) continue;
+        Series line;
+        line.kind = SeriesKind::Line;
+        line.colorIndex = s.colorIndex;
+        line.lineStyle = render::LineStyle::Dashed;
+        char label[128];
+        std::snprintf(label, sizeof label, "zone fit, breaks at %.2f and %.2f %s", fit.breakpoints[0],
+                      fit.breakpoints[1], unit.c_str());
+        line.label = count == 1 ? label : "";
+        const double lo = s.x.front(), hi = s.x.back();
+        for (int i = 0; i <= 200; ++i) {
+            line.x.push_back(lo + (hi - lo) * i / 200.0);
+            line.y.push_back(fit.at(line.x.back()));
+        }
+        spec.series.push_back(std::move(line));
+        if (k == 0)
+            for (double b : fit.breakpoints) spec.verticalMarkers.push_back({b, "", s.colorIndex});
+    }
+}
+
+// Set by writePlots for the figures of one results file: what they cannot show.
+thread_local std::string missingNote;
+
+void save(PlotSpec spec, const std::string& outDir, const std::string& name,
+          std::vector<std::string>& written) {
+    // Points without a valid sample are not drawn: the figure says so.
+    if (!missingNote.empty()) spec.title += " (" + missingNote + ")";
+    render::Image image;
+    std::string error;
+    const render::Api& api = renderer();
+    if (!api.plot(spec, &image, &error)) throw std::runtime_error(name + ": " + error);
+    if (!api.writePng((fs::path(outDir) / name).string(), image, &error)) throw std::runtime_error(error);
+    written.push_back(name);
+}
+
+PlotSpec specOf(const PlotOutputs& p) {
+    PlotSpec spec;
+    spec.width = p.size.width;
+    spec.height = p.size.height;
+    return spec;
+}
+
+std::string unitOf(const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    if (!p) return "";
+    return std::string(p->unit) == "deg" ? "°" : p->unit;
+}
+
+std::string lowerFirst(std::string s) {
+    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
+    return s;
+}
+
+// One curve of the optimum plot: the best over one obstacle dimension at
+// each x, with where it lies and A/d there.
+struct OptimumPoint {
+    double x, y, error;
+    bool interior;
+};
+struct OptimumCurve {
+    std::string symbol, held, rest;
+    std::vector<OptimumPoint> best, location, aperture;
+};
+
+// Interior optima as markers joined by a line; optima at an end of the
+// scanned range (the true optimum may lie beyond) as open markers apart.
+void addOptimumSeries(PlotSpec& spec, std::vector<OptimumPoint> points, const std::string& label, int index) {
+    std::sort(points.begin(), points.end(), [](const OptimumPoint& a, const OptimumPoint& b) { return a.x < b.x; });
+    Series inside, edge;
+    inside.kind = SeriesKind::MarkersWithLine;
+    edge.kind = SeriesKind::Markers;
+    edge.fill = render::MarkerFill::Open;
+    inside.colorIndex = edge.colorIndex = render::curveColor(index);
+    inside.markerIndex = edge.markerIndex = index % render::kMarkerCount;
+    inside.label = label;
+    edge.label = label + ", at an end of the range";
+    for (const OptimumPoint& p : points) {
+        Series& s = p.interior ? inside : edge;
+        s.x.push_back(p.x);
+        s.y.push_back(p.y);
+        s.yerr.push_back(std::isfinite(p.error) ? p.error : 0.0);
+    }
+    if (!inside.x.empty()) spec.series.push_back(std::move(inside));
+    if (!edge.x.empty()) spec.series.push_back(std::move(edge));
+}
+
+// Three figures from the analysis's optima against x: the best flowrate
+// over each obstacle dimension and the flowrate without obstacle; the
+// optimal dimension; A/d there. Errors: bootstrap over samples (best,
+// where), standard error of the mean (no obstacle).
+void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::string& file, const std::string& outDir,
+                 std::vector<std::string>& written) {
+    const std::vector<std::string>& parameters = a.parameters;
+    const int xIndex = int(std::find(parameters.begin(), parameters.end(), p.x) - parameters.begin());
+    std::vector<OptimumCurve> curves;
+    std::map<std::string, std::size_t> curveIndex;
+    std::vector<std::pair<std::string, std::map<double, std::pair<double, double>>>> references;
+    for (const OptimumSummary& o : a.optima) {
+        if (xIndex >= int(parameters.size())) break;
+        const double x = o.shared[xIndex];
+        if (!std::isfinite(x)) continue;
+        // Other swept values split the curves; the obstacle's are in `held`.
+        std::string rest;
+        for (std::size_t i = 0; i < parameters.size(); ++i)
+            if (int(i) != xIndex && parameters[i].rfind("obstacle.", 0) != 0 && std::isfinite(o.shared[i]))
+                rest += ", " + captionFor(parameters[i], o.shared[i]);
+        const std::string key = o.parameter + "|" + o.held + "|" + rest;
+        auto [it, added] = curveIndex.emplace(key, curves.size());
+        if (added) curves.push_back({findSceneParameter(o.parameter)->symbol, o.held, rest, {}, {}, {}});
+        OptimumCurve& c = curves[it->second];
+        if (std::isfinite(o.best)) {
+            c.best.push_back({x, o.best, o.bestError, o.interior});
+            c.location.push_back({x, o.location, o.locationError, o.interior});
+            c.aperture.push_back({x, o.apertureOverD, o.apertureOverDError, o.interior});
+        }
+        if (std::isfinite(o.noObstacle)) {
+            auto ref = std::find_if(references.begin(), references.end(), [&](const auto& r) { return r.first == rest; });
+            if (ref == references.end()) ref = references.insert(references.end(), {rest, {}});
+            ref->second.emplace(x, std::make_pair(o.noObstacle, o.noObstacleError));
+        }
+    }
+    const std::string xLabel = axisLabelFor(p.x);
+    const std::string against = " against " + lowerFirst(xLabel.substr(0, xLabel.find(" (")));
+    auto held = [](const OptimumCurve& c) { return (c.held.empty() ? "" : " (" + c.held + ")") + c.rest; };
+
+    PlotSpec q = specOf(p);
+    q.title = "Best flowrate" + against;
+    q.xLabel = xLabel;
+    q.yLabel = "flowrate Q (s⁻¹)";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(q, curves[c].best, "best Q over " + curves[c].symbol + held(curves[c]), int(c));
+    // Without obstacle: a dashed line (so drawn in the legend too) through open markers.
+    for (std::size_t k = 0; k < references.size(); ++k) {
+        Series line, none;
+        line.kind = SeriesKind::Line;
+        line.lineStyle = render::LineStyle::Dashed;
+        none.kind = SeriesKind::Markers;
+        none.fill = render::MarkerFill::Open;
+        line.colorIndex = none.colorIndex = references.size() == 1 ? kBlack : render::curveColor(int(curves.size() + k));
+        none.markerIndex = 0;
+        line.label = "no obstacle" + references[k].first;
+        for (const auto& [x, value] : references[k].second) {
+            line.x.push_back(x);
+            line.y.push_back(value.first);
+            none.x.push_back(x);
+            none.y.push_back(value.first);
+            none.yerr.push_back(std::isfinite(value.second) ? value.second : 0.0);
+        }
+        q.series.push_back(std::move(line));
+        q.series.push_back(std::move(none));
+    }
+    save(q, outDir, plotFileWithSuffix(file, "_flowrate"), written);
+
+    PlotSpec where = specOf(p);
+    where.title = "Optimal obstacle" + against;
+    where.xLabel = xLabel;
+    std::string symbols;
+    for (const OptimumCurve& c : curves)
+        if (symbols.find(c.symbol) == std::string::npos) symbols += (symbols.empty() ? "" : " or ") + c.symbol;
+    where.yLabel = "optimal " + symbols + " (m)";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(where, curves[c].location, "optimal " + curves[c].symbol + held(curves[c]), int(c));
+    save(where, outDir, plotFileWithSuffix(file, "_location"), written);
+
+    PlotSpec aperture = specOf(p);
+    aperture.title = "Normalised aperture at the optimum" + against;
+    aperture.xLabel = xLabel;
+    aperture.yLabel = "aperture A/d at the best flowrate";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        addOptimumSeries(aperture, curves[c].aperture, "at the optimal " + curves[c].symbol + held(curves[c]), int(c));
+    save(aperture, outDir, plotFileWithSuffix(file, "_aperture"), written);
+}
+
+}  // namespace
+
+std::string plotCaption(const Experiment& e, const std::string& name) {
+    for (const PlotOutputs& p : e.outputs.plots) {
+        const std::vector<std::string> files = plotFiles(p);
+        const auto at = std::find(files.begin(), files.end(), name);
+        if (at == files.end()) continue;
+        const std::size_t part = std::size_t(at - files.begin());
+        const std::string x = p.x.empty() ? "" : axisLabelFor(p.x);
+        const std::string curves = "one curve per value of the other swept parameters";
+        switch (p.type) {
+            case PlotType::FlowrateVsParameter:
+                return "Flowrate Q (mean and standard error over samples) against " + x + ", " + curves +
+                       "; dashed lines: the flowrate without obstacle.";
+            case PlotType::FlowrateVsAperture:
+                return "Flowrate Q against the normalised aperture A/d, " + curves + "; dashed lines: without obstacle.";
+            case PlotType::BandVsParameter:
+                if (part == 0)
+                    return "Time-averaged downward velocity V in the neck band against " + x +
+                           ", with continuous three-zone linear fits (fitted breakpoints dash-dotted).";
+                if (part == 1)
+                    return "Time-averaged density rho in the neck band against " + x + ", with three-zone fits.";
+                return "Counted flowrate Q beside the hydrodynamic J = rho V W against " + x + ".";
+            case PlotType::VelocityDensity:
+                return "V against rho in the neck band: one dot per snapshot, time averages as circles, the "
+                       "bilinear fit and its breakpoint, the critical density.";
+            case PlotType::OptimumVsParameter:
+                if (part == 0)
+                    return "Best flowrate over D (H held) and over H (D held), and the flowrate without obstacle, "
+                           "against " + x + ". Best: the peak of a parabola through the best mean and its "
+                           "neighbours, errors from bootstrap resamples of the samples; open markers: the best "
+                           "mean at an end of the scanned range.";
+                if (part == 1) return "Where the best flowrate lies, the optimal D and H, against " + x + " (bootstrap errors).";
+                return "The normalised aperture A/d at the optimal D and H against " + x + ".";
+        }
+    }
+    return "";
+}
+
+std::vector<std::string> writePlots(const StoredResults& r, const std::string& outDir) {
+    return writePlots(r, analyzeResults(r), outDir);
+}
+
+std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysis& analysis, const std::string& outDir) {
+    const Experiment& e = r.experiment;
+    std::vector<std::string> written;
+    missingNote = noValidSampleNote(r);
+    const Quantity flowrate{"flowrate Q", [&](int k) {
+                                return MeanError{r.flowrateMean[k], r.flowrateStderr[k], 1};
+                            }};
+    const Quantity velocity{"band velocity V", [&](int k) { return bandAverage(r, r.bandVelocity, k); }};
+    const Quantity density{"band density ρ", [&](int k) { return bandAverage(r, r.bandDensity, k); }};
+    const Quantity hydrodynamic{"J = ρVW", [&](int k) {
+                                    return MeanError{r.hydrodynamicFlowrate[k], NAN, 1};
+                                }};
+    for (const PlotOutputs& p : e.outputs.plots) {
+        const std::string file = p.file.empty() ? defaultPlotName(p) : p.file;
+        auto sweptX = [&](int point) {
+            const SweepValue v = e.parameterValue(point, p.x);
+            return v ? *v : NAN;
+        };
+        switch (p.type) {
+            case PlotType::FlowrateVsParameter: {
+                PlotSpec spec = specOf(p);
+                spec.title = "Flowrate against " + lowerFirst(axisLabelFor(p.x).substr(0, axisLabelFor(p.x).find(" (")));
+                spec.xLabel = axisLabelFor(p.x);
+                spec.yLabel = "flowrate Q (s⁻¹)";
+                addCurves(spec, r, groupPoints(e, {p.x}, p.x), sweptX, flowrate, SeriesKind::MarkersWithLine,
+                          render::MarkerFill::Filled, 0, "");
+                addSignificantPeaks(spec, analysis, p.x);
+                save(spec, outDir, file, written);
+                break;
+            }
+            case PlotType::FlowrateVsAperture: {
+                PlotSpec spec = specOf(p);
+                spec.title = "Flowrate against the normalised aperture";
+                spec.xLabel = apertureAxisLabel(e);
+                spec.yLabel = "flowrate Q (s⁻¹)";
+                std::set<std::string> excluded = obstacleParameters(e);
+                if (!p.curves.empty())
+                    for (const std::string& parameter : e.sweptParameters())
+                        if (parameter != p.curves) excluded.insert(parameter);
+                auto apertureX = [&](int point) {
+                    return e.sceneAt(point).hopper.obstacle ? r.apertureOverD[point] : NAN;
+                };
+                addCurves(spec, r, groupPoints(e, excluded), apertureX, flowrate, SeriesKind::MarkersWithLine,
+                          render::MarkerFill::Filled, 0, "");
+                save(spec, outDir, file, written);
+                break;
+            }
+            case PlotType::BandVsParameter: {
+                const std::vector<PointGroup> groups = groupPoints(e, {p.x}, p.x);
+                const ZoneAnalysis* zones = analysis.zonesAgainst(p.x);
+                const std::string xLabel = axisLabelFor(p.x);
+                PlotSpec v = specOf(p);
+                v.title = "Mean velocity in the neck band";
+                v.xLabel = xLabel;
+                v.yLabel = "band velocity V (m/s, downward)";
+                addCurves(v, r, groups, sweptX, velocity, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
+                if (zones) addZoneFits(v, zones->velocity, unitOf(p.x));
+                save(v, outDir, plotFileWithSuffix(file, "_velocity"), written);
+                PlotSpec rho = specOf(p);
+                rho.title = "Density in the neck band";
+                rho.xLabel = xLabel;
+                rho.yLabel = "band density ρ (m⁻²)";
+                addCurves(rho, r, groups, sweptX, density, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
+                if (zones) addZoneFits(rho, zones->density, unitOf(p.x));
+                save(rho, outDir, plotFileWithSuffix(file, "_density"), written);
+                PlotSpec q = specOf(p);
+                q.title = "Counted flowrate Q and hydrodynamic J = ρVW";
+                q.xLabel = xLabel;
+                q.yLabel = "flowrate (s⁻¹)";
+                addCurves(q, r, groups, sweptX, flowrate, SeriesKind::MarkersWithLine, render::MarkerFill::Filled, 0,
+                          groups.size() > 1 ? " (Q)" : "");
+                if (groups.size() == 1 && !q.series.empty()) q.series.back().label = "counted Q";
+                const std::size_t before = q.series.size();
+                addCurves(q, r, groups, sweptX, hydrodynamic, SeriesKind::Markers, render::MarkerFill::Open,
+                          groups.size() > 1 ? 0 : 1, groups.size() > 1 ? " (J)" : "", false);
+                if (groups.size() == 1 && q.series.size() > before) q.series.back().label = "J = ρVW";
+                save(q, outDir, plotFileWithSuffix(file, "_flowrate"), written);
+                break;
+            }
+            case PlotType::VelocityDensity: {
+                PlotSpec spec = specOf(p);
+                spec.title = "Velocity against density in the neck band";
+                spec.xLabel = "band density ρ (m⁻²)";
+                spec.yLabel = "band velocity V (m/s, downward)";
+                // Each scene's time average in its own colour and marker
+                // (over the dots); the dots in the scene's colour while
+                // every scene has its own, else grey, and translucent so
+                // that where they pile up reads darker.
+                const bool colourByPoint = r.points <= render::kCurveColorCount;
+                std::size_t dotCount = 0;
+                for (double v : r.bandVelocity) dotCount += std::isfinite(v);
+                // About 1 / alpha dots on one spot reach full colour.
+                const double opacity = std::clamp(10.0 / std::sqrt(double(std::max<std::size_t>(dotCount, 1))), 0.08, 0.5);
+                Series all;
+                all.kind = SeriesKind::Dots;
+                all.colorIndex = kBlack;
+                all.opacity = opacity;
+                all.label = "snapshots";
+                std::vector<Series> averages;
+                for (int k = 0; k < r.points; ++k) {
+                    Series dots;
+                    dots.kind = SeriesKind::Dots;
+                    dots.colorIndex = render::curveColor(k);
+                    dots.opacity = opacity;
+                    for (std::size_t j = 0; j < std::size_t(r.samples) * r.snapshots; ++j) {
+                        const std::size_t at = std::size_t(k) * r.samples * r.snapshots + j;
+                        if (!std::isfinite(r.bandVelocity[at])) continue;
+                        (colourByPoint ? dots : all).x.push_back(r.bandDensity[at]);
+                        (colourByPoint ? dots : all).y.push_back(r.bandVelocity[at]);
+                    }
+                    if (colourByPoint && !dots.x.empty()) spec.series.push_back(std::move(dots));
+                    if (std::isfinite(r.bandDensityMean[k]) && std::isfinite(r.bandVelocityMean[k])) {
+                        Series average;
+                        average.kind = SeriesKind::Markers;
+                        average.colorIndex = render::curveColor(k);
+                        average.markerIndex = k % render::kMarkerCount;
+                        average.label = pointCaption(e, k);
+                        if (average.label.empty()) average.label = "time average";
+                        average.x.push_back(r.bandDensityMean[k]);
+                        average.y.push_back(r.bandVelocityMean[k]);
+                        averages.push_back(std::move(average));
+                    }
+                }
+                // One grey legend entry stands for the dots of every scene.
+                if (colourByPoint) all.x.clear(), all.y.clear();
+                if (colourByPoint || !all.x.empty()) spec.series.insert(spec.series.begin(), std::move(all));
+                const VelocityDensityFit& vd = analysis.velocityDensity;
+                const PiecewiseLinearFit& fit = vd.fit;
+                for (Series& average : averages) spec.series.push_back(std::move(average));
+                if (fit.ok) {
+                    Series line;
+                    line.kind = SeriesKind::Line;
+                    line.colorIndex = kBlack;
+                    line.label = "bilinear fit";
+                    const double lo = vd.densityMin, hi = vd.densityMax;
+                    for (int i = 0; i <= 200; ++i) {
+                        line.x.push_back(lo + (hi - lo) * i / 200.0);
+                        line.y.push_back(fit.at(line.x.back()));
+                    }
+                    spec.series.push_back(std::move(line));
+                    char label[96];
+                    const double error = fit.breakpointErrors.empty() ? NAN : fit.breakpointErrors[0];
+                    if (std::isfinite(error))
+                        std::snprintf(label, sizeof label, "critical density ρc = %.1f ± %.1f m⁻²", fit.breakpoints[0],
+                                      error);
+                    else
+                        std::snprintf(label, sizeof label, "critical density ρc = %.1f m⁻²", fit.breakpoints[0]);
+                    spec.verticalMarkers.push_back({fit.breakpoints[0], label, kBlack});
+                }
+                save(spec, outDir, file, written);
+                break;
+            }
+            case PlotType::OptimumVsParameter:
+                drawOptimum(p, analysis, file, outDir, written);
+                break;
+        }
+    }
+    return written;
+}
+
+}  // namespace hopperlab

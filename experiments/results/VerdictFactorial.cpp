@@ -1,0 +1,265 @@
+#include "results/VerdictFactorial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiment/ExperimentLoader.h"
+#include "experiment/SceneParameters.h"
+
+namespace hopperlab {
+
+const std::vector<std::string>& verdictFactors() {
+    static const std::vector<std::string> factors = {"hopper.wall_thickness", "contact.wall_friction", "refill",
+                                                     "contact.friction", "contact.damping_mass"};
+    return factors;
+}
+
+namespace {
+
+std::vector<double> factorValues(const SceneDef& scene) {
+    std::vector<double> v;
+    for (const std::string& f : verdictFactors()) v.push_back(findSceneParameter(f)->get(scene));
+    return v;
+}
+
+}  // namespace
+
+std::string factorSetting(int factor, double value) {
+    const SceneParameter* p = findSceneParameter(verdictFactors()[std::size_t(factor)]);
+    std::ostringstream s;
+    s << p->symbol << " = ";
+    if (!p->word(value).empty())
+        s << p->word(value);
+    else
+        s << value << (std::string(p->unit).empty() ? "" : " " + std::string(p->unit));
+    return s.str();
+}
+
+namespace {
+
+// NaN (wall friction "same") is one value, below every number.
+bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+bool lessValue(double a, double b) { return std::isnan(b) ? false : std::isnan(a) || a < b; }
+
+std::string cellLabel(const std::vector<double>& values) {
+    std::string label;
+    for (std::size_t f = 0; f < values.size(); ++f) label += (label.empty() ? "" : ", ") + factorSetting(int(f), values[f]);
+    return label;
+}
+
+// A name that stays the same whichever scans are given.
+std::string cellSlug(const std::vector<double>& values) {
+    const char* prefix[] = {"rw", "wall", "", "mu", ""};
+    std::string slug;
+    for (std::size_t f = 0; f < values.size(); ++f) {
+        const std::string word = findSceneParameter(verdictFactors()[f])->word(values[f]);
+        std::ostringstream s;
+        s << prefix[f];
+        if (word.empty())
+            s << values[f];
+        else
+            s << word;
+        slug += (slug.empty() ? "" : "_") + s.str();
+    }
+    return slug;
+}
+
+std::vector<double> samplesOf(const StoredResults& r, int point) {
+    return {r.flowrateSamples.begin() + std::size_t(point) * r.samples,
+            r.flowrateSamples.begin() + std::size_t(point + 1) * r.samples};
+}
+
+// The role of a point in a scan or a confirmation: no obstacle, on the D
+// member, on the H member.
+enum class Role { Open, DiameterScan, HeightScan, Other };
+Role roleOf(const Experiment& e, int point) {
+    if (!e.sceneAt(point).hopper.obstacle) return Role::Open;
+    for (const SweepSetting& s : e.pointSettings(point)) {
+        if (s.parameter == "obstacle.diameter") return Role::DiameterScan;
+        if (s.parameter == "obstacle.height") return Role::HeightScan;
+    }
+    return Role::Other;
+}
+
+struct Scan {
+    int open = -1;
+    std::vector<int> diameter, height;
+};
+
+// Per distinct factor values, in the order first met: the points of each role.
+std::vector<std::pair<std::vector<double>, Scan>> scansOf(const StoredResults& r) {
+    std::vector<std::pair<std::vector<double>, Scan>> out;
+    for (int k = 0; k < r.points; ++k) {
+        const std::vector<double> v = factorValues(r.experiment.sceneAt(k));
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& c) {
+            return std::equal(c.first.begin(), c.first.end(), v.begin(), sameValue);
+        });
+        if (it == out.end()) it = out.insert(out.end(), {v, Scan{}});
+        switch (roleOf(r.experiment, k)) {
+            case Role::Open: it->second.open = k; break;
+            case Role::DiameterScan: it->second.diameter.push_back(k); break;
+            case Role::HeightScan: it->second.height.push_back(k); break;
+            case Role::Other: break;
+        }
+    }
+    return out;
+}
+
+int bestOf(const StoredResults& r, const std::vector<int>& points) {
+    int best = -1;
+    for (int k : points)
+        if (std::isfinite(r.flowrateMean[k]) && (best < 0 || r.flowrateMean[k] > r.flowrateMean[best])) best = k;
+    return best;
+}
+
+MeanError measured(const StoredResults& r, int point) { return meanAndError(samplesOf(r, point)); }
+
+}  // namespace
+
+std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans, const std::vector<std::string>& paths) {
+    std::vector<GainCell> cells;
+    for (std::size_t s = 0; s < scans.size(); ++s) {
+        const StoredResults& r = scans[s];
+        for (const auto& [values, scan] : scansOf(r)) {
+            GainCell c;
+            c.values = values;
+            c.label = cellLabel(values);
+            c.slug = cellSlug(values);
+            c.source = paths[s];
+            if (scan.open < 0 || scan.diameter.empty() || scan.height.empty())
+                throw std::invalid_argument(paths[s] + ": cell " + c.label +
+                                            " needs a point without obstacle, a D scan and an H scan");
+            for (const GainCell& other : cells)
+                if (std::equal(other.values.begin(), other.values.end(), values.begin(), sameValue))
+                    throw std::invalid_argument(paths[s] + ": cell " + c.label + " is also in " + other.source);
+            const int bd = bestOf(r, scan.diameter), bh = bestOf(r, scan.height);
+            if (bd < 0 || bh < 0) throw std::invalid_argument(paths[s] + ": cell " + c.label + " has a scan without a valid sample");
+            c.open = measured(r, scan.open);
+            c.scanBestD = measured(r, bd);
+            c.scanBestH = measured(r, bh);
+            c.bestD = r.experiment.sceneAt(bd).hopper.obstacle->diameter;
+            c.heldH = r.experiment.sceneAt(bd).hopper.obstacle->height;
+            c.bestH = r.experiment.sceneAt(bh).hopper.obstacle->height;
+            c.heldD = r.experiment.sceneAt(bh).hopper.obstacle->diameter;
+            c.scan = r.experiment;
+            c.openPoint = scan.open;
+            cells.push_back(std::move(c));
+        }
+    }
+    // Levels: each factor takes two values over the cells, the lower is -1.
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f) {
+        std::vector<double> distinct;
+        for (const GainCell& c : cells)
+            if (std::none_of(distinct.begin(), distinct.end(), [&](double v) { return sameValue(v, c.values[f]); }))
+                distinct.push_back(c.values[f]);
+        if (distinct.size() != 2) {
+            for (GainCell& c : cells) c.levels.push_back(0);  // gainEffects says why
+            continue;
+        }
+        const double low = lessValue(distinct[0], distinct[1]) ? distinct[0] : distinct[1];
+        for (GainCell& c : cells) c.levels.push_back(sameValue(c.values[f], low) ? -1 : 1);
+    }
+    return cells;
+}
+
+void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredResults>& confirmations,
+                        const std::vector<std::string>& paths) {
+    for (std::size_t s = 0; s < confirmations.size(); ++s) {
+        const StoredResults& r = confirmations[s];
+        for (const auto& [values, scan] : scansOf(r)) {
+            auto it = std::find_if(cells.begin(), cells.end(), [&](const GainCell& c) {
+                return std::equal(c.values.begin(), c.values.end(), values.begin(), sameValue);
+            });
+            if (it == cells.end())
+                throw std::invalid_argument(paths[s] + ": cell " + cellLabel(values) + " is in none of the scans");
+            GainCell& c = *it;
+            if (scan.open < 0 || scan.diameter.size() != 1 || scan.height.size() != 1)
+                throw std::invalid_argument(paths[s] + ": a confirmation holds one point without obstacle, one D and one H");
+            const ObstacleDef d = *r.experiment.sceneAt(scan.diameter[0]).hopper.obstacle;
+            const ObstacleDef h = *r.experiment.sceneAt(scan.height[0]).hopper.obstacle;
+            if (d.diameter != c.bestD || d.height != c.heldH || h.height != c.bestH || h.diameter != c.heldD)
+                throw std::invalid_argument(paths[s] + ": cell " + c.label + " confirms D = " + std::to_string(d.diameter) +
+                                            ", H = " + std::to_string(h.height) + ", not the scan's best");
+            c.confirmed = true;
+            c.openFresh = measured(r, scan.open);
+            c.bestDFresh = measured(r, scan.diameter[0]);
+            c.bestHFresh = measured(r, scan.height[0]);
+            c.gainD = c.bestDFresh.mean - c.openFresh.mean;
+            c.gainDError = std::hypot(c.bestDFresh.stderror, c.openFresh.stderror);
+            c.gainH = c.bestHFresh.mean - c.openFresh.mean;
+            c.gainHError = std::hypot(c.bestHFresh.stderror, c.openFresh.stderror);
+        }
+    }
+}
+
+std::string confirmationYaml(const GainCell& cell, const std::string& name) {
+    Experiment e = cell.scan;
+    e.name = name;
+    e.scene = cell.scan.sceneAt(cell.openPoint);
+    e.scene.hopper.obstacle = ObstacleDef{cell.heldD, cell.heldH};
+    e.run.seed = cell.scan.run.seed + 1000;
+    e.sweep.clear();
+    e.outputs = Experiment{}.outputs;
+    std::ostringstream text;
+    text << "# Confirmation of one verdict-factorial cell with fresh seeds (run.seed + 1000):\n"
+         << "# " << cell.label << "\n# scan: " << cell.source << "\n"
+         << resolvedYaml(e) << "\nsweep:\n  - union:\n"
+         << "      - {parameter: obstacle.diameter, values: [none, " << cell.bestD << "]}\n"
+         << "      - {parameter: obstacle.height, values: [" << cell.bestH << "]}\n";
+    // What we write must load, and hold exactly the three points.
+    if (parseExperiment(text.str(), name + ".yaml").pointCount() != 3)
+        throw std::logic_error("a confirmation file does not hold three points");
+    return text.str();
+}
+
+std::vector<int> heldFactors(const std::vector<GainCell>& cells) {
+    std::vector<int> held;
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f)
+        if (cells.empty() || cells.front().levels[f] == 0) held.push_back(int(f));
+    return held;
+}
+
+FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse response) {
+    // The factors that take two values; the others are held, and the effects
+    // are those at their one value (heldFactors).
+    std::vector<int> varying;
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f)
+        if (!cells.empty() && cells.front().levels[f] != 0) varying.push_back(int(f));
+    if (varying.size() < 2) {
+        std::string held;
+        for (int f : heldFactors(cells)) held += (held.empty() ? "" : ", ") + verdictFactors()[std::size_t(f)];
+        throw std::invalid_argument("fewer than two factors take two values over the cells given (held: " + held + ")");
+    }
+    std::vector<DesignCell> design;
+    for (const GainCell& c : cells) {
+        DesignCell d;
+        for (int f : varying) d.levels.push_back(c.levels[std::size_t(f)]);
+        switch (response) {
+            case GainResponse::OpenFlowrate:
+                // The fresh no-obstacle samples when there are, else the scan's: either is unbiased.
+                d.response = c.confirmed ? c.openFresh.mean : c.open.mean;
+                d.stderror = c.confirmed ? c.openFresh.stderror : c.open.stderror;
+                break;
+            case GainResponse::GainOverD:
+                d.response = c.gainD, d.stderror = c.gainDError;
+                break;
+            case GainResponse::GainOverH:
+                d.response = c.gainH, d.stderror = c.gainHError;
+                break;
+        }
+        if (!std::isfinite(d.response))
+            throw std::invalid_argument("cell " + c.label + " is not confirmed yet");
+        design.push_back(d);
+    }
+    FactorialEffects effects = twoLevelEffects(int(varying.size()), design);
+    // Back to the indices of verdictFactors().
+    for (std::vector<Effect>* list : {&effects.main, &effects.interactions})
+        for (Effect& e : *list)
+            for (int& f : e.factors) f = varying[std::size_t(f)];
+    return effects;
+}
+
+}  // namespace hopperlab
