@@ -5,7 +5,9 @@ add_library(hopperlab_figures STATIC
   AnimatedPng.cpp
   DrawCost.cpp
   FrameCapture.cpp
+  OptimumPlot.cpp
   PlotFigures.cpp
+  PlotWriter.cpp
   Report.cpp
   RunReport.cpp
   SnapshotFigures.cpp)

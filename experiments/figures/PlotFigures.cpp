@@ -10,6 +10,8 @@
 #include "results/Analysis.h"
 #include "experiment/ExperimentLoader.h"
 #include "figures/Figures.h"
+#include "figures/OptimumPlot.h"
+#include "figures/PlotWriter.h"
 #include "results/Fits.h"
 #include "experiment/SceneParameters.h"
 #include "results/Statistics.h"
@@ -152,158 +154,6 @@ void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::st
     }
 }
 
-// Set by writePlots for the figures of one results file: what they cannot show.
-thread_local std::string missingNote;
-
-void save(PlotSpec spec, const std::string& outDir, const std::string& name,
-          std::vector<std::string>& written) {
-    // Points without a valid sample are not drawn: the figure says so.
-    if (!missingNote.empty()) spec.title += " (" + missingNote + ")";
-    render::Image image;
-    std::string error;
-    const render::Api& api = renderer();
-    if (!api.plot(spec, &image, &error)) throw std::runtime_error(name + ": " + error);
-    if (!api.writePng((fs::path(outDir) / name).string(), image, &error)) throw std::runtime_error(error);
-    written.push_back(name);
-}
-
-PlotSpec specOf(const PlotOutputs& p) {
-    PlotSpec spec;
-    spec.width = p.size.width;
-    spec.height = p.size.height;
-    return spec;
-}
-
-std::string unitOf(const std::string& parameter) {
-    const SceneParameter* p = findSceneParameter(parameter);
-    if (!p) return "";
-    return std::string(p->unit) == "deg" ? "°" : p->unit;
-}
-
-std::string lowerFirst(std::string s) {
-    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
-    return s;
-}
-
-// One curve of the optimum plot: the best over one obstacle dimension at
-// each x, with where it lies and A/d there.
-struct OptimumPoint {
-    double x, y, error;
-    bool interior;
-};
-struct OptimumCurve {
-    std::string symbol, held, rest;
-    std::vector<OptimumPoint> best, location, aperture;
-};
-
-// Interior optima as markers joined by a line; optima at an end of the
-// scanned range (the true optimum may lie beyond) as open markers apart.
-void addOptimumSeries(PlotSpec& spec, std::vector<OptimumPoint> points, const std::string& label, int index) {
-    std::sort(points.begin(), points.end(), [](const OptimumPoint& a, const OptimumPoint& b) { return a.x < b.x; });
-    Series inside, edge;
-    inside.kind = SeriesKind::MarkersWithLine;
-    edge.kind = SeriesKind::Markers;
-    edge.fill = render::MarkerFill::Open;
-    inside.colorIndex = edge.colorIndex = render::curveColor(index);
-    inside.markerIndex = edge.markerIndex = index % render::kMarkerCount;
-    inside.label = label;
-    edge.label = label + ", at an end of the range";
-    for (const OptimumPoint& p : points) {
-        Series& s = p.interior ? inside : edge;
-        s.x.push_back(p.x);
-        s.y.push_back(p.y);
-        s.yerr.push_back(std::isfinite(p.error) ? p.error : 0.0);
-    }
-    if (!inside.x.empty()) spec.series.push_back(std::move(inside));
-    if (!edge.x.empty()) spec.series.push_back(std::move(edge));
-}
-
-// Three figures from the analysis's optima against x: the best flowrate
-// over each obstacle dimension and the flowrate without obstacle; the
-// optimal dimension; A/d there. Errors: bootstrap over samples (best,
-// where), standard error of the mean (no obstacle).
-void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::string& file, const std::string& outDir,
-                 std::vector<std::string>& written) {
-    const std::vector<std::string>& parameters = a.parameters;
-    const int xIndex = int(std::find(parameters.begin(), parameters.end(), p.x) - parameters.begin());
-    std::vector<OptimumCurve> curves;
-    std::map<std::string, std::size_t> curveIndex;
-    std::vector<std::pair<std::string, std::map<double, std::pair<double, double>>>> references;
-    for (const OptimumSummary& o : a.optima) {
-        if (xIndex >= int(parameters.size())) break;
-        const double x = o.shared[xIndex];
-        if (!std::isfinite(x)) continue;
-        // Other swept values split the curves; the obstacle's are in `held`.
-        std::string rest;
-        for (std::size_t i = 0; i < parameters.size(); ++i)
-            if (int(i) != xIndex && parameters[i].rfind("obstacle.", 0) != 0 && std::isfinite(o.shared[i]))
-                rest += ", " + captionFor(parameters[i], o.shared[i]);
-        const std::string key = o.parameter + "|" + o.held + "|" + rest;
-        auto [it, added] = curveIndex.emplace(key, curves.size());
-        if (added) curves.push_back({findSceneParameter(o.parameter)->symbol, o.held, rest, {}, {}, {}});
-        OptimumCurve& c = curves[it->second];
-        if (std::isfinite(o.best)) {
-            c.best.push_back({x, o.best, o.bestError, o.interior});
-            c.location.push_back({x, o.location, o.locationError, o.interior});
-            c.aperture.push_back({x, o.apertureOverD, o.apertureOverDError, o.interior});
-        }
-        if (std::isfinite(o.noObstacle)) {
-            auto ref = std::find_if(references.begin(), references.end(), [&](const auto& r) { return r.first == rest; });
-            if (ref == references.end()) ref = references.insert(references.end(), {rest, {}});
-            ref->second.emplace(x, std::make_pair(o.noObstacle, o.noObstacleError));
-        }
-    }
-    const std::string xLabel = axisLabelFor(p.x);
-    const std::string against = " against " + lowerFirst(xLabel.substr(0, xLabel.find(" (")));
-    auto held = [](const OptimumCurve& c) { return (c.held.empty() ? "" : " (" + c.held + ")") + c.rest; };
-
-    PlotSpec q = specOf(p);
-    q.title = "Best flowrate" + against;
-    q.xLabel = xLabel;
-    q.yLabel = "flowrate Q (s⁻¹)";
-    for (std::size_t c = 0; c < curves.size(); ++c)
-        addOptimumSeries(q, curves[c].best, "best Q over " + curves[c].symbol + held(curves[c]), int(c));
-    // Without obstacle: a dashed line (so drawn in the legend too) through open markers.
-    for (std::size_t k = 0; k < references.size(); ++k) {
-        Series line, none;
-        line.kind = SeriesKind::Line;
-        line.lineStyle = render::LineStyle::Dashed;
-        none.kind = SeriesKind::Markers;
-        none.fill = render::MarkerFill::Open;
-        line.colorIndex = none.colorIndex = references.size() == 1 ? kBlack : render::curveColor(int(curves.size() + k));
-        none.markerIndex = 0;
-        line.label = "no obstacle" + references[k].first;
-        for (const auto& [x, value] : references[k].second) {
-            line.x.push_back(x);
-            line.y.push_back(value.first);
-            none.x.push_back(x);
-            none.y.push_back(value.first);
-            none.yerr.push_back(std::isfinite(value.second) ? value.second : 0.0);
-        }
-        q.series.push_back(std::move(line));
-        q.series.push_back(std::move(none));
-    }
-    save(q, outDir, plotFileWithSuffix(file, "_flowrate"), written);
-
-    PlotSpec where = specOf(p);
-    where.title = "Optimal obstacle" + against;
-    where.xLabel = xLabel;
-    std::string symbols;
-    for (const OptimumCurve& c : curves)
-        if (symbols.find(c.symbol) == std::string::npos) symbols += (symbols.empty() ? "" : " or ") + c.symbol;
-    where.yLabel = "optimal " + symbols + " (m)";
-    for (std::size_t c = 0; c < curves.size(); ++c)
-        addOptimumSeries(where, curves[c].location, "optimal " + curves[c].symbol + held(curves[c]), int(c));
-    save(where, outDir, plotFileWithSuffix(file, "_location"), written);
-
-    PlotSpec aperture = specOf(p);
-    aperture.title = "Normalised aperture at the optimum" + against;
-    aperture.xLabel = xLabel;
-    aperture.yLabel = "aperture A/d at the best flowrate";
-    for (std::size_t c = 0; c < curves.size(); ++c)
-        addOptimumSeries(aperture, curves[c].aperture, "at the optimal " + curves[c].symbol + held(curves[c]), int(c));
-    save(aperture, outDir, plotFileWithSuffix(file, "_aperture"), written);
-}
 
 }  // namespace
 
@@ -350,8 +200,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const std::string& o
 
 std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysis& analysis, const std::string& outDir) {
     const Experiment& e = r.experiment;
-    std::vector<std::string> written;
-    missingNote = noValidSampleNote(r);
+    PlotWriter out(outDir, noValidSampleNote(r));
     const Quantity flowrate{"flowrate Q", [&](int k) {
                                 return MeanError{r.flowrateMean[k], r.flowrateStderr[k], 1};
                             }};
@@ -368,18 +217,18 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
         };
         switch (p.type) {
             case PlotType::FlowrateVsParameter: {
-                PlotSpec spec = specOf(p);
+                PlotSpec spec = plotSpecOf(p);
                 spec.title = "Flowrate against " + lowerFirst(axisLabelFor(p.x).substr(0, axisLabelFor(p.x).find(" (")));
                 spec.xLabel = axisLabelFor(p.x);
                 spec.yLabel = "flowrate Q (s⁻¹)";
                 addCurves(spec, r, groupPoints(e, {p.x}, p.x), sweptX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
                 addSignificantPeaks(spec, analysis, p.x);
-                save(spec, outDir, file, written);
+                out.save(spec, file);
                 break;
             }
             case PlotType::FlowrateVsAperture: {
-                PlotSpec spec = specOf(p);
+                PlotSpec spec = plotSpecOf(p);
                 spec.title = "Flowrate against the normalised aperture";
                 spec.xLabel = apertureAxisLabel(e);
                 spec.yLabel = "flowrate Q (s⁻¹)";
@@ -392,28 +241,28 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 };
                 addCurves(spec, r, groupPoints(e, excluded), apertureX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
-                save(spec, outDir, file, written);
+                out.save(spec, file);
                 break;
             }
             case PlotType::BandVsParameter: {
                 const std::vector<PointGroup> groups = groupPoints(e, {p.x}, p.x);
                 const ZoneAnalysis* zones = analysis.zonesAgainst(p.x);
                 const std::string xLabel = axisLabelFor(p.x);
-                PlotSpec v = specOf(p);
+                PlotSpec v = plotSpecOf(p);
                 v.title = "Mean velocity in the neck band";
                 v.xLabel = xLabel;
                 v.yLabel = "band velocity V (m/s, downward)";
                 addCurves(v, r, groups, sweptX, velocity, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                if (zones) addZoneFits(v, zones->velocity, unitOf(p.x));
-                save(v, outDir, plotFileWithSuffix(file, "_velocity"), written);
-                PlotSpec rho = specOf(p);
+                if (zones) addZoneFits(v, zones->velocity, parameterUnit(p.x));
+                out.save(v, plotFileWithSuffix(file, "_velocity"));
+                PlotSpec rho = plotSpecOf(p);
                 rho.title = "Density in the neck band";
                 rho.xLabel = xLabel;
                 rho.yLabel = "band density ρ (m⁻²)";
                 addCurves(rho, r, groups, sweptX, density, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                if (zones) addZoneFits(rho, zones->density, unitOf(p.x));
-                save(rho, outDir, plotFileWithSuffix(file, "_density"), written);
-                PlotSpec q = specOf(p);
+                if (zones) addZoneFits(rho, zones->density, parameterUnit(p.x));
+                out.save(rho, plotFileWithSuffix(file, "_density"));
+                PlotSpec q = plotSpecOf(p);
                 q.title = "Counted flowrate Q and hydrodynamic J = ρVW";
                 q.xLabel = xLabel;
                 q.yLabel = "flowrate (s⁻¹)";
@@ -424,11 +273,11 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 addCurves(q, r, groups, sweptX, hydrodynamic, SeriesKind::Markers, render::MarkerFill::Open,
                           groups.size() > 1 ? 0 : 1, groups.size() > 1 ? " (J)" : "", false);
                 if (groups.size() == 1 && q.series.size() > before) q.series.back().label = "J = ρVW";
-                save(q, outDir, plotFileWithSuffix(file, "_flowrate"), written);
+                out.save(q, plotFileWithSuffix(file, "_flowrate"));
                 break;
             }
             case PlotType::VelocityDensity: {
-                PlotSpec spec = specOf(p);
+                PlotSpec spec = plotSpecOf(p);
                 spec.title = "Velocity against density in the neck band";
                 spec.xLabel = "band density ρ (m⁻²)";
                 spec.yLabel = "band velocity V (m/s, downward)";
@@ -497,15 +346,15 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                         std::snprintf(label, sizeof label, "critical density ρc = %.1f m⁻²", fit.breakpoints[0]);
                     spec.verticalMarkers.push_back({fit.breakpoints[0], label, kBlack});
                 }
-                save(spec, outDir, file, written);
+                out.save(spec, file);
                 break;
             }
             case PlotType::OptimumVsParameter:
-                drawOptimum(p, analysis, file, outDir, written);
+                drawOptimum(p, analysis, file, out);
                 break;
         }
     }
-    return written;
+    return out.written();
 }
 
 }  // namespace hopperlab

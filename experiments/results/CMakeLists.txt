@@ -3,6 +3,7 @@
 # files (the only HDF5 code), and the CSV export.
 add_library(hopperlab_results STATIC
   Analysis.cpp
+  AnalysisGroup.cpp
   Export.cpp
   ExtxyzTrajectory.cpp
   Factorial.cpp
@@ -10,6 +11,7 @@ add_library(hopperlab_results STATIC
   H5mdTrajectory.cpp
   LocalPeaks.cpp
   ResultsFile.cpp
+  ResultsReader.cpp
   Statistics.cpp
   Steadiness.cpp
   StoredResults.cpp

@@ -1,0 +1,208 @@
+#include "results/AnalysisGroup.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "results/Hdf5Writing.h"
+#include "experiment/SceneParameters.h"
+
+namespace hopperlab {
+
+namespace {
+
+using namespace hdf5;
+
+// "m/s per m" for a slope of V against D; "m/s" against a unitless x.
+std::string perUnitOf(const std::string& quantityUnit, const std::string& parameter) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    const std::string unit = p ? p->unit : "";
+    return unit.empty() ? quantityUnit : quantityUnit + " per " + unit;
+}
+
+// /analysis/local_peaks: one row per local maximum of every optimum curve,
+// the row of /analysis/optimum it belongs to in `optimum`.
+void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
+    std::vector<double> row, location, locationError, value, valueError, prominence, prominenceError, significant,
+        beats;
+    for (std::size_t k = 0; k < a.optima.size(); ++k)
+        for (const LocalPeak& p : a.optima[k].localPeaks) {
+            row.push_back(double(k));
+            location.push_back(p.location);
+            locationError.push_back(p.locationError);
+            value.push_back(p.value);
+            valueError.push_back(p.valueError);
+            prominence.push_back(p.prominence);
+            prominenceError.push_back(p.prominenceError);
+            significant.push_back(p.significant() ? 1.0 : 0.0);
+            beats.push_back(a.optima[k].peakBeatsNoObstacle(p) ? 1.0 : 0.0);
+        }
+    const std::string at = "/analysis/local_peaks";
+    const Dim peak = indexScale(file, at + "/peak", row.size(), "the local peak (0-based)");
+    integers(file, at + "/optimum", {peak}, std::vector<long long>(row.begin(), row.end()), "1",
+             "the row of /analysis/optimum (the curve) this peak lies on");
+    doubles(file, at + "/value", {peak}, location, "m", "where the peak lies: the vertex of the parabola through it and its two neighbours");
+    doubles(file, at + "/value_stderr", {peak}, locationError, "m", "its spread over bootstrap resamples of the samples");
+    doubles(file, at + "/flowrate", {peak}, value, "1/s", "the peak point's mean flowrate");
+    doubles(file, at + "/flowrate_stderr", {peak}, valueError, "1/s", "its spread over bootstrap resamples");
+    doubles(file, at + "/prominence", {peak}, prominence, "1/s", "height above the higher of its two neighbours");
+    doubles(file, at + "/prominence_stderr", {peak}, prominenceError, "1/s", "its spread over bootstrap resamples");
+    flags(file, at + "/significant", {peak}, std::vector<bool>(significant.begin(), significant.end()), "significant",
+          "1: prominence above twice its error");
+    flags(file, at + "/beats_none", {peak}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+          "1: the peak's flowrate exceeds the no-obstacle one by more than the combined standard error");
+    groupDescription(file, at, "every local maximum of the flowrate along each optimum curve (a point above both "
+                               "neighbours; the ends are never peaks), chosen from the same samples that measure it");
+}
+
+}  // namespace
+
+void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
+    auto sweepColumns = [&](const std::string& at, const Dim& row, const std::vector<const std::vector<double>*>& rows) {
+        for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+            std::vector<double> column;
+            for (const std::vector<double>* r : rows) column.push_back((*r)[i]);
+            doubles(file, at + "/sweep/" + a.parameters[i], {row}, column, "as in the scene",
+                    "the value of this swept parameter that every point of the row shares; NaN for the parameter "
+                    "optimised or fitted against, one that varies, or no obstacle");
+        }
+    };
+    {
+        Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
+        Handle group(H5Gcreate2(file, "/analysis", lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "/analysis");
+        stringAttribute(group.id, "description",
+                        "fits and optima computed from this file's data (hopperlab's analyzeResults, the numbers "
+                        "of report.md and the plots); 'hopperlab plot' rewrites it");
+    }
+    if (!a.optima.empty()) {
+        const std::string at = "/analysis/optimum";
+        const Dim row = indexScale(file, at + "/row", a.optima.size(), "the group of points (0-based)");
+        std::vector<std::string> group, parameter, held;
+        std::vector<const std::vector<double>*> shared;
+        std::vector<double> value, valueError, best, bestError, none, noneError, ad, adError, interior, beats, points;
+        for (const OptimumSummary& o : a.optima) {
+            group.push_back(o.group);
+            parameter.push_back(o.parameter);
+            held.push_back(o.held);
+            shared.push_back(&o.shared);
+            value.push_back(o.location);
+            valueError.push_back(o.locationError);
+            best.push_back(o.best);
+            bestError.push_back(o.bestError);
+            none.push_back(o.noObstacle);
+            noneError.push_back(o.noObstacleError);
+            ad.push_back(o.apertureOverD);
+            adError.push_back(o.apertureOverDError);
+            interior.push_back(o.interior ? 1.0 : 0.0);
+            beats.push_back(o.beatsNoObstacle() ? 1.0 : 0.0);
+            points.push_back(o.points);
+        }
+        strings(file, at + "/group", {row}, group, "the other swept values of the row's points");
+        strings(file, at + "/parameter", {row}, parameter, "the obstacle dimension the best flowrate is taken over");
+        strings(file, at + "/held", {row}, held, "the other obstacle dimension, held at this value (empty: it varies)");
+        sweepColumns(at, row, shared);
+        doubles(file, at + "/value", {row}, value, "m",
+                "where the best flowrate lies: the vertex of a parabola through the best mean and up to two neighbours on each side");
+        doubles(file, at + "/value_stderr", {row}, valueError, "m",
+                "standard deviation of that location over bootstrap resamples of the samples");
+        doubles(file, at + "/flowrate", {row}, best, "1/s", "the best flowrate: the parabola's maximum");
+        doubles(file, at + "/flowrate_stderr", {row}, bestError, "1/s",
+                "standard deviation of the best flowrate over bootstrap resamples of the samples");
+        doubles(file, at + "/none_flowrate", {row}, none, "1/s", "mean flowrate without obstacle for the same other values (NaN: not swept)");
+        doubles(file, at + "/none_flowrate_stderr", {row}, noneError, "1/s", "its standard error");
+        doubles(file, at + "/aperture_over_d", {row}, ad, "1", "aperture A/d at the optimum");
+        doubles(file, at + "/aperture_over_d_stderr", {row}, adError, "1", "A/d across the optimum's +- its error, halved");
+        flags(file, at + "/interior", {row}, std::vector<bool>(interior.begin(), interior.end()), "interior",
+              "1: the best mean lies inside the scanned range; 0: at an end (the optimum may lie beyond it)");
+        flags(file, at + "/beats_none", {row}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+              "1: the best flowrate exceeds the no-obstacle one by more than the combined error");
+        integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
+                 "obstacle points the optimum is taken over");
+        groupDescription(file, at, "the best flowrate over an obstacle dimension, one row per group of points; "
+                                   "errors from " + std::to_string(kOptimumResamples) + " bootstrap resamples of the samples");
+        writeLocalPeaks(file, a);
+    }
+    for (const ZoneAnalysis& z : a.zones)
+        for (const auto& [fits, name, unit] : {std::tuple{&z.velocity, "velocity", "m/s"}, std::tuple{&z.density, "density", "1/m^2"}}) {
+            std::vector<const ZoneFit*> ok;
+            for (const ZoneFit& f : *fits)
+                if (f.fit.ok) ok.push_back(&f);
+            if (ok.empty()) continue;
+            const std::string at = "/analysis/zones/" + z.parameter + "/" + name;
+            const hsize_t B = kBandBreakpoints;
+            const Dim row = indexScale(file, at + "/row", ok.size(), "the curve (0-based)");
+            const Dim breakpoint = indexScale(file, at + "/breakpoint", B, "the zone boundary (0-based, ascending)");
+            const Dim zone = indexScale(file, at + "/zone", B + 1, "the zone (0-based, from low x)");
+            const SceneParameter* x = findSceneParameter(z.parameter);
+            const std::string xUnit = x ? x->unit : "";
+            std::vector<std::string> group;
+            std::vector<const std::vector<double>*> shared;
+            std::vector<double> breaks, breakErrors, slopes, intercept, points, chi2;
+            for (const ZoneFit* f : ok) {
+                group.push_back(f->group);
+                shared.push_back(&f->shared);
+                for (hsize_t j = 0; j < B; ++j) {
+                    breaks.push_back(f->fit.breakpoints[j]);
+                    breakErrors.push_back(f->fit.breakpointErrors[j]);
+                }
+                for (double slope : f->fit.slopes) slopes.push_back(slope);
+                intercept.push_back(f->fit.intercept);
+                points.push_back(f->fit.points);
+                chi2.push_back(f->fit.residualSumOfSquares);
+            }
+            strings(file, at + "/group", {row}, group, "the other swept values of the curve's points");
+            sweepColumns(at, row, shared);
+            doubles(file, at + "/breakpoints", {row, breakpoint}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
+            doubles(file, at + "/breakpoint_stderr", {row, breakpoint}, breakErrors, xUnit.c_str(),
+                    "half-width of the interval where chi^2 rises by max(1, chi^2/dof), the other breakpoint held");
+            doubles(file, at + "/slopes", {row, zone}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
+            doubles(file, at + "/intercept", {row}, intercept, unit, "the first zone's line at x = 0");
+            integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
+                     "points fitted");
+            doubles(file, at + "/chi2", {row}, chi2, "1", "weighted residual sum of squares");
+            groupDescription(file, at, std::string("continuous three-zone linear fit of the band ") + name + " against " +
+                                           z.parameter + ", weights 1/stderr^2, one row per curve of the band plot");
+        }
+    if (!a.steadiness.empty()) {
+        const std::string at = "/analysis/steadiness";
+        const Dim point{hsize_t(a.steadiness.size()), "/point"};
+        std::vector<double> first, second, difference, error, samples, drifts;
+        for (const SteadinessCheck& c : a.steadiness) {
+            first.push_back(c.firstHalf);
+            second.push_back(c.secondHalf);
+            difference.push_back(c.difference);
+            error.push_back(c.stderror);
+            samples.push_back(c.samples);
+            drifts.push_back(c.drifts() ? 1.0 : 0.0);
+        }
+        doubles(file, at + "/first_half", {point}, first, "1/s", "mean flowrate over the first half of the measured window");
+        doubles(file, at + "/second_half", {point}, second, "1/s", "mean flowrate over its second half");
+        doubles(file, at + "/difference", {point}, difference, "1/s", "second half - first half, mean over samples");
+        doubles(file, at + "/difference_stderr", {point}, error, "1/s",
+                "its standard error over the samples (NaN: fewer than 2 samples)");
+        integers(file, at + "/samples", {point}, std::vector<long long>(samples.begin(), samples.end()), "1",
+                 "samples with a whole discharge curve");
+        flags(file, at + "/drifts", {point}, std::vector<bool>(drifts.begin(), drifts.end()), "drifts",
+              "1: the difference exceeds 3 standard errors (not steady; a longer run.warmup may help)");
+        groupDescription(file, at, "whether each point flowed steadily: the flowrate of the window's two halves "
+                                   "from the discharge curve /samples/refills, paired per sample");
+    }
+    const PiecewiseLinearFit& vd = a.velocityDensity.fit;
+    if (vd.ok) {
+        const std::string at = "/analysis/velocity_density";
+        doubles(file, at + "/critical_density", {}, {vd.breakpoints[0]}, "1/m^2", "breakpoint of the bilinear V(rho)");
+        doubles(file, at + "/critical_density_stderr", {}, {vd.breakpointErrors[0]}, "1/m^2",
+                "half-width of the interval where the residual sum of squares rises by RSS/dof (snapshots taken as independent)");
+        const Dim side = indexScale(file, at + "/side", 2, "0: below the critical density, 1: above it");
+        const Dim bound = indexScale(file, at + "/bound", 2, "0: the lower end, 1: the upper end");
+        doubles(file, at + "/slopes", {side}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");
+        doubles(file, at + "/intercept", {}, {vd.intercept}, "m/s", "V at rho = 0 on the first line");
+        integers(file, at + "/snapshots", {}, {(long long)a.velocityDensity.snapshots}, "1",
+                 "band snapshots fitted (all points pooled)");
+        doubles(file, at + "/density_range", {bound}, {a.velocityDensity.densityMin, a.velocityDensity.densityMax}, "1/m^2",
+                "the range of rho fitted over");
+        groupDescription(file, at, "bilinear V(rho) over every band snapshot with a velocity");
+    }
+}
+
+}  // namespace hopperlab
