@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "studies/Accuracy.h"
-#include "cli/AccuracyCommand.h"
 #include "cli/Commands.h"
 #include "experiment/ExperimentLoader.h"
 #include "figures/Figures.h"

@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "execution/Provenance.h"
 
@@ -54,6 +55,30 @@ struct PlotCommandArgs {
     std::string outDir;  // default: the results file's folder
 };
 int plotCommand(const PlotCommandArgs& args);
+
+// `accuracy`: the time-step accuracy study of an experiment file (studies/Accuracy.h).
+struct AccuracyCommandArgs {
+    std::string experimentFile;
+    std::string outDir;  // default: out/<experiment name>
+    int jobs = 0;        // 0: all cores
+    std::optional<int> samples;
+    std::optional<double> duration;
+    bool quiet = false;
+};
+int accuracyCommand(const AccuracyCommandArgs& args);
+
+// `hopperlab factorial`: the verdict factorial from finished runs
+// (VerdictFactorial.h). Reads the scans' and the confirmations' results
+// files, prints and writes the cell table (factorial.md, factorial.csv),
+// writes confirm/<cell slug>.yaml for every cell not yet confirmed, and, once
+// the design is complete and confirmed, the main effects and two-factor
+// interactions on the open flowrate and on the gains, with the figures.
+struct FactorialCommandArgs {
+    std::vector<std::string> scans;          // results.h5 of the scan files
+    std::vector<std::string> confirmations;  // results.h5 of the confirmation files
+    std::string outDir = "out/verdict_factorial";
+};
+int factorialCommand(const FactorialCommandArgs& args);
 
 // `optimize`: the obstacle diameter or height with the highest flowrate
 // within a budget of samples, against no obstacle (OptimizeCommand.cpp).

@@ -1,4 +1,3 @@
-#include "cli/FactorialCommand.h"
 
 #include <cmath>
 #include <cstdio>

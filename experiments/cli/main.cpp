@@ -7,9 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/AccuracyCommand.h"
 #include "cli/Commands.h"
-#include "cli/FactorialCommand.h"
 
 namespace {
 
