@@ -77,6 +77,9 @@ struct FactorialCommandArgs {
     std::vector<std::string> scans;          // results.h5 of the scan files
     std::vector<std::string> confirmations;  // results.h5 of the confirmation files
     std::string outDir = "out/verdict_factorial";
+    // --half-fraction minus|plus: -1 or +1, the cells of I = -ABCDE or
+    // +ABCDE alone (VerdictFactorial.h halfFraction); 0: every cell.
+    int halfFraction = 0;
 };
 int factorialCommand(const FactorialCommandArgs& args);
 

@@ -1,177 +1,32 @@
-
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
-#include <stdexcept>
 
 #include "cli/Commands.h"
-#include "figures/Figures.h"
-#include "experiment/OutputNames.h"
 #include "execution/DurableFile.h"
 #include "execution/OutputLock.h"
+#include "figures/FactorialReport.h"
 #include "results/ResultsFile.h"
-#include "experiment/SceneParameters.h"
 #include "results/VerdictFactorial.h"
 
 namespace hopperlab {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string pm(double v, double e, const char* pattern = "%.2f") {
-    if (!std::isfinite(v)) return "-";
-    char a[64], b[64];
-    std::snprintf(a, sizeof a, pattern, v);
-    std::snprintf(b, sizeof b, pattern, e);
-    return std::string(a) + " +- " + b;
-}
-
-std::string num(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-std::string effectName(const Effect& e) {
-    std::string s;
-    for (int f : e.factors) s += (s.empty() ? "" : " x ") + std::string(findSceneParameter(verdictFactors()[f])->label);
-    return s;
-}
-
-std::string cellTable(const std::vector<GainCell>& cells) {
-    std::ostringstream md;
-    md << "| cell | Q open (1/s) | best D (m) | Q there, scan | best H (m) | Q there, scan | confirmed: Q open | "
-          "G_D = Q(best D) - Q open | G_H = Q(best H) - Q open |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const GainCell& c : cells)
-        md << "| " << c.label << " | " << pm(c.open.mean, c.open.stderror) << " | " << num(c.bestD) << " | "
-           << pm(c.scanBestD.mean, c.scanBestD.stderror) << " | " << num(c.bestH) << " | "
-           << pm(c.scanBestH.mean, c.scanBestH.stderror) << " | "
-           << (c.confirmed ? pm(c.openFresh.mean, c.openFresh.stderror) : "not yet") << " | "
-           << pm(c.gainD, c.gainDError) << " | " << pm(c.gainH, c.gainHError) << " |\n";
-    return md.str();
-}
-
-std::string cellCsv(const std::vector<GainCell>& cells) {
-    std::ostringstream csv;
-    csv.precision(10);
-    for (const std::string& f : verdictFactors()) csv << f << ",";
-    csv << "q_open,q_open_stderr,best_d,q_best_d_scan,q_best_d_scan_stderr,best_h,q_best_h_scan,"
-           "q_best_h_scan_stderr,confirmed,q_open_fresh,q_open_fresh_stderr,q_best_d_fresh,q_best_d_fresh_stderr,"
-           "q_best_h_fresh,q_best_h_fresh_stderr,gain_d,gain_d_stderr,gain_h,gain_h_stderr,source\n";
-    for (const GainCell& c : cells) {
-        for (std::size_t f = 0; f < c.values.size(); ++f) {
-            const SceneParameter* p = findSceneParameter(verdictFactors()[f]);
-            const std::string word = p->word(c.values[f]);
-            csv << (word.empty() ? num(c.values[f]) : word) << ",";
-        }
-        csv << c.open.mean << "," << c.open.stderror << "," << c.bestD << "," << c.scanBestD.mean << ","
-            << c.scanBestD.stderror << "," << c.bestH << "," << c.scanBestH.mean << "," << c.scanBestH.stderror << ","
-            << (c.confirmed ? 1 : 0) << "," << c.openFresh.mean << "," << c.openFresh.stderror << ","
-            << c.bestDFresh.mean << "," << c.bestDFresh.stderror << "," << c.bestHFresh.mean << ","
-            << c.bestHFresh.stderror << "," << c.gainD << "," << c.gainDError << "," << c.gainH << ","
-            << c.gainHError << "," << c.source << "\n";
-    }
-    return csv.str();
-}
-
-std::string effectsTable(const char* title, const FactorialEffects& e) {
-    std::ostringstream md;
-    md << "\n### " << title << "\n\n| effect | estimate (1/s) | in standard errors |\n|---|---|---|\n";
-    for (const std::vector<Effect>* list : {&e.main, &e.interactions})
-        for (const Effect& x : *list)
-            md << "| " << effectName(x) << " | " << pm(x.estimate, x.stderror) << " | "
-               << num(std::round(10.0 * x.estimate / x.stderror) / 10.0) << " |\n";
-    return md.str();
-}
-
-// The main effects and interactions on G_D as bars: one marker per effect
-// at x = its index, +- its standard error.
-void drawEffects(const FactorialEffects& e, const std::string& held, const fs::path& path) {
-    using namespace render;
-    PlotSpec spec;
-    spec.width = 1200;
-    spec.height = 760;
-    spec.title = "Effect of each detail, low to high, on the obstacle's gain over D" +
-                 (held.empty() ? std::string() : " (" + held + ")");
-    spec.xLabel = "effect number (legend; interactions within 2 standard errors of 0 left out)";
-    spec.yLabel = "effect on G_D (s⁻¹)";
-    int k = 0;  // the effects drawn, numbered 1, 2, ...
-    for (const std::vector<Effect>* list : {&e.main, &e.interactions})
-        for (const Effect& x : *list) {
-            if (list == &e.interactions && std::fabs(x.estimate) < 2.0 * x.stderror) continue;
-            ++k;
-            Series s;
-            s.kind = SeriesKind::Markers;
-            s.label = std::to_string(k) + ": " + effectName(x);
-            s.x = {double(k)};
-            s.y = {x.estimate};
-            s.yerr = {x.stderror};
-            spec.series.push_back(s);
-        }
-    spec.referenceLines.push_back({0.0, "no effect", -1});
-    // A unit of margin on each side, so the axis ticks whole effect numbers.
-    spec.xMin = 0.0;
-    spec.xMax = k + 1.0;
-    const Api& api = renderer();
-    Image image;
-    std::string error;
-    if (!api.plot(spec, &image, &error) || !api.writePng(path.string(), image, &error)) throw std::runtime_error(error);
-}
-
-// The largest interaction on G_D: mean gain against one factor's levels,
-// one line per level of the other.
-void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const fs::path& path) {
-    using namespace render;
-    const int a = x.factors[0], b = x.factors[1];
-    const SceneParameter* pa = findSceneParameter(verdictFactors()[a]);
-    const SceneParameter* pb = findSceneParameter(verdictFactors()[b]);
-    PlotSpec spec;
-    spec.width = 1000;
-    spec.height = 700;
-    spec.title = std::string("Interaction of ") + pa->label + " and " + pb->label + " on the gain over D";
-    spec.xLabel = std::string(pa->label) + ": low (-1) and high (+1)";
-    spec.yLabel = "mean G_D over the other cells (s⁻¹)";
-    for (int lb : {-1, 1}) {
-        Series s;
-        s.kind = SeriesKind::MarkersWithLine;
-        for (int la : {-1, 1}) {
-            double sum = 0.0, var = 0.0;
-            int n = 0;
-            std::string word;
-            for (const GainCell& c : cells)
-                if (c.levels[a] == la && c.levels[b] == lb) {
-                    sum += c.gainD, var += c.gainDError * c.gainDError, ++n;
-                    word = pb->word(c.values[b]).empty() ? num(c.values[b]) : pb->word(c.values[b]);
-                }
-            s.x.push_back(la);
-            s.y.push_back(sum / n);
-            s.yerr.push_back(std::sqrt(var) / n);
-            s.label = std::string(pb->symbol) + " = " + word;
-        }
-        spec.series.push_back(s);
-    }
-    spec.referenceLines.push_back({0.0, "no gain", -1});
-    spec.xMin = -1.5;
-    spec.xMax = 1.5;
-    const Api& api = renderer();
-    Image image;
-    std::string error;
-    if (!api.plot(spec, &image, &error) || !api.writePng(path.string(), image, &error)) throw std::runtime_error(error);
-}
-
-}  // namespace
-
 int factorialCommand(const FactorialCommandArgs& args) {
-    std::vector<GainCell> cells;
+    FactorialReportInput report;
+    report.scanFiles = args.scans.size();
+    report.confirmationFiles = args.confirmations.size();
     try {
         std::vector<StoredResults> scans, confirmations;
         for (const std::string& p : args.scans) scans.push_back(readResults(p));
         for (const std::string& p : args.confirmations) confirmations.push_back(readResults(p));
-        cells = gainCells(scans, args.scans);
-        applyConfirmations(cells, confirmations, args.confirmations);
+        report.cells = gainCells(scans, args.scans);
+        applyConfirmations(report.cells, confirmations, args.confirmations);
+        if (args.halfFraction != 0) {
+            report.cells = halfFraction(report.cells, args.halfFraction, &report.outside);
+            report.fraction = halfFractionName(args.halfFraction);
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
@@ -186,47 +41,23 @@ int factorialCommand(const FactorialCommandArgs& args) {
     }
     try {
         const fs::path out(args.outDir);
-        std::ostringstream md;
-        md << "# Verdict factorial\n\n" << cells.size() << " cell(s) from " << args.scans.size() << " scan file(s), "
-           << args.confirmations.size()
-           << " confirmation file(s). Scan: the samples that chose the best D and H (biased upward). Gains: "
-              "from the confirmation's fresh seeds, with the combined standard error.\n\n"
-           << cellTable(cells);
-        std::printf("%s", cellTable(cells).c_str());
+        std::printf("%s", factorialCellTable(report.cells).c_str());
+        if (!report.fraction.empty())
+            std::printf("(the half fraction %s; %zu measured cell(s) outside it)\n", report.fraction.c_str(),
+                        report.outside.size());
+        // Every cell of the fraction not yet confirmed gets its confirmation file.
         int unconfirmed = 0;
-        for (std::size_t k = 0; k < cells.size(); ++k) {
-            if (cells[k].confirmed) continue;
+        for (const GainCell& c : report.cells) {
+            if (c.confirmed) continue;
             ++unconfirmed;
-            writeFileReplacing((out / "confirm" / (cells[k].slug + ".yaml")).string(),
-                      confirmationYaml(cells[k], "verdict_factorial_confirm_" + cells[k].slug));
+            writeFileReplacing((out / "confirm" / (c.slug + ".yaml")).string(),
+                               confirmationYaml(c, "verdict_factorial_confirm_" + c.slug));
         }
         if (unconfirmed)
             std::printf("\n%d cell(s) to confirm: hopperlab run %s/confirm/CELL.yaml, then pass each results.h5 "
                         "with --confirmed\n", unconfirmed, args.outDir.c_str());
-        try {
-            const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);
-            const FactorialEffects gd = gainEffects(cells, GainResponse::GainOverD);
-            const FactorialEffects gh = gainEffects(cells, GainResponse::GainOverH);
-            std::string values;  // the held factors' settings, "" when every factor varies
-            for (int f : heldFactors(cells))
-                values += (values.empty() ? "" : ", ") + factorSetting(f, cells.front().values[std::size_t(f)]);
-            if (!values.empty())
-                md << "\nHeld over these cells: " << values
-                   << ". The effects below are those of the other factors at these values, not averages over them.\n";
-            md << effectsTable("Effects on the flowrate without obstacle", open);
-            md << effectsTable("Effects on the gain over D", gd) << effectsTable("Effects on the gain over H", gh);
-            drawEffects(gd, values, out / "gain_effects.png");
-            const Effect* largest = &gd.interactions.front();
-            for (const Effect& x : gd.interactions)
-                if (std::fabs(x.estimate) > std::fabs(largest->estimate)) largest = &x;
-            drawInteraction(cells, *largest, out / "gain_interaction.png");
-            md << "\n![effects](gain_effects.png)\n\n![largest interaction](gain_interaction.png)\n";
-        } catch (const std::invalid_argument& e) {
-            md << "\nEffects not estimated yet: " << e.what() << ".\n";
-            std::printf("effects not estimated yet: %s\n", e.what());
-        }
-        writeFileReplacing((out / "factorial.md").string(), md.str());
-        writeFileReplacing((out / "factorial.csv").string(), cellCsv(cells));
+        const std::string notYet = writeFactorialReport(report, args.outDir);
+        if (!notYet.empty()) std::printf("%s\n", notYet.c_str());
         std::printf("wrote %s/factorial.md and factorial.csv\n", args.outDir.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -282,6 +283,12 @@ int main(int argc, char** argv) {
     factorialCmd->add_option("scans", factorial.scans, "results.h5 of the scan files")->required();
     factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
     factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
+    factorialCmd
+        ->add_option("--half-fraction", factorial.halfFraction,
+                     "Estimate the effects from the half fraction I = -ABCDE (minus) or +ABCDE (plus) alone, A..E the "
+                     "factors in order (wall thickness, wall friction, refill, disc friction, damping mass); the "
+                     "other measured cells are listed apart")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, int>{{"minus", -1}, {"plus", 1}}));
 
     const Provenance provenance = provenanceOfThisRun({argv, argv + argc}, kBuiltWithMpi);
     run.provenance = optimize.provenance = provenance;

@@ -4,6 +4,7 @@
 add_library(hopperlab_figures STATIC
   AnimatedPng.cpp
   DrawCost.cpp
+  FactorialReport.cpp
   FrameCapture.cpp
   OptimumPlot.cpp
   PlotFigures.cpp

@@ -215,6 +215,33 @@ std::string confirmationYaml(const GainCell& cell, const std::string& name) {
     return text.str();
 }
 
+std::vector<GainCell> halfFraction(const std::vector<GainCell>& cells, int sign, std::vector<GainCell>* outside) {
+    if (sign != 1 && sign != -1) throw std::invalid_argument("a half fraction is I = +ABCDE or I = -ABCDE");
+    std::vector<GainCell> kept;
+    for (const GainCell& c : cells) {
+        int product = 1;
+        for (std::size_t f = 0; f < c.levels.size(); ++f) {
+            if (c.levels[f] == 0)
+                throw std::invalid_argument("the half fraction needs every factor at two values over the cells; " +
+                                            verdictFactors()[f] + " has one");
+            product *= c.levels[f];
+        }
+        if (product == sign)
+            kept.push_back(c);
+        else if (outside)
+            outside->push_back(c);
+    }
+    return kept;
+}
+
+std::string halfFractionName(int sign) {
+    std::string name = std::string("I = ") + (sign < 0 ? "-" : "+") + "ABCDE (";
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f)
+        name += (f ? ", " : "") + std::string(1, char('A' + f)) + " " +
+                findSceneParameter(verdictFactors()[f])->label;
+    return name + ")";
+}
+
 std::vector<int> heldFactors(const std::vector<GainCell>& cells) {
     std::vector<int> held;
     for (std::size_t f = 0; f < verdictFactors().size(); ++f)

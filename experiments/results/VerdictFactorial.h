@@ -73,6 +73,18 @@ std::string confirmationYaml(const GainCell& cell, const std::string& name);
 // design or a resolution-V fraction in the varying factors (twoLevelEffects).
 enum class GainResponse { OpenFlowrate, GainOverD, GainOverH };
 FactorialEffects gainEffects(const std::vector<GainCell>& cells, GainResponse response);
+// The half fraction I = sign x ABCDE of a 2^5 design over the five
+// factors (A..E in verdictFactors() order, low -1, high +1): the cells whose
+// five levels multiply to `sign` (+1 or -1), a resolution-V design in
+// which every main effect and two-factor interaction is estimated without
+// aliasing to another (only to four- and three-factor interactions).
+// The cells outside it go to `outside` when given. Throws
+// std::invalid_argument when `sign` is not +-1 or a factor does not take
+// two values over the cells.
+std::vector<GainCell> halfFraction(const std::vector<GainCell>& cells, int sign,
+                                   std::vector<GainCell>* outside = nullptr);
+// "I = -ABCDE (A wall thickness, B wall friction, ...)", as reports name it.
+std::string halfFractionName(int sign);
 // "r_w = 0.1585 m", "μ_w = same": one factor at one value, as cell labels write it.
 std::string factorSetting(int factor, double value);
 // The factors (indices in verdictFactors()) with one value over the cells.

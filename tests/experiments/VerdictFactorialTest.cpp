@@ -118,6 +118,42 @@ TEST(VerdictFactorial, FindsEachCellsBestPointsAndRecoversTheEffectsFromFreshSee
     EXPECT_NEAR(gd.main[0].stderror, std::sqrt(2.0) * pointError / std::sqrt(8.0), 1e-12);
 }
 
+// The half fraction I = -ABCDE of the same synthetic design: 16 cells, and
+// the same effects (no three-factor or higher interaction exists to alias
+// with), each from 8 cells against 8.
+TEST(VerdictFactorial, AHalfFractionRecoversEveryMainEffectAndInteraction) {
+    const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
+    std::vector<GainCell> cells = gainCells(scans, {"thin.h5", "thick.h5"});
+    std::vector<StoredResults> confirmations;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        confirmations.push_back(synthetic(parseExperiment(confirmationYaml(cells[k], "c"), "c.yaml"), true));
+        names.push_back("c" + std::to_string(k) + ".h5");
+    }
+    applyConfirmations(cells, confirmations, names);
+    std::vector<GainCell> outside;
+    const std::vector<GainCell> half = halfFraction(cells, -1, &outside);
+    ASSERT_EQ(half.size(), 16u);
+    ASSERT_EQ(outside.size(), 16u);
+    for (const GainCell& c : half) EXPECT_EQ(c.levels[0] * c.levels[1] * c.levels[2] * c.levels[3] * c.levels[4], -1);
+    const FactorialEffects gd = gainEffects(half, GainResponse::GainOverD);
+    ASSERT_EQ(gd.main.size(), 5u);
+    ASSERT_EQ(gd.interactions.size(), 10u);
+    for (const Effect& m : gd.main) EXPECT_NEAR(m.estimate, 0.0, 1e-9);
+    for (const Effect& x : gd.interactions)
+        EXPECT_NEAR(x.estimate, (x.factors == std::vector<int>{2, 3}) ? 4.0 : 0.0, 1e-9) << x.factors[0] << x.factors[1];
+    const FactorialEffects open = gainEffects(half, GainResponse::OpenFlowrate);
+    EXPECT_NEAR(open.main[0].estimate, 10.0, 1e-9);
+    const double pointError = meanAndError({-0.5, 0.5, -0.5, 0.5}).stderror;
+    EXPECT_NEAR(gd.main[0].stderror, std::sqrt(2.0) * pointError / std::sqrt(4.0), 1e-12);
+    // The other half is the complement, and a quarter is not resolution V.
+    EXPECT_EQ(halfFraction(cells, +1).size(), 16u);
+    const std::vector<GainCell> quarter = halfFraction(std::vector<GainCell>(half.begin(), half.begin() + 8), -1);
+    EXPECT_THROW(gainEffects(quarter, GainResponse::GainOverD), std::invalid_argument);
+    EXPECT_THROW(halfFraction(cells, 0), std::invalid_argument);
+    EXPECT_EQ(halfFractionName(-1).rfind("I = -ABCDE (A ", 0), 0u) << halfFractionName(-1);
+}
+
 TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
     const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false)};
     std::vector<GainCell> cells = gainCells(scans, {"thin.h5"});

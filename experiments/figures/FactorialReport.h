@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "results/VerdictFactorial.h"
+
+namespace hopperlab {
+
+// What `hopperlab factorial` reports: the cells whose effects are estimated
+// and the cells measured outside a half fraction, if one was chosen.
+struct FactorialReportInput {
+    std::vector<GainCell> cells;
+    std::vector<GainCell> outside;
+    std::string fraction;  // "I = -ABCDE (...)", or "" for every cell
+    std::size_t scanFiles = 0, confirmationFiles = 0;
+};
+
+// The cell table as factorial.md shows it (markdown), for the terminal too.
+std::string factorialCellTable(const std::vector<GainCell>& cells);
+
+// factorial.md (the cell table; once every cell is confirmed, the main
+// effects and two-factor interactions on the open flowrate and the gains,
+// with gain_effects.png and gain_interaction.png) and factorial.csv (every
+// cell measured, inside the fraction or not), written whole or not at all.
+// Returns "" when the effects were estimated, else why not ("effects not
+// estimated yet: ..."). Throws std::runtime_error when a file cannot be written.
+std::string writeFactorialReport(const FactorialReportInput& input, const std::string& outDir);
+
+}  // namespace hopperlab
