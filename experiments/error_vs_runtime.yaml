@@ -1,4 +1,4 @@
-# Error against cost on the default scene (README, "Accuracy, stability and speed"): the flowrate at
+# Error against cost on the default scene (experiments/compare/README.md, "Accuracy and cost"): the flowrate at
 # dt = t_c/10 ... t_c/200 for velocity Verlet and Gear's 5th-order
 # predictor-corrector, against velocity Verlet at the finest dt with the same
 # seeds; the single-collision restitution and contact-time errors at each dt;

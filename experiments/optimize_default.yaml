@@ -4,7 +4,7 @@
 # (or, with --over height, its height at D = 2 m) for the highest flowrate
 # and compares the best with no obstacle. Samples of 20 s (5 s warm-up):
 # a budget of 96 samples took 20 min on one thread of the shared 2-core
-# development machine (README, "hopperlab optimize").
+# development machine (experiments/README.md, "hopperlab optimize").
 name: optimize_default
 description: the default hopper, obstacle at H = 3 m, for hopperlab optimize
 scene:

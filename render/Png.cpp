@@ -68,7 +68,7 @@ void writePngAtomically(const std::string& path, const Image& image) {
 
     // RGB without the alpha channel when every pixel is opaque (every figure
     // is): a quarter less data to compress (ScanlineDeflate.h, made for
-    // flat-coloured drawings; README "movie" has what a frame costs).
+    // flat-coloured drawings; experiments/README.md, `movie`, has what a frame costs).
     bool opaque = true;
     {
         // Two pixels' alpha bytes (the 4th and 8th) at a time.

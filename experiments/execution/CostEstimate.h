@@ -93,7 +93,7 @@ struct DrawCost {
 };
 // Slower and larger than any drawing here can be: a second per file and
 // 2 us per pixel (about 2000 and 70 times what drawing and writing took on
-// the 2-core development machine, loaded, README "Hostile input"), and PNG stored
+// the 2-core development machine, loaded, experiments/README.md, "Command line"), and PNG stored
 // without compression (4 bytes of RGBA per pixel, a filter byte per row,
 // headers). The writer stores a block that would not compress
 // (render/ScanlineDeflate.h), so a file is never more than its raw scanlines

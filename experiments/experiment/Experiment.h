@@ -120,7 +120,7 @@ struct OutputsDef {
     bool wantsFigures() const { return snapshots || !panels.empty() || !plots.empty(); }
 };
 
-// The error-against-cost study (README, "Accuracy, stability and speed"): the same scene and seeds at
+// The error-against-cost study (experiments/compare/README.md, "Accuracy and cost"): the same scene and seeds at
 // several dt and integrators, against the finest velocity-Verlet run; and
 // the sampling error against the number of samples and the duration.
 struct AccuracyDef {

@@ -1,24 +1,31 @@
 #!/usr/bin/env bash
-# Regenerates what README quotes, with the current build, part by part:
+# Regenerates every table and figure that README.md and the study record
+# (experiments/study/README.md) quote, with the current build, part by part:
 #
-#   refresh.sh [--bin HOPPERLAB] PART...
+#   refresh.sh [--bin HOPPERLAB] [--out DIR] PART...
 #
-#   default   the default experiment: runs experiments/default.yaml (16
-#             samples of 40 s; about 2 min on 2 idle cores, 4-6 min on a
-#             loaded 2-core machine), rewrites README's table between the
-#             "refresh:default" markers with what the run printed, and copies
-#             its panel, flowrate and velocity-density figures into
-#             assets/readme/.
-#   verdict   the verdict factorial's record (README, "The verdict
-#             factorial"): experiments/study/verdict_factorial/run.sh --summary
-#             over the finished parts in --out (default out/verdict_factorial);
-#             seconds, once the parts are run (hours: see that script).
+#   default   README, "The default experiment". Runs experiments/default.yaml
+#             (2 points x 8 samples of 40 s: about 2 min on 2 idle cores, 3-6
+#             min on a loaded 2-core machine), rewrites README's table
+#             between the "refresh:default" markers with what the run
+#             printed, and copies the run's panel (shown in README), flowrate
+#             and velocity-density plots (linked from README) into
+#             assets/readme/default_*.png.
+#   verdict   experiments/study/README.md, "The verdict factorial". Seconds.
+#             When --out (default out/verdict_factorial) holds finished
+#             parts, first experiments/study/verdict_factorial/run.sh
+#             --summary over them, and over the smaller full factorials
+#             listed below whose parts are all finished, which rewrites
+#             verdict_factorial/record/; then the tables between the
+#             "refresh:verdict..." markers from record/ (without finished
+#             parts in --out: from record/ as it is). Running the parts
+#             themselves takes hours: see run.sh.
 #
-# The other measured sections name their own script beside the numbers:
-# experiments/compare/run.sh and scaling.sh (Speed, the LAMMPS cross-check),
-# `hopperlab accuracy experiments/error_vs_runtime.yaml` (Accuracy and cost),
-# the study files of experiments/study/ (Reproduction record), and the
-# timed runs (/usr/bin/time -v) quoted under Trajectories and the movie command.
+# Every other measured table of the docs names, beside its numbers, the
+# command that measured it and how long that took: experiments/compare/
+# README.md (accuracy, stability, speed), experiments/study/README.md (the
+# study files and their quick versions), experiments/README.md (the costs
+# of check, movie and trajectories).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -29,30 +36,95 @@ while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n "2,22p" "$0"; exit 0 ;;
+    -h|--help) sed -n "2,28p" "$0"; exit 0 ;;
     default|verdict) parts+=("$1"); shift ;;
     *) echo "refresh.sh: unknown part '$1' (default, verdict)" >&2; exit 2 ;;
   esac
 done
 ((${#parts[@]})) || { echo "refresh.sh: name a part: default, verdict" >&2; exit 2; }
 bin="$(realpath -m "$bin")"
-[[ -x "$bin" ]] || { echo "refresh.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
+need_bin() {
+  [[ -x "$bin" ]] || { echo "refresh.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
+}
+
+# The smaller full factorials of the record: NAME and its parts
+# (run.sh --summary PART... --as NAME, into record/NAME/).
+subsets=(
+  "rest_same_wall thick_wall_same_rest thin_wall_same_rest"
+  "rest_thick_wallfriction thick_wall_same_rest thick_wall_0.5_rest"
+)
 
 # Replaces the lines between <!-- refresh:NAME --> and <!-- /refresh:NAME -->
-# in README.md with the file $2 (written beside and renamed).
+# in the file $1 with the file $3 (written beside and renamed).
 replace_block() {
-  local name="$1" body="$2" readme="$root/README.md"
-  grep -q "^<!-- refresh:$name -->\$" "$readme" || { echo "refresh.sh: README has no refresh:$name marker" >&2; exit 1; }
+  local doc="$1" name="$2" body="$3"
+  grep -qxF "<!-- refresh:$name -->" "$doc" || { echo "refresh.sh: ${doc#"$root"/} has no refresh:$name marker" >&2; exit 1; }
+  grep -qxF "<!-- /refresh:$name -->" "$doc" || { echo "refresh.sh: ${doc#"$root"/} has no /refresh:$name marker" >&2; exit 1; }
   awk -v start="<!-- refresh:$name -->" -v stop="<!-- /refresh:$name -->" -v body="$body" '
     $0 == start { print; while ((getline line < body) > 0) print line; skip = 1; next }
     $0 == stop { skip = 0 }
-    !skip { print }' "$readme" > "$readme.new"
-  mv "$readme.new" "$readme"
+    !skip { print }' "$doc" > "$doc.new"
+  mv "$doc.new" "$doc"
+}
+
+# The cell table of a record's factorial.csv: the scan's open hopper, best D
+# and best H, and the confirmation's fresh open hopper and gains; a gain
+# beyond two combined standard errors in bold.
+cell_table() {
+  awk -F, '
+    function pm(v, e) { return sprintf("%.2f +- %.2f", v, e) }
+    function gain(v, e) { s = sprintf("%+.2f +- %.2f", v, e); return v > 2 * e ? "**" s "**" : s }
+    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    {
+      rw = $col["hopper.wall_thickness"] + 0
+      label = rw == 0 ? "r_w = 0" : (rw == 0.1585 ? "r_w = d/2" : "r_w = " rw " m")
+      label = label ", wall " $col["contact.wall_friction"] ", " $col["refill"] ", mu " $col["contact.friction"] ", " $col["contact.damping_mass"]
+      line = "| " label " | " pm($col["q_open"], $col["q_open_stderr"]) " | " sprintf("%.1f", $col["best_d"]) " | " \
+             pm($col["q_best_d_scan"], $col["q_best_d_scan_stderr"]) " | " sprintf("%.1f", $col["best_h"]) " | " \
+             pm($col["q_best_h_scan"], $col["q_best_h_scan_stderr"]) " | "
+      if ($col["confirmed"] == 1)
+        line = line pm($col["q_open_fresh"], $col["q_open_fresh_stderr"]) " | " gain($col["gain_d"], $col["gain_d_stderr"]) " | " gain($col["gain_h"], $col["gain_h_stderr"]) " |"
+      else
+        line = line "to confirm | to confirm | to confirm |"
+      rows[++n] = line
+    }
+    END {
+      print "| cell | Q open, scan | best D | Q there, scan | best H | Q there, scan | Q open, fresh | G_D, fresh | G_H, fresh |"
+      print "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+      for (k = 1; k <= n; k++) print rows[k]
+    }' "$1"
+}
+
+# The effects of a record's factorial.md as one table (on the open
+# flowrate, on G_D, on G_H), the gains' effects beyond two standard errors
+# in bold; or the record's line saying why they are not estimated.
+effects_table() {
+  awk '
+    /^Effects not estimated yet/ { print; exit }
+    /^### Effects on the flowrate without obstacle/ { column = 1; next }
+    /^### Effects on the gain over D/ { column = 2; next }
+    /^### Effects on the gain over H/ { column = 3; next }
+    /^#/ { column = 0 }
+    column && /^\| / && !/^\| effect \|/ {
+      split($0, f, " *\\| *")
+      name = f[2]; split(f[3], v, " \\+- ")
+      s = sprintf("%+.2f +- %.2f", v[1], v[2])
+      if (column > 1 && (v[1] > 2 * v[2] || -v[1] > 2 * v[2])) s = "**" s "**"
+      if (!(name in seen)) { seen[name] = 1; order[++n] = name }
+      cell[name, column] = s
+    }
+    END {
+      if (!n) exit
+      print "| effect | on Q open | on G_D | on G_H |"
+      print "| --- | --- | --- | --- |"
+      for (k = 1; k <= n; k++) print "| " order[k] " | " cell[order[k], 1] " | " cell[order[k], 2] " | " cell[order[k], 3] " |"
+    }' "$1"
 }
 
 for part in "${parts[@]}"; do
   case "$part" in
     default)
+      need_bin
       run="$root/out/readme/default"
       log="$(mktemp)"
       start=$(date +%s)
@@ -65,13 +137,49 @@ for part in "${parts[@]}"; do
         echo
         echo "Printed by \`$("$bin" --version | head -1)\` on $(date -u +%Y-%m-%d) ($(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg) at the end; the run took ${seconds} s): \`bash experiments/readme/refresh.sh default\`."
       } > "$log.block"
-      replace_block default "$log.block"
+      replace_block "$root/README.md" default "$log.block"
       cp "$run/panel_sample000_t0020.000.png" "$root/assets/readme/default_panel.png"
       cp "$run/flowrate_vs_obstacle_diameter.png" "$root/assets/readme/default_flowrate.png"
       cp "$run/velocity_density.png" "$root/assets/readme/default_velocity_density.png"
       rm -f "$log" "$log.block"
       echo "refresh.sh: README's default table and assets/readme/default_*.png regenerated (${seconds} s)" ;;
     verdict)
-      bash "$root/experiments/study/verdict_factorial/run.sh" --bin "$bin" --out "$out" --summary ;;
+      factorial="$root/experiments/study/verdict_factorial"
+      record="$factorial/record"
+      doc="$root/experiments/study/README.md"
+      shopt -s nullglob
+      finished=("$out"/*/results.h5)
+      shopt -u nullglob
+      if ((${#finished[@]})); then
+        need_bin
+        bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary
+        for subset in "${subsets[@]}"; do
+          read -r name members <<<"$subset"
+          complete=1
+          for member in $members; do [[ -f "$out/$member/results.h5" ]] || complete=0; done
+          if ((complete)); then
+            # shellcheck disable=SC2086
+            bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary $members --as "$name"
+          else
+            echo "refresh.sh: record/$name kept as it is (not every one of its parts is finished in $out: $members)" >&2
+          fi
+        done
+      else
+        echo "refresh.sh: no finished part in $out: the tables are rewritten from record/ as it is" >&2
+      fi
+      body="$(mktemp)"
+      { cell_table "$record/factorial.csv"; echo; effects_table "$record/factorial.md"; } > "$body"
+      replace_block "$doc" verdict "$body"
+      for md in "$record"/*/factorial.md; do
+        name="$(basename "$(dirname "$md")")"
+        if grep -qxF "<!-- refresh:verdict:$name -->" "$doc"; then
+          effects_table "$md" > "$body"
+          replace_block "$doc" "verdict:$name" "$body"
+        else
+          echo "refresh.sh: record/$name has no refresh:verdict:$name block in experiments/study/README.md (add one to quote it)" >&2
+        fi
+      done
+      rm -f "$body"
+      echo "refresh.sh: the verdict factorial's tables in experiments/study/README.md regenerated from record/" ;;
   esac
 done

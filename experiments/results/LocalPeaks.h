@@ -8,15 +8,15 @@ namespace hopperlab {
 // values (sample s of point i at values[i][s], NaN for a failed sample): a
 // point whose mean is above the means of both its neighbours. The ends are
 // never local peaks, since one side is not measured. The literature calls
-// the obstacle's effect a local flowrate peak (README, "Against the
-// published study"), which the global best misses when the curve rises at
+// the obstacle's effect a local flowrate peak (experiments/study/README.md,
+// "Against the published study"), which the global best misses when the curve rises at
 // an end of the scan.
 //
 // Errors are spreads over bootstrap resamples of the samples within each
 // point (the same resampling as estimatePeak), so they carry the noise of
 // all three points. A peak chosen from the same samples is biased upward:
 // its height is a best of several noisy means. Re-measure it with fresh
-// seeds before calling it a gain (verdict factorial, README).
+// seeds before calling it a gain (experiments/study/README.md, "The verdict factorial").
 struct LocalPeak {
     int index = -1;                              // into x
     double x = 0.0;                              // x[index], the peak point's own value

@@ -25,7 +25,7 @@ namespace {
 
 using namespace hdf5;
 
-// What readers may rely on; bumped when a path or type changes (README).
+// What readers may rely on; bumped when a path or type changes (experiments/README.md, "Results file").
 constexpr long long kResultsFormatVersion = 2;
 
 // "m/s per m" for a slope of V against D; "m/s" against a unitless x.

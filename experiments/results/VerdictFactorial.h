@@ -8,7 +8,7 @@
 
 namespace hopperlab {
 
-// The verdict study (README, "Against the published study"): does an
+// The verdict study (experiments/study/README.md, "Against the published study"): does an
 // obstacle raise the flowrate, and which unstated details of the scene
 // decide it? Each cell of a two-level factorial over scene details holds a
 // no-obstacle point, a D scan and an H scan; its gain over D is

@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes are an experiment file. The loader must answer
 // every input with an Experiment or an InputError, quickly; anything else
 // escaping (another exception, a crash, a sanitizer report, a hang caught by
-// -timeout) is a bug. Run through .ci/fuzz; README says how to run longer.
+// -timeout) is a bug. Run through .ci/fuzz; tests/README.md says how to run longer.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The verdict factorial, part by part (README, "Against the published study").
+# The verdict factorial, part by part (experiments/study/README.md, "The
+# verdict factorial").
 #
 #   run.sh [--bin HOPPERLAB] [--out DIR] PART...   run each part's scan, resumable
 #   run.sh [--bin HOPPERLAB] [--out DIR] --confirm  run every confirmation file written so far
@@ -15,7 +16,8 @@
 # `hopperlab factorial` over every finished part and confirmation, writes
 # DIR/factorial/ (with confirm/<cell>.yaml for the cells still to confirm)
 # and copies factorial.md and factorial.csv into record/ beside this script,
-# the small summary that README quotes.
+# the small summary that experiments/study/README.md quotes
+# (experiments/readme/refresh.sh verdict rewrites its tables from it).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -31,7 +33,7 @@ while (($#)); do
     --confirm) mode=confirm; shift ;;
     --summary) mode=summary; shift ;;
     --as) name="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
   esac
@@ -81,6 +83,6 @@ case "$mode" in
     mkdir -p "$record"
     cp "$result"/factorial.md "$result"/factorial.csv "$record/"
     for png in "$result"/gain_effects.png "$result"/gain_interaction.png; do
-      [[ -f "$png" ]] && cp "$png" "$record/"
+      if [[ -f "$png" ]]; then cp "$png" "$record/"; fi
     done ;;
 esac
