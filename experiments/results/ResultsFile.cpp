@@ -26,7 +26,7 @@ namespace {
 
 using namespace hdf5;
 
-// What readers may rely on; bumped when a path or type changes (README).
+// What readers may rely on; bumped when a path or type changes (experiments/README.md, "Results file").
 constexpr long long kResultsFormatVersion = 2;
 
 
