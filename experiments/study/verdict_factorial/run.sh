@@ -8,9 +8,17 @@
 #   run.sh [--bin HOPPERLAB] [--out DIR] --summary PART... --as NAME
 #                                                    the same over those parts alone (a smaller
 #                                                    full factorial), into record/NAME/
+#   run.sh [--bin HOPPERLAB] [--out DIR] --summary --half-fraction minus|plus
+#                                                    the effects from the half fraction
+#                                                    I = -ABCDE or +ABCDE of every finished
+#                                                    cell, into record/half_fraction_<sign>/
 #
 # A PART is a file name of this folder without .yaml (thick_wall_same_rest,
-# ...); each takes about 1.1 core-hours (35-45 min on 2 cores). Results go
+# ...), four cells, about 1.1 core-hours (35-45 min on 2 cores); or one
+# cell of cells/ (cells/thin_wall_0.5_rest_mu0.2_effective, about 0.3
+# core-hours): a part's cells one at a time, each file naming its half
+# fraction. Run a cell's part file or its cell file, not both (a cell
+# measured twice is refused by the summary). Results go
 # to DIR/<part>/results.h5 (default DIR: out/verdict_factorial); a killed
 # part continues where it stopped when run again. --summary runs
 # `hopperlab factorial` over every finished part and confirmation, writes
@@ -26,6 +34,7 @@ out="$root/out/verdict_factorial"
 parts=()
 mode=scan
 name=""
+fraction=""
 while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
@@ -33,7 +42,9 @@ while (($#)); do
     --confirm) mode=confirm; shift ;;
     --summary) mode=summary; shift ;;
     --as) name="$2"; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --half-fraction) fraction="$2"; shift 2
+       [[ "$fraction" == minus || "$fraction" == plus ]] || { echo "run.sh: --half-fraction minus or plus" >&2; exit 2; } ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
   esac
@@ -49,7 +60,7 @@ case "$mode" in
     done ;;
   confirm)
     shopt -s nullglob
-    for f in "$out"/factorial/confirm/*.yaml; do
+    for f in "$out"/factorial/confirm/*.yaml "$out"/factorial_half_*/confirm/*.yaml; do
       name="$(basename "$f" .yaml)"
       [[ -f "$out/confirm/$name/results.h5" ]] && continue
       "$bin" run "$f" --out "$out/confirm/$name" --resume --yes
@@ -72,13 +83,15 @@ case "$mode" in
       done
       result="factorial_$name" record="$here/record/$name"
     else
-      scans=(*/results.h5)
+      scans=(*/results.h5 cells/*/results.h5)
       confirmed=(confirm/*/results.h5)
       result=factorial record="$here/record"
+      if [[ -n "$fraction" ]]; then result="factorial_half_$fraction" record="$here/record/half_fraction_$fraction"; fi
     fi
     ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
     args=("${scans[@]}")
     ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
+    [[ -n "$fraction" ]] && args+=(--half-fraction "$fraction")
     "$bin" factorial "${args[@]}" --out "$result"
     mkdir -p "$record"
     cp "$result"/factorial.md "$result"/factorial.csv "$record/"
