@@ -1,11 +1,8 @@
 # The hopperlab executable: main and one file per command.
-add_executable(hopperlab main.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp
+add_executable(hopperlab main.cpp CommandSkeleton.cpp RunCommand.cpp CheckCommand.cpp BenchCommand.cpp PlotCommand.cpp
   AccuracyCommand.cpp OptimizeCommand.cpp FactorialCommand.cpp ExportCommand.cpp MovieCommand.cpp)
 set_target_properties(hopperlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/..)
 target_link_libraries(hopperlab PRIVATE hopperlab_studies)
-# optimize.h5 (OptimizeCommand.cpp) has its own layout.
-target_include_directories(hopperlab PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hopperlab PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 if(TARGET CLI11::CLI11)
   target_link_libraries(hopperlab PRIVATE CLI11::CLI11)
 endif()

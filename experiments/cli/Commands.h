@@ -2,23 +2,10 @@
 #include <optional>
 #include <string>
 
+#include "cli/CommandSkeleton.h"
 #include "execution/Provenance.h"
 
 namespace hopperlab {
-
-// Exit codes of every command.
-constexpr int kExitDone = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
-
-// --jobs accepts 1 .. kMaxJobsFlag; more threads than kThreadsPerCore per
-// core (or than the tasks that can run at once) are not started: they would
-// only share the same cores (defaultJobs, RunCommand.cpp).
-constexpr int kMaxJobsFlag = 65536;
-constexpr int kThreadsPerCore = 4;
-// The threads a command runs: `requested` (0: every core), at most
-// kThreadsPerCore per core, with a note on stderr when capped.
-int defaultJobs(int requested);
 
 struct RunCommandArgs {
     std::string experimentFile;
@@ -70,6 +57,8 @@ struct OptimizeCommandArgs {
     bool quiet = false;
     std::optional<double> maxHours; // time budget as for run's --budget
     bool yes = false;
+    bool resume = false;            // keep the samples journalled by an interrupted search
+    bool fresh = false;             // discard them (without either, a journal with samples stops the search)
     Provenance provenance;          // stamped into optimize.h5
 };
 int optimizeCommand(const OptimizeCommandArgs& args);

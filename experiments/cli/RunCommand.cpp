@@ -26,139 +26,13 @@
 #include "figures/RunReport.h"
 #include "execution/Runner.h"
 #include "execution/SampleJournal.h"
+#include "execution/StagingFolder.h"
 #include "results/TrajectoryCapture.h"
 #include "results/TrajectoryCost.h"
 
 namespace hopperlab {
 
 namespace fs = std::filesystem;
-
-int defaultJobs(int requested) {
-    const unsigned detected = std::thread::hardware_concurrency();
-    const int cores = detected ? int(detected) : 1;
-    if (requested <= 0) return cores;
-    const int most = kThreadsPerCore * cores;
-    if (requested <= most) return requested;
-    std::fprintf(stderr, "note: --jobs %d: running %d thread(s), at most %d per core on the %d core(s) here\n",
-                 requested, most, kThreadsPerCore, cores);
-    return most;
-}
-
-// The output folder must be writable before hours of simulation start, and
-// this run's: its lock is taken before anything else is written there, and
-// held to the end (only rank 0 gets here; the workers write nothing).
-static std::unique_ptr<OutputLock> prepareOutDir(const std::string& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError(dir, {}, "--out", "cannot create the output folder: " + ec.message());
-    auto lock = std::make_unique<OutputLock>(dir, "run");
-    const fs::path probe = fs::path(dir) / ".hopperlab-write-test";
-    std::ofstream test(probe);
-    if (!test) throw InputError(dir, {}, "--out", "the output folder is not writable");
-    test.close();
-    fs::remove(probe, ec);
-    return lock;
-}
-
-static std::string wholeNumber(double n) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.0f", n);
-    return text;
-}
-
-// Whether to start a run whose estimate exceeds the time budget, the memory
-// available or the free disk of its output folder: with --yes, always; on a
-// terminal, the user says; in a script or a batch job, no (a mistake must
-// not hold a node for days, nor fill a shared disk). Returns the exit code
-// to stop with, or nothing to go on.
-// `jobs` threads here hold the discs in memory; `threads` in all (every MPI
-// rank's) share the work. Figures are drawn here, one at a time, after the
-// simulation.
-static std::optional<int> checkBudget(const Experiment& e, int jobs, int threads, const std::string& outDir,
-                                      const RunCommandArgs& args) {
-    if (args.yes) return std::nullopt;
-    double budget = 0.0;
-    try {
-        budget = budgetHours(args.budgetHours);
-    } catch (const InputError& err) {
-        std::fprintf(stderr, "error: %s\n", err.what());
-        return kExitBadInput;
-    }
-    std::vector<std::string> problems;
-    std::string howToLower = "lower run.samples, run.duration, run.band.snapshots or the sweep";
-    const MemoryEstimate memory = estimateMemory(e, jobs);
-    const double available = availableMemoryBytes();
-    if (available > 0.0 && memory.total() > available)
-        problems.push_back("needs about " + formatBytes(memory.total()) + " of memory (band snapshots " +
-                           formatBytes(memory.bandBytes) + ", frames " + formatBytes(memory.frameBytes) +
-                           ", discs " + formatBytes(memory.particleBytes) + "), more than the " +
-                           formatBytes(available) + " available");
-    const int workers = concurrentTasks(e, threads);
-    const double particleSteps = totalParticleSteps(e);
-    const FigureCount figures = countFigures(e);
-    const double freeDisk = freeDiskBytes(outDir);
-    // Only a run that might not fit is worth measuring (up to 2 s of
-    // simulation, about a second of drawing): at the slowest rates first.
-    DrawCost draw = kSlowestDraw;
-    // Trajectories are written by the sample threads as they run, one
-    // file at a time at worst: their whole writing time adds to the wall.
-    const TrajectoryCount trajectories = countTrajectories(e);
-    TrajectoryCost trajectory = kSlowestTrajectory;
-    double simulation = particleSteps / (kSlowestRate * workers);
-    const bool mightNotFit =
-        simulation + draw.seconds(figures) + trajectory.seconds(trajectories) > budget * 3600.0 ||
-        (freeDisk > 0.0 && resultsBytes(e) + draw.bytes(figures) + trajectory.bytes(trajectories) > freeDisk);
-    if (mightNotFit) {
-        double wall = 0.0;
-        simulation = particleSteps / calibrateRate(e, 2.0, wall) / workers;
-        if (trajectories.files > 0) {
-            try {
-                trajectory = measureTrajectoryCost(e);
-            } catch (const std::exception&) {
-                // Judged at the slowest rates; the run itself says why it cannot write.
-            }
-        }
-        simulation += trajectory.seconds(trajectories);
-        if (figures.files() > 0) {
-            try {
-                draw = measureDrawCost(e);
-            } catch (const std::exception&) {
-                // Judged at the slowest rates; the renderer's error stops the run just after.
-            }
-        }
-        const double drawing = draw.seconds(figures);
-        if (simulation + drawing > budget * 3600.0) {
-            std::string what = "is estimated to take at least " + formatDuration(simulation + drawing) + " on " +
-                               std::to_string(workers) + " thread(s)";
-            if (figures.files() > 0)
-                what += " (simulation " + formatDuration(simulation) + ", drawing " + wholeNumber(figures.files()) +
-                        " figure(s) of up to " + std::to_string(figures.largest.width) + " x " +
-                        std::to_string(figures.largest.height) + " px " + formatDuration(drawing) + ")";
-            problems.push_back(what + ", more than the budget of " + formatDuration(budget * 3600.0) +
-                               " (--budget, HOPPERLAB_BUDGET_HOURS)");
-        }
-        const double disk = resultsBytes(e) + draw.bytes(figures) + trajectory.bytes(trajectories);
-        if (freeDisk > 0.0 && disk > freeDisk)
-            problems.push_back("needs about " + formatBytes(disk) + " of disk (" +
-                               (figures.files() > 0 ? wholeNumber(figures.files()) + " PNG figure(s) " +
-                                                          formatBytes(draw.bytes(figures)) + ", "
-                                                    : std::string()) +
-                               (trajectories.files > 0 ? wholeNumber(trajectories.files) + " trajectory file(s) " +
-                                                             formatBytes(trajectory.bytes(trajectories)) + ", "
-                                                       : std::string()) +
-                               "results and journal " + formatBytes(resultsBytes(e)) + "), more than the " +
-                               formatBytes(freeDisk) + " free at " + outDir);
-        if (figures.files() > 0)
-            howToLower += ", or draw fewer or smaller figures (outputs.snapshots: times or every, samples, points, size)";
-        if (trajectories.files > 0)
-            howToLower += ", or write fewer trajectory frames (outputs.trajectory: every, samples, points)";
-    }
-    if (problems.empty()) return std::nullopt;
-    std::string what = "this run";
-    for (std::size_t k = 0; k < problems.size(); ++k) what += (k ? ", and " : " ") + problems[k];
-    if (askToStartAnyway(what, howToLower + " ('hopperlab check' shows the estimates)")) return std::nullopt;
-    return kExitBadInput;
-}
 
 // "" when some sample gave a result; else the first failure, with its place.
 static std::string everySampleFailed(const ExperimentResult& r) {
@@ -171,76 +45,6 @@ static std::string everySampleFailed(const ExperimentResult& r) {
                         p.samples[k].failure;
         }
     return first.empty() ? "no sample ran" : first;
-}
-
-// Figures are drawn into a hidden folder beside the results and moved into
-// place only when every figure and the results file are complete, so a
-// failure halfway leaves the earlier set as it was. Renames within one
-// folder tree are atomic.
-static void moveFigures(const fs::path& staging, const fs::path& outDir) {
-    for (const auto& entry : fs::recursive_directory_iterator(staging)) {
-        if (!entry.is_regular_file()) continue;
-        const fs::path target = outDir / fs::relative(entry.path(), staging);
-        fs::create_directories(target.parent_path());
-        fs::rename(entry.path(), target);
-    }
-}
-
-// Staging folders and half-written files an earlier run left when it was
-// killed (its pid is gone): removed, with a note.
-static void removeLeftoversOfKilledRuns(const fs::path& outDir) {
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(outDir, ec)) {
-        const std::string name = entry.path().filename().string();
-        std::string::size_type at = std::string::npos;
-        if (name.rfind(".hopperlab-staging-", 0) == 0)
-            at = name.rfind('-') + 1;
-        else if (name.rfind(".report.md.new-", 0) == 0)
-            at = name.rfind('-') + 1;
-        if (at == std::string::npos || at >= name.size()) continue;
-        char* end = nullptr;
-        const long pid = std::strtol(name.c_str() + at, &end, 10);
-        if (*end != '\0' || pid <= 0 || pid == long(getpid())) continue;
-        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // still running (or not ours to judge)
-        std::error_code removed;
-        fs::remove_all(entry.path(), removed);
-        if (!removed)
-            std::fprintf(stderr, "note: removed %s, left by an earlier run that was killed (pid %ld)\n",
-                         entry.path().string().c_str(), pid);
-    }
-}
-
-// Frames, panels and trajectories of an earlier run that this run did not
-// write (other times, points or samples): removed, so the folder holds one
-// run's, and said so. Other files are left alone.
-static void removeStaleFrames(const fs::path& outDir, const std::vector<std::string>& written) {
-    const std::set<std::string> kept(written.begin(), written.end());
-    std::vector<fs::path> stale;
-    auto isFrame = [](const std::string& name, const char* prefix) {
-        return name.rfind(prefix, 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
-               name.find("_t") != std::string::npos;
-    };
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(outDir / "snapshots", ec))
-        if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "point") &&
-            !kept.count("snapshots/" + entry.path().filename().string()))
-            stale.push_back(entry.path());
-    // Trajectories: trajectories/point<P>_sample<S>.h5 or .xyz.
-    for (const auto& entry : fs::directory_iterator(outDir / "trajectories", ec)) {
-        const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
-        if (entry.is_regular_file() && name.rfind("point", 0) == 0 && (ext == ".h5" || ext == ".xyz") &&
-            !kept.count("trajectories/" + name))
-            stale.push_back(entry.path());
-    }
-    for (const auto& entry : fs::directory_iterator(outDir, ec))
-        if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "panel_sample") &&
-            !kept.count(entry.path().filename().string()))
-            stale.push_back(entry.path());
-    std::size_t removed = 0;
-    for (const fs::path& p : stale) removed += fs::remove(p, ec) ? 1 : 0;
-    if (removed > 0)
-        std::fprintf(stderr, "note: removed %zu snapshot, panel or trajectory file(s) of an earlier run from %s (first: %s)\n",
-                     removed, outDir.string().c_str(), stale.front().filename().string().c_str());
 }
 
 // With HOPPERLAB_REPORT_LIBRARIES set, lists the graphics libraries mapped
@@ -259,15 +63,6 @@ static void reportLoadedLibraries() {
     }
     if (seen.empty()) std::fprintf(stderr, "loaded: no graphics library\n");
 }
-
-#ifdef HOPPERLAB_WITH_MPI
-// The cores this process may run on (mpirun binds each rank to some), or 0.
-static int allowedCores() {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    return sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
-}
-#endif
 
 // The run itself. With `session` (MPI, several ranks) every rank loads the
 // experiment; rank 0 runs it as a single process would, with the other
@@ -300,45 +95,15 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     int threads = jobs;  // in all, over every rank
 #ifdef HOPPERLAB_WITH_MPI
     std::unique_ptr<mpi::Coordinator> coordinator;
-    std::vector<std::string> hosts;
-    std::vector<int> threadsByRank;
+    RankTeam team;
     if (session) {
-        // Every rank reads the same file, so bad input usually fails on all
-        // of them alike; either way all of them stop (none is left waiting),
-        // and the error is printed once: by rank 0, or by the rank that
-        // alone could not read it (e.g. a file missing on its node).
-        const std::vector<int> failed = session->allGather(loadError.empty() ? 0 : 1);
-        bool anyFailed = false;
-        for (int f : failed) anyFailed = anyFailed || f;
-        if (anyFailed) {
-            if (session->rank() == 0 && !loadError.empty())
-                std::fprintf(stderr, "error: %s\n", loadError.c_str());
-            else if (!loadError.empty() && !failed[0])
-                std::fprintf(stderr, "error: rank %d (%s): %s\n", session->rank(), session->host().c_str(),
-                             loadError.c_str());
-            return kExitBadInput;
-        }
-        // --jobs is per rank; by default, the cores mpirun bound this rank to.
-        const int cores = allowedCores();
-        if (args.jobs <= 0 && cores > 0) jobs = cores;
-        threadsByRank = session->allGather(jobs);
-        const std::vector<int> coresByRank = session->allGather(cores);
-        hosts = session->allGather(session->host());
-        if (session->rank() == 0)
-            for (int r = 0; r < session->size(); ++r)
-                if (coresByRank[std::size_t(r)] > 0 && threadsByRank[std::size_t(r)] > coresByRank[std::size_t(r)])
-                    std::fprintf(stderr,
-                                 "warning: rank %d (%s) runs %d thread(s) on the %d core(s) mpirun bound it to; "
-                                 "pass --bind-to none or --map-by slot:PE=%d to mpirun\n",
-                                 r, hosts[std::size_t(r)].c_str(), threadsByRank[std::size_t(r)],
-                                 coresByRank[std::size_t(r)], threadsByRank[std::size_t(r)]);
+        if (const std::optional<int> code = joinRanks(*session, loadError, args.jobs, jobs, team)) return *code;
         if (session->rank() != 0) {
             // A worker: no prompt, no progress line, no file; rank 0 says it all.
             mpi::serveAsWorker(experiment, jobs);
             return kExitDone;
         }
-        threads = 0;
-        for (int t : threadsByRank) threads += t;
+        threads = team.threads;
         coordinator = std::make_unique<mpi::Coordinator>(*session, experiment);
     }
     // Rank 0 stopping before the run: the workers are waiting for tasks.
@@ -360,10 +125,14 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         defaultOut += "/point" + std::to_string(experiment.replayOf->point) + "_sample" +
                       std::to_string(experiment.replayOf->sample);
     outDir = args.outDir.empty() ? defaultOut : args.outDir;
-    if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, args)) return stop(*code);
+    BudgetGate gate;
+    gate.hours = args.budgetHours;
+    gate.yes = args.yes;
+    gate.howToLower = "lower run.samples, run.duration, run.band.snapshots or the sweep";
+    if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, gate)) return stop(*code);
     std::unique_ptr<OutputLock> lock;
     try {
-        lock = prepareOutDir(outDir);
+        lock = prepareOutputFolder(outDir, "run");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
@@ -387,14 +156,11 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     removeLeftoversOfKilledRuns(outDir);
     // A figure-less run never loads the renderer (no GL library, no context);
     // one with figures loads it before hours of simulation, not after.
-    if (experiment.outputs.wantsFigures()) {
-        try {
-            renderer();
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "error: %s\n", e.what());
+    if (experiment.outputs.wantsFigures())
+        if (const std::string problem = rendererProblem(); !problem.empty()) {
+            std::fprintf(stderr, "error: %s\n", problem.c_str());
             return stop(kExitFailure);
         }
-    }
     FrameCapture capture(experiment);
     const fs::path staging = fs::path(outDir) / (".hopperlab-staging-" + std::to_string(getpid()));
     // Trajectories are written as their samples run, into the staging
@@ -464,8 +230,8 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
             int here = computed;
             for (int n : remote) here -= n;
             for (int r = 0; r < session->size(); ++r)
-                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r, hosts[std::size_t(r)].c_str(),
-                             r == 0 ? here : remote[std::size_t(r)], threadsByRank[std::size_t(r)]);
+                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r, team.hosts[std::size_t(r)].c_str(),
+                             r == 0 ? here : remote[std::size_t(r)], team.threadsByRank[std::size_t(r)]);
         }
 #endif
         if (const std::string failure = everySampleFailed(result); !failure.empty()) {
@@ -548,19 +314,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 }
 
 int runCommand(const RunCommandArgs& args) {
-#ifdef HOPPERLAB_WITH_MPI
-    // Under mpirun/srun with several ranks: MPI starts here, before any thread.
-    if (mpi::launchedWithSeveralRanks()) {
-        mpi::Session session;
-        if (session.size() > 1) return runOnThisRank(args, &session);
-        // Several copies each believing it is alone would all write the same files.
-        std::fprintf(stderr,
-                     "error: started as one of several tasks, but MPI sees this process alone: each copy "
-                     "would run the whole experiment (under Slurm, use srun --mpi=pmix or mpirun)\n");
-        return kExitBadInput;
-    }
-#endif
-    return runOnThisRank(args, nullptr);
+    return withMpiRanks([&](mpi::Session* session) { return runOnThisRank(args, session); });
 }
 
 }  // namespace hopperlab

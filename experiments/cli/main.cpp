@@ -246,6 +246,10 @@ int main(int argc, char** argv) {
                             "Refuse a search estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
         ->check(hoursRange);
     optimizeCmd->add_flag("--yes,-y", optimize.yes, "Start even if the time estimate exceeds --max-hours");
+    optimizeCmd->add_flag("--resume", optimize.resume,
+                          "Keep the samples journalled by an interrupted search (OUT/optimize.h5.journal)");
+    optimizeCmd->add_flag("--fresh", optimize.fresh, "Discard the samples journalled by an interrupted search")
+        ->excludes("--resume");
 
     BenchCommandArgs bench;
     auto* benchCmd = app.add_subcommand(

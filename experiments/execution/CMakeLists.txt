@@ -7,7 +7,8 @@ add_library(hopperlab_execution STATIC
   OutputLock.cpp
   Provenance.cpp
   Runner.cpp
-  SampleJournal.cpp)
+  SampleJournal.cpp
+  StagingFolder.cpp)
 target_link_libraries(hopperlab_execution PUBLIC hopperlab_experiment Threads::Threads)
 
 # `hopperlab --version`: BuildInfo.h is rewritten at every build (the git

@@ -111,6 +111,17 @@ std::vector<std::string> Session::allGather(const std::string& value) const {
     return out;
 }
 
+void Session::broadcast(std::string& text) const {
+    std::uint64_t size = text.size();
+    MPI_Request request;
+    MPI_Ibcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &request);
+    waitFor(request);
+    text.resize(std::size_t(size));
+    if (size == 0) return;
+    MPI_Ibcast(text.data(), int(size), MPI_CHAR, 0, MPI_COMM_WORLD, &request);
+    waitFor(request);
+}
+
 void Session::abort(int code) {
     MPI_Abort(MPI_COMM_WORLD, code);
     std::exit(code);

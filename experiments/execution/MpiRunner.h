@@ -41,6 +41,9 @@ public:
     // Every rank's `value`, in rank order (collective: every rank must call it).
     std::vector<int> allGather(int value) const;
     std::vector<std::string> allGather(const std::string& value) const;
+    // Rank 0's `text` on every rank (collective); waits polling gently, so
+    // a rank idle between a search's batches leaves the cores to the samples.
+    void broadcast(std::string& text) const;
     // Ends every rank at once (a failure on one would leave the others waiting).
     [[noreturn]] void abort(int code);
 

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <mutex>
 #include <exception>
+#include <stdexcept>
+#include <string>
 #include <system_error>
 #include <thread>
 #include <unistd.h>
@@ -36,9 +38,15 @@ namespace {
 // place on a terminal, one line every 10 s otherwise (logs of cluster jobs).
 class ProgressLine {
 public:
-    ProgressLine(int points, int samplesPerPoint, double simulatedTotal)
-        : points_(points), samplesPerPoint_(samplesPerPoint), total_(simulatedTotal),
-          tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+    // `tasksOfPoint`: the samples each point runs (0 for a point outside the batch).
+    ProgressLine(std::vector<int> tasksOfPoint, double simulatedTotal)
+        : tasksOfPoint_(std::move(tasksOfPoint)), total_(simulatedTotal), tty_(isatty(STDERR_FILENO)),
+          start_(std::chrono::steady_clock::now()) {
+        for (int n : tasksOfPoint_) {
+            points_ += n > 0 ? 1 : 0;
+            tasks_ += n;
+        }
+    }
 
     void addSimulated(double s) {
         double old = simulated_.load();
@@ -47,7 +55,7 @@ public:
     void sampleDone(int point) {
         std::lock_guard<std::mutex> lock(mutex_);
         ++samplesDone_;
-        if (++perPoint_[point] == samplesPerPoint_) ++pointsDone_;
+        if (++perPoint_[point] == tasksOfPoint_[std::size_t(point)]) ++pointsDone_;
     }
     // A sample read back instead of run: done, and no longer in the ETA.
     void restored(int point, double simulated) {
@@ -58,7 +66,7 @@ public:
         sampleDone(point);
     }
     void start() {
-        perPoint_.assign(points_, 0);
+        perPoint_.assign(tasksOfPoint_.size(), 0);
         thread_ = std::thread([this] {
             std::unique_lock<std::mutex> lock(mutex_);
             const auto period = std::chrono::seconds(tty_ ? 1 : 10);
@@ -83,13 +91,14 @@ private:
         const double rate = wall > 0 ? sim / wall : 0.0;
         const double eta = rate > 0 ? (total_ - sim) / rate : INFINITY;
         std::fprintf(stderr, "%spoints %d/%d, samples %d/%d, %.1f sim s per wall s, %s %s%s",
-                     tty_ ? "\r" : "", pointsDone_, points_, samplesDone_, points_ * samplesPerPoint_,
+                     tty_ ? "\r" : "", pointsDone_, points_, samplesDone_, tasks_,
                      rate, last ? "took" : "ETA", formatClock(last ? wall : eta).c_str(),
                      tty_ && !last ? "   " : "\n");
         std::fflush(stderr);
     }
 
-    int points_, samplesPerPoint_;
+    std::vector<int> tasksOfPoint_;
+    int points_ = 0, tasks_ = 0;
     double total_;
     bool tty_;
     std::chrono::steady_clock::time_point start_;
@@ -121,13 +130,24 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
         result.points.push_back(std::move(p));
     }
 
-    ProgressLine progress(points, samples, double(points) * samples * e.run.duration);
+    std::vector<int> tasks;
+    if (options.tasks.empty())
+        for (int task = 0; task < points * samples; ++task) tasks.push_back(task);
+    for (const auto& [point, sample] : options.tasks) {
+        if (point < 0 || point >= points || sample < 0 || sample >= samples)
+            throw std::invalid_argument("internal: task (" + std::to_string(point) + ", " + std::to_string(sample) +
+                                        ") is not one of the experiment's");
+        tasks.push_back(point * samples + sample);
+    }
+    std::vector<int> tasksOfPoint(std::size_t(points), 0);
+    for (int task : tasks) ++tasksOfPoint[std::size_t(task / samples)];
+    ProgressLine progress(tasksOfPoint, double(tasks.size()) * e.run.duration);
     if (options.progress) progress.start();
 
     // Tasks with frame hooks (figures, trajectories) run here: their frames stay in this process;
     // the rest may also go to other processes through options.remote.
     std::vector<int> localOnly, shared;
-    for (int task = 0; task < points * samples; ++task) {
+    for (int task : tasks) {
         SampleHooks probe;
         if (options.configureHooks) options.configureHooks(task / samples, task % samples, probe);
         (probe.frames.empty() ? shared : localOnly).push_back(task);
@@ -214,7 +234,7 @@ ExperimentResult runExperiment(const Experiment& e, const RunOptions& options) {
         }
     } else {
         // No more threads than tasks that can run at once.
-        result.jobs = std::max(1, std::min(result.jobs, points * samples));
+        result.jobs = std::max(1, std::min(result.jobs, int(tasks.size())));
         startWorkers(result.jobs - 1);
         worker();
     }

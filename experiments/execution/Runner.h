@@ -1,5 +1,6 @@
 #pragma once
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "experiment/Experiment.h"
@@ -47,12 +48,17 @@ struct RunOptions {
     std::function<void(int point, int sample, const SampleResult& result)> onSampleDone;
     // With remote workers, `jobs` threads work here and the calling thread serves them.
     RemoteWorkers* remote = nullptr;
+    // Only these (point, sample) tasks, in this order; empty: every task.
+    // A search runs a batch at a time (optimize: the samples a round asks
+    // for), each with its own seed experiment.seedOf(point, sample); the
+    // samples not listed stay SampleResult{} in the result.
+    std::vector<std::pair<int, int>> tasks;
 };
 
 // A wall-clock span as a progress line shows it: "42s", "3m05s", "2h10m"; "?" if unknown.
 std::string formatClock(double seconds);
 
-// Runs every (point, sample) task on `jobs` threads. Each task's seed is
+// Runs every (point, sample) task (or options.tasks) on `jobs` threads. Each task's seed is
 // experiment.seedOf(point, sample) and tasks share nothing, so the
 // numbers are the same for every `jobs`.
 ExperimentResult runExperiment(const Experiment& experiment, const RunOptions& options);

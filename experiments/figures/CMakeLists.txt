@@ -5,6 +5,7 @@ add_library(hopperlab_figures STATIC
   AnimatedPng.cpp
   DrawCost.cpp
   FrameCapture.cpp
+  OptimizeFigures.cpp
   PlotFigures.cpp
   Report.cpp
   RunReport.cpp

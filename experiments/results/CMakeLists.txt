@@ -9,6 +9,8 @@ add_library(hopperlab_results STATIC
   Fits.cpp
   H5mdTrajectory.cpp
   LocalPeaks.cpp
+  OptimizeFile.cpp
+  OptimizeStudy.cpp
   ResultsFile.cpp
   Statistics.cpp
   Steadiness.cpp

@@ -9,7 +9,7 @@
 namespace hopperlab {
 
 // results.h5 (with Hdf5Writing.h, the helpers it shares with optimize.h5 in
-// OptimizeCommand.cpp and the H5MD trajectories in H5mdTrajectory.cpp;
+// OptimizeFile.cpp and the H5MD trajectories in H5mdTrajectory.cpp;
 // nothing else touches HDF5). The layout is documented in
 // experiments/README.md ("Results file"). The file is written under a temporary name in the same
 // folder and renamed into place only when complete, so an interrupted run
