@@ -41,6 +41,7 @@ add_executable(experiment_tests
   experiments/ResumeTest.cpp
   experiments/MpiTest.cpp
   experiments/OptimizeTest.cpp
+  experiments/OptimizeResumeTest.cpp
   experiments/CostProbeTest.cpp
   experiments/SceneOptionsTest.cpp
   experiments/LocalPeaksTest.cpp

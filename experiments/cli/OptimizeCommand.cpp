@@ -21,6 +21,7 @@
 #include "results/OptimizeStudy.h"
 #include "sim/Hopper.h"
 #include "studies/Optimize.h"
+#include "studies/OptimizeRounds.h"
 
 // `hopperlab optimize FILE.yaml`: the obstacle diameter (or height) with the
 // highest flowrate for the file's hopper, within a budget of samples, and
@@ -119,7 +120,6 @@ std::pair<double, double> parseRange(const std::string& text) {
     return {lo, hi};
 }
 
-
 // The search's scene, range and settings from the file and the flags, as
 // every rank reads them; `speak`: notes on stderr (rank 0 only). Throws
 // InputError.
@@ -153,16 +153,18 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
                              "optimize searches one scene: remove this axis and set the value under scene:" +
                                  std::string(p == "hopper.angle" ? " (or pass --angle)" : ""));
         }
-        if (speak) std::fprintf(stderr, "note: ignoring the file's sweep over %s: optimize chooses its own points\n",
-                     names.c_str());
+        if (speak)
+            std::fprintf(stderr, "note: ignoring the file's sweep over %s: optimize chooses its own points\n",
+                         names.c_str());
     }
     e.sweep.clear();
     e.outputs = OutputsDef{};
     e.accuracy.reset();
     if (!e.scene.hopper.obstacle) {
         e.scene.hopper.obstacle = ObstacleDef{};
-        if (speak) std::fprintf(stderr, "note: the file has no obstacle; the %s stays at the default %s\n",
-                     st.over == "diameter" ? "height" : "diameter", st.fixedCaption().c_str());
+        if (speak)
+            std::fprintf(stderr, "note: the file has no obstacle; the %s stays at the default %s\n",
+                         st.over == "diameter" ? "height" : "diameter", st.fixedCaption().c_str());
     }
     // The range, narrowed to obstacles that fit the hopper.
     const std::pair<double, double> asked =
@@ -186,9 +188,10 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
             if (obstacleFits(e.scene, *st.parameter, out, &why)) continue;
             reasons += (reasons.empty() ? "at " : "; at ") + st.symbol() + " = " + num(out) + " m the obstacle " + why;
         }
-        if (speak) std::fprintf(stderr, "note: range %s:%s narrowed to %s:%s m (%s)\n", num(asked.first).c_str(),
-                     num(asked.second).c_str(), num(st.settings.lo).c_str(), num(st.settings.hi).c_str(),
-                     reasons.c_str());
+        if (speak)
+            std::fprintf(stderr, "note: range %s:%s narrowed to %s:%s m (%s)\n", num(asked.first).c_str(),
+                         num(asked.second).c_str(), num(st.settings.lo).c_str(), num(st.settings.hi).c_str(),
+                         reasons.c_str());
     }
     // Every other check of the loader at both ends and without obstacle.
     for (const SweepValue v : {SweepValue(st.settings.lo), SweepValue(st.settings.hi), SweepValue()}) {
@@ -218,108 +221,6 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
                      std::to_string(st.settings.samplesPerPoint) + " --duration " + exact(e.run.duration) +
                      (args.angle ? " --angle " + exact(*args.angle) : std::string());
 }
-
-// The search's points so far as one experiment: point p (the seed index;
-// 0 is no obstacle) a sweep value of the searched parameter, run.samples
-// reaching a round's last sample. Sample s of point p then has the seed
-// sampleSeed(run.seed, p, s), as the search expects, and a round's samples
-// are runner tasks (RunOptions::tasks).
-Experiment roundExperiment(const OptimizeStudy& st, const std::vector<SweepValue>& values, int samples) {
-    Experiment round = st.experiment;
-    SweepAxis axis;
-    axis.parameter = st.parameter->path;
-    axis.values = values;
-    round.sweep = {axis};
-    round.run.samples = samples;
-    return round;
-}
-
-// A round as MPI workers receive it: the samples per point, then each
-// point's value ("none", or the double in hexadecimal, exact).
-std::string describeRound(const std::vector<SweepValue>& values, int samples) {
-    std::string text = std::to_string(samples) + "\n";
-    char number[64];
-    for (const SweepValue& v : values) {
-        if (v)
-            std::snprintf(number, sizeof number, "%a\n", *v);
-        else
-            std::snprintf(number, sizeof number, "none\n");
-        text += number;
-    }
-    return text;
-}
-
-Experiment roundFromDescription(const OptimizeStudy& st, const std::string& text) {
-    std::istringstream in(text);
-    int samples = 0;
-    in >> samples;
-    std::vector<SweepValue> values;
-    for (std::string word; in >> word;)
-        values.push_back(word == "none" ? SweepValue() : SweepValue(std::strtod(word.c_str(), nullptr)));
-    return roundExperiment(st, values, samples);
-}
-
-// The journal of a whole search: its header is the base experiment and the
-// search's command (range, budget, samples per point, duration), which
-// decide every point's value, so its (seed index, sample) records belong
-// to this search alone.
-std::string journalHeader(const OptimizeStudy& st) {
-    return resolvedYaml(st.experiment) + "\n# " + st.commandLine + "\n";
-}
-
-// The evaluator of the search: each round is one experiment on the common
-// runner; journalled samples are restored, the others run (here, and on
-// the other ranks when `coordinate` gives them the round).
-class RoundRunner {
-public:
-    RoundRunner(OptimizeStudy& st, SampleJournal& journal, int jobs, bool progress)
-        : st_(st), journal_(journal), jobs_(jobs), progress_(progress) {}
-    // Called with each round's experiment and its description before it runs;
-    // returns the remote workers to share it with (or nullptr).
-    std::function<RemoteWorkers*(const Experiment& round, const std::string& description)> coordinate;
-
-    std::vector<std::vector<double>> operator()(const std::vector<EvaluationRequest>& requests) {
-        int samples = 0;
-        RunOptions options;
-        for (const EvaluationRequest& q : requests) {
-            std::string why;
-            if (q.value && !obstacleFits(st_.experiment.scene, *st_.parameter, *q.value, &why))
-                throw std::runtime_error("internal: the obstacle at " + num(*q.value) + " m " + why);
-            if (q.point >= int(values_.size())) values_.resize(std::size_t(q.point) + 1);
-            values_[std::size_t(q.point)] = q.value;
-            samples = std::max(samples, q.firstSample + q.count);
-            for (int s = q.firstSample; s < q.firstSample + q.count; ++s) options.tasks.push_back({q.point, s});
-        }
-        const Experiment round = roundExperiment(st_, values_, samples);
-        options.jobs = jobs_;
-        options.progress = progress_;
-        options.restore = [&](int point, int sample, SampleResult& out) {
-            return journal_.restore(point, sample, out);
-        };
-        options.onSampleDone = [&](int point, int sample, const SampleResult& r) {
-            journal_.record(point, sample, r);
-        };
-        if (coordinate) options.remote = coordinate(round, describeRound(values_, samples));
-        const ExperimentResult result = runExperiment(round, options);
-        std::vector<std::vector<double>> out;
-        for (const EvaluationRequest& q : requests) {
-            std::vector<double>& flowrates = out.emplace_back();
-            for (int s = q.firstSample; s < q.firstSample + q.count; ++s) {
-                const SampleResult& r = result.points[std::size_t(q.point)].samples[std::size_t(s)];
-                flowrates.push_back(r.failed ? NAN : r.flowrate);
-                st_.samples[{q.point, s}] = r;
-            }
-        }
-        return out;
-    }
-
-private:
-    OptimizeStudy& st_;
-    SampleJournal& journal_;
-    int jobs_;
-    bool progress_;
-    std::vector<SweepValue> values_;  // by seed index
-};
 
 // One line per round: the points that got samples in it.
 class RoundLines {
@@ -369,8 +270,9 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
     std::function<void()> endRounds = [] {};
 #ifdef HOPPERLAB_WITH_MPI
     std::unique_ptr<mpi::Coordinator> coordinator;
+    RankTeam team;
+    std::vector<int> remoteSamples;  // by rank, over every round
     if (session) {
-        RankTeam team;
         if (const std::optional<int> code = joinRanks(*session, loadError, args.jobs, jobs, team)) return *code;
         if (session->rank() != 0) {
             // A worker serves round after round until told the search is over.
@@ -455,28 +357,47 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
                          journal->path().c_str());
 
         const OptimizePlan plan = planOptimize(st.settings);
+        const std::string where = session ? std::to_string(session->size()) + " MPI rank(s), " +
+                                                std::to_string(threads) + " thread(s) in all"
+                                          : std::to_string(threads) + " thread(s)";
         if (!args.quiet)
             std::fprintf(stderr,
                          "%s: optimizing %s over [%s, %s] m at θ = %s°, %s: a budget of %d samples of %g s, %d per "
-                         "new point, a grid of %d points, then zooming to %s m, on %d thread(s)\n",
+                         "new point, a grid of %d points, then zooming to %s m, on %s\n",
                          e.name.c_str(), st.parameter->path, num(st.settings.lo).c_str(), num(st.settings.hi).c_str(),
                          num(e.scene.hopper.angleDeg).c_str(), st.fixedCaption().c_str(), st.settings.budget,
                          e.run.duration, st.settings.samplesPerPoint, plan.gridPoints, num(plan.resolution).c_str(),
-                         st.jobs);
+                         where.c_str());
         const auto start = std::chrono::steady_clock::now();
         RoundRunner evaluate(st, *journal, jobs, !args.quiet);
 #ifdef HOPPERLAB_WITH_MPI
+        auto countRemoteSamples = [&] {
+            if (!coordinator) return;
+            remoteSamples.resize(std::size_t(session->size()), 0);
+            for (std::size_t r = 0; r < remoteSamples.size(); ++r) remoteSamples[r] += coordinator->samplesByRank()[r];
+            coordinator.reset();
+        };
         if (session)
             evaluate.coordinate = [&](const Experiment& round, const std::string& description) -> RemoteWorkers* {
                 std::string text = description;
                 session->broadcast(text);
+                countRemoteSamples();
                 coordinator = std::make_unique<mpi::Coordinator>(*session, round);
                 return coordinator.get();
             };
 #endif
         OptimizeResult result;
         try {
-            result = optimize(st.settings, std::ref(evaluate), RoundLines(st, args.quiet));
+            // Every point the search asks for was checked to fit (fittingRange).
+            const Evaluator checked = [&](const std::vector<EvaluationRequest>& requests) {
+                for (const EvaluationRequest& q : requests) {
+                    std::string why;
+                    if (q.value && !obstacleFits(e.scene, *st.parameter, *q.value, &why))
+                        throw std::runtime_error("internal: the obstacle at " + num(*q.value) + " m " + why);
+                }
+                return evaluate(requests);
+            };
+            result = optimize(st.settings, checked, RoundLines(st, args.quiet));
         } catch (const std::exception& err) {
             std::fprintf(stderr, "\nerror: %s\n", err.what());
 #ifdef HOPPERLAB_WITH_MPI
@@ -491,6 +412,19 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
             return kExitFailure;
         }
         endRounds();
+#ifdef HOPPERLAB_WITH_MPI
+        if (session) {
+            // Which rank computed how many samples, on how many threads.
+            countRemoteSamples();
+            remoteSamples.resize(std::size_t(session->size()), 0);
+            int here = evaluate.computed();
+            for (int n : remoteSamples) here -= n;
+            for (int r = 0; r < session->size(); ++r)
+                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r,
+                             team.hosts[std::size_t(r)].c_str(), r == 0 ? here : remoteSamples[std::size_t(r)],
+                             team.threadsByRank[std::size_t(r)]);
+        }
+#endif
         st.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         printOptimizeSummary(stdout, st, result);
         writeOptimizeFile(h5, st, result);

@@ -1,34 +1,29 @@
-#include <sched.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <cstdio>
-#include <memory>
 #include <cstdlib>
-#include <set>
 #include <filesystem>
 #include <fstream>
-#include <thread>
+#include <memory>
+#include <set>
 
 #include "cli/Commands.h"
 #include "execution/CostEstimate.h"
-#include "figures/Figures.h"
-#include "figures/FrameCapture.h"
-#include "experiment/ExperimentLoader.h"
-#include "execution/MpiRunner.h"
-#include "experiment/OutputNames.h"
 #include "execution/DurableFile.h"
+#include "execution/MpiRunner.h"
 #include "execution/OutputLock.h"
-#include "figures/Report.h"
-#include "results/ResultsFile.h"
-#include "figures/RunReport.h"
 #include "execution/Runner.h"
 #include "execution/SampleJournal.h"
 #include "execution/StagingFolder.h"
+#include "experiment/ExperimentLoader.h"
+#include "experiment/OutputNames.h"
+#include "figures/Figures.h"
+#include "figures/FrameCapture.h"
+#include "figures/Report.h"
+#include "figures/RunReport.h"
+#include "results/ResultsFile.h"
 #include "results/TrajectoryCapture.h"
-#include "results/TrajectoryCost.h"
 
 namespace hopperlab {
 

@@ -2,5 +2,6 @@
 # time-step accuracy study.
 add_library(hopperlab_studies STATIC
   Accuracy.cpp
-  Optimize.cpp)
+  Optimize.cpp
+  OptimizeRounds.cpp)
 target_link_libraries(hopperlab_studies PUBLIC hopperlab_figures)

@@ -322,5 +322,32 @@ TEST_F(Mpi, ResumeHandsOutOnlyTheMissingSamples) {
     expectSameNumbers(dir / "single" / "results.h5", out / "results.h5");
 }
 
+
+// optimize on two ranks: rank 0 runs the search and broadcasts each round;
+// both ranks simulate its samples, and optimize.h5 holds the numbers of one
+// process's search.
+TEST_F(Mpi, TwoRanksShareAnOptimizeSearchAndWriteTheSameNumbers) {
+    auto search = [&](const std::string& out) {
+        return std::vector<std::string>{"optimize", yaml, "--budget", "12", "--samples-per-point", "2", "--duration",
+                                        "2", "--quiet", "--jobs", "1", "--out", (dir / out).string()};
+    };
+    const Outcome single = shell(join({HOPPERLAB_EXE}, search("single")), dir);
+    ASSERT_EQ(single.exitCode, 0) << single.err;
+    const Outcome mpi = shell(join(onRanks(2, dir), search("mpi")), dir);
+    ASSERT_EQ(mpi.exitCode, 0) << mpi.out << mpi.err;
+    const std::map<int, int> byRank = samplesByRank(mpi.err);
+    ASSERT_EQ(byRank.size(), 2u) << mpi.err;
+    EXPECT_GE(byRank.at(1), 1) << mpi.err;
+    EXPECT_EQ(byRank.at(0) + byRank.at(1), 12) << mpi.err;
+    EXPECT_EQ(mpi.out.find("results: "), mpi.out.rfind("results: ")) << "written twice:\n" << mpi.out;
+    EXPECT_FALSE(fs::exists(dir / "mpi" / "optimize.h5.journal"));
+    expectSameNumbers(dir / "single" / "optimize.h5", dir / "mpi" / "optimize.h5");
+
+    // Rank 0 alone refusing to start (the time budget) releases the worker.
+    const Outcome budget = shell(join(onRanks(2, dir), join(search("budget"), {"--max-hours", "1e-9"})), dir);
+    EXPECT_EQ(budget.exitCode, 2) << budget.err;
+    EXPECT_NE(budget.err.find("more than the budget"), std::string::npos) << budget.err;
+}
+
 }  // namespace
 }  // namespace hopperlab
