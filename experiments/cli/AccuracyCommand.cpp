@@ -7,7 +7,6 @@
 #include "cli/AccuracyCommand.h"
 #include "cli/Commands.h"
 #include "experiment/ExperimentLoader.h"
-#include "figures/Figures.h"
 #include "execution/OutputLock.h"
 
 namespace hopperlab {
@@ -24,22 +23,23 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
         if (!e.accuracy)
             throw InputError(e.sourcePath, {}, "accuracy", "missing: this command needs an 'accuracy:' section");
         outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
-        std::error_code ec;
-        fs::create_directories(outDir, ec);
-        if (ec) throw InputError(outDir, {}, "--out", "cannot create the output folder: " + ec.message());
     } catch (const InputError& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
-        lock = std::make_unique<OutputLock>(outDir, "accuracy");
+        lock = prepareOutputFolder(outDir, "accuracy");
     } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;
     }
+    // Fail before the study, not after.
+    if (const std::string problem = rendererProblem(); !problem.empty()) {
+        std::fprintf(stderr, "error: %s\n", problem.c_str());
+        return kExitFailure;
+    }
     try {
-        renderer();  // fail before the study, not after
         const AccuracyReport report = runAccuracyStudy(e, defaultJobs(args.jobs), !args.quiet);
         for (const std::string& name : writeAccuracyReport(report, e, outDir))
             std::printf("wrote %s\n", (fs::path(outDir) / name).string().c_str());

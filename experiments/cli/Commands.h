@@ -5,6 +5,9 @@
 #include "cli/CommandSkeleton.h"
 #include "execution/Provenance.h"
 
+// Every command's flags (one *Args struct each) and its entry point; the
+// exit codes and the pieces every command is built from are in
+// CommandSkeleton.h.
 namespace hopperlab {
 
 struct RunCommandArgs {
