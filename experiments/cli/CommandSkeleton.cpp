@@ -223,4 +223,13 @@ std::optional<int> joinRanks(mpi::Session& session, const std::string& loadError
 }
 #endif
 
+void printSamplesByRank(const RankTeam& team, int computed, const std::vector<int>& remote) {
+    auto remoteOf = [&](std::size_t r) { return r < remote.size() ? remote[r] : 0; };
+    int here = computed;
+    for (int n : remote) here -= n;
+    for (std::size_t r = 0; r < team.hosts.size(); ++r)
+        std::fprintf(stderr, "rank %zu (%s): %d sample(s) on %d thread(s)\n", r, team.hosts[r].c_str(),
+                     r == 0 ? here : remoteOf(r), team.threadsByRank[r]);
+}
+
 }  // namespace hopperlab

@@ -82,5 +82,9 @@ struct RankTeam {
 // oversubscribed ranks. Only in builds with MPI.
 std::optional<int> joinRanks(mpi::Session& session, const std::string& loadError, int requestedJobs, int& jobs,
                              RankTeam& team);
+// Rank 0, at the end: "rank R (host): N sample(s) on T thread(s)" for each
+// rank; rank 0's are the `computed` samples less those the others sent
+// back (`remote`, by rank; missing entries count 0).
+void printSamplesByRank(const RankTeam& team, int computed, const std::vector<int>& remote);
 
 }  // namespace hopperlab

@@ -5,9 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "cli/Commands.h"
 #include "execution/DurableFile.h"
@@ -222,35 +220,6 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
                      (args.angle ? " --angle " + exact(*args.angle) : std::string());
 }
 
-// One line per round: the points that got samples in it.
-class RoundLines {
-public:
-    RoundLines(const OptimizeStudy& st, bool quiet) : st_(st), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
-    void operator()(const OptimizeResult& r, const std::string& stage) {
-        if (quiet_) return;
-        std::ostringstream line;
-        line << (tty_ ? "\r" : "") << stage << ":";
-        for (std::size_t k = 0; k < r.points.size(); ++k) {
-            const EvaluatedPoint& p = r.points[k];
-            if (k < seen_.size() && seen_[k] == p.flowrates.size()) continue;
-            const MeanError m = p.flowrate();
-            line << " " << (p.value ? st_.symbol() + " = " + num(*p.value) : std::string("none")) << ": "
-                 << fmt("%.2f", m.mean) << " +- " << fmt("%.2f", m.stderror) << " (" << p.flowrates.size() << ");";
-        }
-        seen_.clear();
-        for (const EvaluatedPoint& p : r.points) seen_.push_back(p.flowrates.size());
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        line << " " << r.samplesUsed << "/" << r.budget << " samples, " << formatClock(wall);
-        std::fprintf(stderr, "%s\n", line.str().c_str());
-    }
-
-private:
-    const OptimizeStudy& st_;
-    bool quiet_, tty_;
-    std::vector<std::size_t> seen_;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 }  // namespace
 
 // The search on this rank. With `session` (MPI, several ranks) every rank
@@ -397,7 +366,7 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
                 }
                 return evaluate(requests);
             };
-            result = optimize(st.settings, checked, RoundLines(st, args.quiet));
+            result = optimize(st.settings, checked, OptimizeRoundLines(st, args.quiet));
         } catch (const std::exception& err) {
             std::fprintf(stderr, "\nerror: %s\n", err.what());
 #ifdef HOPPERLAB_WITH_MPI
@@ -416,13 +385,7 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
         if (session) {
             // Which rank computed how many samples, on how many threads.
             countRemoteSamples();
-            remoteSamples.resize(std::size_t(session->size()), 0);
-            int here = evaluate.computed();
-            for (int n : remoteSamples) here -= n;
-            for (int r = 0; r < session->size(); ++r)
-                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r,
-                             team.hosts[std::size_t(r)].c_str(), r == 0 ? here : remoteSamples[std::size_t(r)],
-                             team.threadsByRank[std::size_t(r)]);
+            printSamplesByRank(team, evaluate.computed(), remoteSamples);
         }
 #endif
         st.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -221,12 +221,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         if (coordinator) {
             // Which rank computed how many samples, on how many threads.
             result.jobs = threads;
-            const std::vector<int>& remote = coordinator->samplesByRank();
-            int here = computed;
-            for (int n : remote) here -= n;
-            for (int r = 0; r < session->size(); ++r)
-                std::fprintf(stderr, "rank %d (%s): %d sample(s) on %d thread(s)\n", r, team.hosts[std::size_t(r)].c_str(),
-                             r == 0 ? here : remote[std::size_t(r)], team.threadsByRank[std::size_t(r)]);
+            printSamplesByRank(team, computed, coordinator->samplesByRank());
         }
 #endif
         if (const std::string failure = everySampleFailed(result); !failure.empty()) {

@@ -1,5 +1,7 @@
 #include "figures/OptimizeFigures.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <stdexcept>
 
 #include "execution/DurableFile.h"
+#include "execution/Runner.h"
 #include "figures/Figures.h"
 #include "render/RenderApi.h"
 
@@ -48,6 +51,29 @@ void printOptimizeSummary(std::FILE* out, const OptimizeStudy& st, const Optimiz
     std::fprintf(out, "samples used:   %d of a budget of %d, %.1f s wall on %d thread(s)\n", r.samplesUsed, r.budget,
                  st.wallSeconds, st.jobs);
     std::fprintf(out, "verdict: %s\n", verdictLine(st, r).c_str());
+}
+
+OptimizeRoundLines::OptimizeRoundLines(const OptimizeStudy& study, bool quiet)
+    : st_(study), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+
+void OptimizeRoundLines::operator()(const OptimizeResult& r, const std::string& stage) {
+    if (quiet_) return;
+    std::ostringstream line;
+    line << (tty_ ? "\r" : "") << stage << ":";
+    char q[64];
+    for (std::size_t k = 0; k < r.points.size(); ++k) {
+        const EvaluatedPoint& p = r.points[k];
+        if (k < seen_.size() && seen_[k] == p.flowrates.size()) continue;
+        const MeanError m = p.flowrate();
+        std::snprintf(q, sizeof q, "%.2f +- %.2f", m.mean, m.stderror);
+        line << " " << (p.value ? st_.symbol() + " = " + shortNumber(*p.value) : std::string("none")) << ": " << q
+             << " (" << p.flowrates.size() << ");";
+    }
+    seen_.clear();
+    for (const EvaluatedPoint& p : r.points) seen_.push_back(p.flowrates.size());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    line << " " << r.samplesUsed << "/" << r.budget << " samples, " << formatClock(wall);
+    std::fprintf(stderr, "%s\n", line.str().c_str());
 }
 
 std::string optimizePlotName(const OptimizeStudy& st) { return "flowrate_vs_obstacle_" + st.over + ".png"; }

@@ -1,6 +1,8 @@
 #pragma once
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "results/OptimizeResult.h"
 #include "results/OptimizeStudy.h"
@@ -13,6 +15,21 @@ namespace hopperlab {
 // The table of evaluated points (sorted by value, the best marked), the
 // fitted optimum, the confirmation against no obstacle, the cost and the verdict.
 void printOptimizeSummary(std::FILE* out, const OptimizeStudy& study, const OptimizeResult& result);
+
+// One line per round of the search on stderr (unless quiet): the points
+// that got samples in it with their Q so far, the samples used, the wall
+// time. For optimize()'s onRound.
+class OptimizeRoundLines {
+public:
+    OptimizeRoundLines(const OptimizeStudy& study, bool quiet);
+    void operator()(const OptimizeResult& result, const std::string& stage);
+
+private:
+    const OptimizeStudy& st_;
+    bool quiet_, tty_;
+    std::vector<std::size_t> seen_;  // each point's samples at the last line
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
 
 // "flowrate_vs_obstacle_<over>.png".
 std::string optimizePlotName(const OptimizeStudy& study);
