@@ -349,5 +349,43 @@ TEST_F(Mpi, TwoRanksShareAnOptimizeSearchAndWriteTheSameNumbers) {
     EXPECT_NE(budget.err.find("more than the budget"), std::string::npos) << budget.err;
 }
 
+// A search's journal with its first 5 samples (the file could not be
+// written, the journal cut after 5 records): on two ranks --resume hands
+// out only the other 7, and the numbers are one process's.
+TEST_F(Mpi, AnOptimizeSearchResumesOnTwoRanks) {
+    auto search = [&](const std::string& out) {
+        return std::vector<std::string>{"optimize", yaml, "--budget", "12", "--samples-per-point", "2", "--duration",
+                                        "2", "--quiet", "--jobs", "1", "--out", (dir / out).string()};
+    };
+    const Outcome single = shell(join({HOPPERLAB_EXE}, search("single")), dir);
+    ASSERT_EQ(single.exitCode, 0) << single.err;
+    const fs::path out = dir / "resumed", journal = out / "optimize.h5.journal";
+    fs::create_directories(out / "optimize.h5.partial" / "inside");
+    ASSERT_EQ(shell(join({HOPPERLAB_EXE}, search("resumed")), dir).exitCode, 1);
+    fs::remove_all(out / "optimize.h5.partial");
+    {
+        // The journal's layout (SampleJournal.h): a 28-byte header, then
+        // [u32 point, u32 sample, u64 length, payload, u64 checksum].
+        std::ifstream in(journal, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::size_t at = 28;
+        for (int k = 0; k < 5; ++k) {
+            std::uint64_t length = 0;
+            std::memcpy(&length, bytes.data() + at + 8, 8);
+            at += 16 + length + 8;
+        }
+        in.close();
+        fs::resize_file(journal, at);
+    }
+    const Outcome resumed = shell(join(onRanks(2, dir), join(search("resumed"), {"--resume"})), dir);
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.out << resumed.err;
+    EXPECT_NE(resumed.err.find("resuming: 5 sample(s)"), std::string::npos) << resumed.err;
+    const std::map<int, int> byRank = samplesByRank(resumed.err);
+    ASSERT_EQ(byRank.size(), 2u) << resumed.err;
+    EXPECT_EQ(byRank.at(0) + byRank.at(1), 7) << resumed.err;
+    EXPECT_FALSE(fs::exists(journal));
+    expectSameNumbers(dir / "single" / "optimize.h5", out / "optimize.h5");
+}
+
 }  // namespace
 }  // namespace hopperlab

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +79,20 @@ int wholeRecords(const fs::path& journal) {
         at += 16 + length + 8;
     }
     return count;
+}
+
+// Cuts a journal after its first `keep` whole records: the journal of a
+// search stopped there (without killing one).
+void keepRecords(const fs::path& journal, int keep) {
+    std::ifstream in(journal, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::size_t at = 28;
+    for (int k = 0; k < keep; ++k) {
+        std::uint64_t length = 0;
+        std::memcpy(&length, bytes.data() + at + 8, 8);
+        at += 16 + length + 8;
+    }
+    fs::resize_file(journal, at);
 }
 
 class OptimizeResume : public ::testing::Test {
@@ -173,6 +188,27 @@ TEST_F(OptimizeResume, AFailedWriteKeepsTheJournalForResume) {
     const Outcome fresh = hopperlab(search(out, {"--fresh"}));
     ASSERT_EQ(fresh.exitCode, 0) << fresh.output;
     EXPECT_EQ(fresh.output.find("resuming:"), std::string::npos) << fresh.output;
+    expectSameNumbers(dir / "whole" / "optimize.h5", out / "optimize.h5");
+}
+
+// A journal holding the first 5 of 12 samples (a search whose file could
+// not be written, its journal cut): --resume simulates the other 7 and
+// writes the numbers of an uninterrupted search.
+TEST_F(OptimizeResume, APartialJournalResumesToTheSameNumbers) {
+    ASSERT_EQ(hopperlab(search(dir / "whole")).exitCode, 0);
+    const fs::path out = dir / "partial", journal = out / "optimize.h5.journal";
+    fs::create_directories(out / "optimize.h5.partial" / "inside");
+    ASSERT_EQ(hopperlab(search(out)).exitCode, 1);
+    fs::remove_all(out / "optimize.h5.partial");
+    keepRecords(journal, 5);
+    ASSERT_EQ(wholeRecords(journal), 5);
+    // On two threads this time: the numbers do not depend on it.
+    std::vector<std::string> args = search(out, {"--resume"});
+    *(std::find(args.begin(), args.end(), "--jobs") + 1) = "2";
+    const Outcome resumed = hopperlab(args);
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("resuming: 5 sample(s) already finished"), std::string::npos) << resumed.output;
+    EXPECT_FALSE(fs::exists(journal));
     expectSameNumbers(dir / "whole" / "optimize.h5", out / "optimize.h5");
 }
 
