@@ -54,6 +54,29 @@ std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const st
     return lock;
 }
 
+std::unique_ptr<SampleJournal> openSampleJournal(const std::string& path, const std::string& header, bool resume,
+                                                 bool fresh) {
+    if (!resume && !fresh)
+        if (const std::size_t finished = SampleJournal::finishedSamples(path); finished > 0) {
+            std::fprintf(stderr, "error: %zu finished sample(s) in %s; use --resume to keep them or --fresh "
+                                 "to discard them\n", finished, path.c_str());
+            return nullptr;
+        }
+    std::unique_ptr<SampleJournal> journal;
+    try {
+        journal = std::make_unique<SampleJournal>(path, header, resume);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return nullptr;
+    }
+    if (!journal->damage().empty())
+        std::fprintf(stderr, "warning: %s: %s\n", journal->path().c_str(), journal->damage().c_str());
+    if (journal->restoredCount() > 0)
+        std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
+                     journal->path().c_str());
+    return journal;
+}
+
 std::string rendererProblem() {
     try {
         renderer();

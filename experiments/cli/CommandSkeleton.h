@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "execution/OutputLock.h"
+#include "execution/SampleJournal.h"
 #include "experiment/Experiment.h"
 
 // The piece every command that simulates or writes is built from, in the
@@ -59,6 +60,14 @@ std::optional<int> checkBudget(const Experiment& work, int jobs, int threads, co
 // lock is dropped) and write-tested before anything else is written there.
 // Throws InputError naming --out, or OutputInUse when another command holds it.
 std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const std::string& command);
+
+// The journal at `path` (SampleJournal.h) for work described by `header`:
+// with `resume` its samples are kept, with `fresh` discarded; without
+// either, finished samples stop the command rather than be lost. Prints
+// why and returns nullptr (exit kExitBadInput) when it cannot be used;
+// otherwise notes any damage and how many samples it restores.
+std::unique_ptr<SampleJournal> openSampleJournal(const std::string& path, const std::string& header, bool resume,
+                                                 bool fresh);
 
 // The renderer loaded before the simulation, not after it: "" when it is
 // ready, else why it cannot be loaded.

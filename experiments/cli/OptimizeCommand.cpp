@@ -305,25 +305,9 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
         // Every finished sample goes to the journal at once, so a killed
         // search loses only the samples in flight; --resume replays the
         // search and takes them back instead of simulating them again.
-        const std::string journalPath = h5 + ".journal";
-        if (!args.resume && !args.fresh)
-            if (const std::size_t finished = SampleJournal::finishedSamples(journalPath); finished > 0) {
-                std::fprintf(stderr, "error: %zu finished sample(s) in %s; use --resume to keep them or --fresh "
-                                     "to discard them\n", finished, journalPath.c_str());
-                return kExitBadInput;
-            }
-        std::unique_ptr<SampleJournal> journal;
-        try {
-            journal = std::make_unique<SampleJournal>(journalPath, journalHeader(st), args.resume);
-        } catch (const std::exception& err) {
-            std::fprintf(stderr, "error: %s\n", err.what());
-            return kExitBadInput;
-        }
-        if (!journal->damage().empty())
-            std::fprintf(stderr, "warning: %s: %s\n", journal->path().c_str(), journal->damage().c_str());
-        if (journal->restoredCount() > 0)
-            std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
-                         journal->path().c_str());
+        const std::unique_ptr<SampleJournal> journal =
+            openSampleJournal(h5 + ".journal", journalHeader(st), args.resume, args.fresh);
+        if (!journal) return kExitBadInput;
 
         const OptimizePlan plan = planOptimize(st.settings);
         const std::string where = session ? std::to_string(session->size()) + " MPI rank(s), " +

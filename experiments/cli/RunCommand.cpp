@@ -183,25 +183,9 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     const std::string resultsPath = (fs::path(outDir) / experiment.outputs.resultsFile).string();
     // Every finished sample goes to the journal at once (fsync), so a killed
     // run loses only the samples in flight; --resume reads them back.
-    std::unique_ptr<SampleJournal> journal;
-    // Finished work is not thrown away without being asked to.
-    if (!args.resume && !args.fresh)
-        if (const std::size_t finished = SampleJournal::finishedSamples(resultsPath + ".journal"); finished > 0) {
-            std::fprintf(stderr, "error: %zu finished sample(s) in %s.journal; use --resume to keep them or --fresh "
-                                 "to discard them\n", finished, resultsPath.c_str());
-            return stop(kExitBadInput);
-        }
-    try {
-        journal = std::make_unique<SampleJournal>(resultsPath + ".journal", resolvedYaml(experiment), args.resume);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return stop(kExitBadInput);
-    }
-    if (!journal->damage().empty())
-        std::fprintf(stderr, "warning: %s: %s\n", journal->path().c_str(), journal->damage().c_str());
-    if (journal->restoredCount() > 0)
-        std::fprintf(stderr, "resuming: %zu sample(s) already finished in %s\n", journal->restoredCount(),
-                     journal->path().c_str());
+    const std::unique_ptr<SampleJournal> journal =
+        openSampleJournal(resultsPath + ".journal", resolvedYaml(experiment), args.resume, args.fresh);
+    if (!journal) return stop(kExitBadInput);
     // Restored samples are never handed out (neither to a thread nor to a rank).
     options.restore = [&](int point, int sample, SampleResult& out) { return journal->restore(point, sample, out); };
     std::atomic<int> computed{0};
