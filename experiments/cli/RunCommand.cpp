@@ -59,6 +59,43 @@ static void reportLoadedLibraries() {
     if (seen.empty()) std::fprintf(stderr, "loaded: no graphics library\n");
 }
 
+// The experiment as the flags make it: loaded, overridden, and with
+// --point and --sample the one sample alone, with the seed it had in the
+// whole run (every rank replays the same one). Returns what is wrong, or "".
+static std::string loadRun(const RunCommandArgs& args, Experiment& experiment) {
+    try {
+        experiment = loadExperiment(args.experimentFile);
+        applyOverrides(experiment, {args.samples, args.duration});
+        validateOutputNames(experiment);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    if (!args.point || !args.sample) return "";
+    const int points = experiment.pointCount(), samples = experiment.run.samples;
+    if (*args.point >= points)
+        return "--point " + std::to_string(*args.point) + ": " + args.experimentFile + " has " +
+               std::to_string(points) + " point(s), 0 to " + std::to_string(points - 1);
+    if (*args.sample >= samples)
+        return "--sample " + std::to_string(*args.sample) + ": each point of " + args.experimentFile + " has " +
+               std::to_string(samples) + " sample(s), 0 to " + std::to_string(samples - 1);
+    experiment = replaySample(experiment, *args.point, *args.sample);
+    return "";
+}
+
+// A link, folder or device where an output belongs is refused before the
+// run, never written through (std::runtime_error naming it).
+static void refuseOutputsInTheWay(const std::string& outDir, const Experiment& experiment) {
+    for (const std::string& name : {experiment.outputs.resultsFile, experiment.outputs.resultsFile + ".journal",
+                                    std::string("report.md")})
+        refuseNonRegularOutput((fs::path(outDir) / name).string());
+    for (const char* folder : {"snapshots", "trajectories"}) {
+        const fs::path at = fs::path(outDir) / folder;
+        if (fs::is_symlink(at) || (fs::exists(at) && !fs::is_directory(at)))
+            throw std::runtime_error(at.string() + ": is a symbolic link or a file where the " + folder +
+                                     " folder belongs (remove it, or choose another --out)");
+    }
+}
+
 // The run itself. With `session` (MPI, several ranks) every rank loads the
 // experiment; rank 0 runs it as a single process would, with the other
 // ranks as remote workers (MpiRunner.h), and alone prints and writes.
@@ -66,27 +103,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     Experiment experiment;
     std::string outDir;
     int jobs = defaultJobs(args.jobs);
-    std::string loadError;
-    try {
-        experiment = loadExperiment(args.experimentFile);
-        applyOverrides(experiment, {args.samples, args.duration});
-        validateOutputNames(experiment);
-    } catch (const InputError& e) {
-        loadError = e.what();
-    }
-    // One sample alone, with the seed it had in the whole run (every rank
-    // replays the same one).
-    if (loadError.empty() && args.point && args.sample) {
-        const int points = experiment.pointCount(), samples = experiment.run.samples;
-        if (*args.point >= points)
-            loadError = "--point " + std::to_string(*args.point) + ": " + args.experimentFile + " has " +
-                        std::to_string(points) + " point(s), 0 to " + std::to_string(points - 1);
-        else if (*args.sample >= samples)
-            loadError = "--sample " + std::to_string(*args.sample) + ": each point of " + args.experimentFile +
-                        " has " + std::to_string(samples) + " sample(s), 0 to " + std::to_string(samples - 1);
-        else
-            experiment = replaySample(experiment, *args.point, *args.sample);
-    }
+    const std::string loadError = loadRun(args, experiment);
     int threads = jobs;  // in all, over every rank
 #ifdef HOPPERLAB_WITH_MPI
     std::unique_ptr<mpi::Coordinator> coordinator;
@@ -132,18 +149,8 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
     }
-    // A link, folder or device where an output belongs is refused before
-    // the run, never written through.
     try {
-        for (const std::string name : {experiment.outputs.resultsFile, experiment.outputs.resultsFile + ".journal",
-                                       std::string("report.md")})
-            refuseNonRegularOutput((fs::path(outDir) / name).string());
-        for (const char* folder : {"snapshots", "trajectories"}) {
-            const fs::path at = fs::path(outDir) / folder;
-            if (fs::is_symlink(at) || (fs::exists(at) && !fs::is_directory(at)))
-                throw std::runtime_error(at.string() + ": is a symbolic link or a file where the " + folder +
-                                         " folder belongs (remove it, or choose another --out)");
-        }
+        refuseOutputsInTheWay(outDir, experiment);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
