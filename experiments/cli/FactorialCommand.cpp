@@ -179,8 +179,8 @@ int factorialCommand(const FactorialCommandArgs& args) {
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
+        lock = prepareOutputFolder(args.outDir, "factorial");
         fs::create_directories(fs::path(args.outDir) / "confirm");
-        lock = std::make_unique<OutputLock>(args.outDir, "factorial");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
