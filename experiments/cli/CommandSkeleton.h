@@ -10,8 +10,9 @@
 #include "experiment/Experiment.h"
 
 // The piece every command that simulates or writes is built from, in the
-// order a command uses it: the threads, the budget gate, the output folder,
-// the renderer, the exit code. A command file then reads top to bottom.
+// order a command uses it: the MPI ranks, the threads, the budget gate, the
+// output folder, the journal, the renderer, the exit code. A command file
+// then reads top to bottom.
 namespace hopperlab {
 
 namespace mpi {
@@ -36,9 +37,7 @@ int defaultJobs(int requested);
 // kExitBadInput for an InputError, kExitFailure for any other exception.
 int runCommandBody(const std::function<int()>& body);
 
-// What the budget gate weighs: `work` is what will run (for a search, its
-// whole budget of samples of a typical scene), on `jobs` threads here and
-// `threads` in all (every MPI rank's).
+// How a command's budget gate speaks and what the user allowed.
 struct BudgetGate {
     std::string subject = "this run";       // "this run", "this search": how the refusal starts
     std::string hoursFlag = "--budget";     // the flag that sets the time budget
@@ -51,7 +50,9 @@ struct BudgetGate {
 // available or the free disk of its output folder: with --yes, always; on a
 // terminal, the user says; in a script or a batch job, no (a mistake must
 // not hold a node for days, nor fill a shared disk). Returns the exit code
-// to stop with, or nothing to go on.
+// to stop with, or nothing to go on. `work` is what will run (for a search,
+// its whole budget of samples of a typical scene), on `jobs` threads here
+// (they hold the discs in memory) and `threads` in all (every MPI rank's).
 std::optional<int> checkBudget(const Experiment& work, int jobs, int threads, const std::string& outDir,
                                const BudgetGate& gate);
 
