@@ -6,6 +6,7 @@ add_library(hopperlab_figures STATIC
   DrawCost.cpp
   FactorialReport.cpp
   FrameCapture.cpp
+  OptimizeFigures.cpp
   OptimumPlot.cpp
   PlotFigures.cpp
   PlotWriter.cpp
