@@ -1,0 +1,20 @@
+#pragma once
+#include <cstddef>
+#include <string>
+
+namespace hopperlab {
+
+// Experiment files hold a few kB: a larger one is a mistake or hostile,
+// refused before yaml-cpp spends time on it.
+constexpr std::size_t kMaxFileBytes = 1 << 20;
+
+// What yaml-cpp would accept, or choke on, but an experiment file must not
+// hold, found before parsing with the place of the first offending
+// character: bytes that are not UTF-8, control characters, tabs in the
+// indentation, nesting deeper than 64 levels (flow brackets or block
+// levels), and a ',' token outside any [...] or {...} (yaml-cpp 0.7 loops
+// forever on one at the top level, and it is never valid there). Throws
+// InputError naming `file`.
+void checkText(const std::string& text, const std::string& file);
+
+}  // namespace hopperlab
