@@ -56,16 +56,10 @@ bool obstacleFits(SceneDef scene, const SceneParameter& parameter, double v, std
         return false;
     }
     parameter.set(scene, v);
-    const ObstacleDef& o = *scene.hopper.obstacle;
-    if (o.height + 0.5 * o.diameter >= 0.5 * scene.hopper.boxHeight) {
-        if (why) *why = "reaches past the top of the box";
-        return false;
-    }
-    if (Hopper(scene.hopper).aperture() <= 0.0) {
-        if (why) *why = "overlaps a hopper wall";
-        return false;
-    }
-    return true;
+    const ObstacleProblem::Kind problem = obstacleProblem(scene).kind;
+    if (why && problem == ObstacleProblem::Kind::PastTop) *why = "reaches past the top of the box";
+    if (why && problem == ObstacleProblem::Kind::OverlapsWall) *why = "overlaps a hopper wall";
+    return problem == ObstacleProblem::Kind::None;
 }
 
 // [lo, hi] narrowed to the obstacles that fit: the longest run of fitting
