@@ -104,11 +104,11 @@ gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 
 # The layers of experiments/ link only downward (tests/layering/CheckLayers.cmake),
 # and the check refuses a tree whose runner includes a figure header, a bare
-# name and HDF5.
+# name and HDF5, and whose command includes a results header that carries HDF5.
 add_test(NAME Layering.EveryIncludeGoesDown
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/CheckLayers.cmake)
 add_test(NAME Layering.ACheckOfAClimbingTreeFails
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/climbing
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/CheckLayers.cmake)
 set_tests_properties(Layering.ACheckOfAClimbingTreeFails PROPERTIES
-  PASS_REGULAR_EXPRESSION "Runner.cpp:2: includes figures/Plot.h, a header of figures/, which is above execution/.*Runner.cpp:3: includes \"Bare.h\" without its layer.*Runner.cpp:4: includes hdf5.h, but only experiments/results/ uses hdf5")
+  PASS_REGULAR_EXPRESSION "Runner.cpp:2: includes figures/Plot.h, a header of figures/, which is above execution/.*Runner.cpp:3: includes \"Bare.h\" without its layer.*Runner.cpp:4: includes hdf5.h, but only experiments/results/ uses hdf5.*cli/Command.cpp:2: includes results/Hdf5Helpers.h, but only experiments/results/ uses hdf5")

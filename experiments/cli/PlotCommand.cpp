@@ -24,13 +24,13 @@ int plotCommand(const PlotCommandArgs& args) {
     }
     const std::string outDir =
         args.outDir.empty() ? fs::path(args.resultsFile).parent_path().string() : args.outDir;
-    // The figures' folder, and the results file's when it is another one
-    // (its /analysis is rewritten), belong to this command until it ends.
+    // The figures' folder (write-tested), and the results file's when it is
+    // another one (its /analysis is rewritten, or a warning says why not),
+    // belong to this command until it ends.
     std::vector<std::unique_ptr<OutputLock>> locks;
     try {
         const std::string resultsDir = fs::path(args.resultsFile).parent_path().string();
-        fs::create_directories(outDir.empty() ? "." : outDir);
-        locks.push_back(std::make_unique<OutputLock>(outDir.empty() ? "." : outDir, "plot"));
+        locks.push_back(prepareOutputFolder(outDir.empty() ? "." : outDir, "plot"));
         if (!fs::equivalent(outDir.empty() ? "." : outDir, resultsDir.empty() ? "." : resultsDir))
             locks.push_back(std::make_unique<OutputLock>(resultsDir.empty() ? "." : resultsDir, "plot"));
     } catch (const std::exception& e) {

@@ -1,8 +1,8 @@
 #pragma once
-// Writing HDF5 files: the handful of helpers results.h5 (ResultsFile.cpp)
-// optimize.h5 (OptimizeCommand.cpp) and the H5MD trajectories
-// (H5mdTrajectory.cpp) share. Include only from those three:
-// everything else in hopperlab stays free of HDF5.
+// Writing HDF5 files: the handful of helpers results.h5 (ResultsFile.cpp),
+// optimize.h5 (OptimizeFile.cpp) and the H5MD trajectories
+// (H5mdTrajectory.cpp) share. Only results/ includes it (the layering
+// check says so): everything else in hopperlab stays free of HDF5.
 #include <hdf5.h>
 #include <hdf5_hl.h>
 

@@ -4,7 +4,7 @@
 namespace hopperlab {
 
 // What outputs.trajectory costs, known before the run: `check` says it and
-// `run`'s budget and disk gate counts it (RunCommand.cpp, checkBudget).
+// `run`'s budget and disk gate counts it (cli/CommandSkeleton.cpp, checkBudget).
 
 // The files and frames asked for: one file per chosen (point, sample), a
 // frame every `every` seconds; a disc-frame is one disc in one frame.

@@ -9,11 +9,11 @@
 
 namespace hopperlab {
 
-// The search behind `hopperlab optimize` (issue 4): the obstacle diameter or
+// The search behind `hopperlab optimize`: the obstacle diameter or
 // height with the highest flowrate, found with a fixed budget of simulated
 // samples, and whether that obstacle beats no obstacle by more than two
 // combined standard errors. No simulation here: the samples come from an
-// Evaluator, the real one runs the DEM (OptimizeCommand.cpp), a test's is a
+// Evaluator, the real one runs the DEM (OptimizeRounds.h), a test's is a
 // noisy function.
 
 // Simulate `count` samples, firstSample ... firstSample + count - 1, of the
