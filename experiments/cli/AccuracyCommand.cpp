@@ -3,6 +3,7 @@
 #include <fstream>
 #include <memory>
 
+#include "figures/AccuracyReport.h"
 #include "studies/Accuracy.h"
 #include "cli/Commands.h"
 #include "experiment/ExperimentLoader.h"

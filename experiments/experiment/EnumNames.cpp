@@ -43,4 +43,8 @@ std::string trajectoryFormatName(TrajectoryFormat format) {
     return "?";
 }
 
+std::string integratorTitle(Integrator integrator) {
+    return integrator == Integrator::Gear5 ? "Gear 5th order" : "velocity Verlet";
+}
+
 }  // namespace hopperlab

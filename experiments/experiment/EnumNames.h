@@ -12,6 +12,8 @@ namespace hopperlab {
 // "velocity_verlet", "gear5": the names experiment files use.
 const std::vector<std::pair<std::string, Integrator>>& integratorNames();
 std::string integratorName(Integrator integrator);
+// "velocity Verlet", "Gear 5th order": as tables and progress lines title them.
+std::string integratorTitle(Integrator integrator);
 
 // "flowrate_vs_parameter", ... as written in YAML.
 const std::vector<std::pair<std::string, PlotType>>& plotTypeNames();

@@ -2,6 +2,7 @@
 # panels (through the render module, loaded at run time), report.md, the
 # summary table, animated PNGs and the drawing-cost probe.
 add_library(hopperlab_figures STATIC
+  AccuracyReport.cpp
   AnimatedPng.cpp
   DrawCost.cpp
   FactorialReport.cpp

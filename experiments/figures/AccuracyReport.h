@@ -1,0 +1,15 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "experiment/Experiment.h"
+#include "results/AccuracyResult.h"
+
+namespace hopperlab {
+
+// accuracy.md (tables) and accuracy.csv, each written whole or not at all
+// (DurableFile.h), and three log-log plots; returns the files written.
+std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const Experiment& experiment,
+                                             const std::string& outDir);
+
+}  // namespace hopperlab
