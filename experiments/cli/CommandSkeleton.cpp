@@ -246,6 +246,18 @@ std::optional<int> joinRanks(mpi::Session& session, const std::string& loadError
 }
 #endif
 
+void endRanksAfterFailure(mpi::Session* session, const mpi::Coordinator* coordinator) {
+#ifdef HOPPERLAB_WITH_MPI
+    if (!session || !coordinator || coordinator->workersReleased()) return;
+    std::fflush(stdout);
+    std::fflush(stderr);
+    session->abort(kExitFailure);
+#else
+    (void)session;
+    (void)coordinator;
+#endif
+}
+
 void printSamplesByRank(const RankTeam& team, int computed, const std::vector<int>& remote) {
     auto remoteOf = [&](std::size_t r) { return r < remote.size() ? remote[r] : 0; };
     int here = computed;

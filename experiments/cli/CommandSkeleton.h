@@ -16,7 +16,8 @@
 namespace hopperlab {
 
 namespace mpi {
-class Session;  // execution/MpiRunner.h, in builds with MPI
+class Session;      // execution/MpiRunner.h, in builds with MPI
+class Coordinator;
 }
 
 // Exit codes of every command.
@@ -92,6 +93,11 @@ struct RankTeam {
 // oversubscribed ranks. Only in builds with MPI.
 std::optional<int> joinRanks(mpi::Session& session, const std::string& loadError, int requestedJobs, int& jobs,
                              RankTeam& team);
+// Rank 0, after a failure: a worker may still wait for an answer that will
+// not come, so every rank ends at once (the journal keeps every finished
+// sample for --resume). Nothing when no worker waits (or without MPI).
+void endRanksAfterFailure(mpi::Session* session, const mpi::Coordinator* coordinator);
+
 // Rank 0, at the end: "rank R (host): N sample(s) on T thread(s)" for each
 // rank; rank 0's are the `computed` samples less those the others sent
 // back (`remote`, by rank; missing entries count 0).

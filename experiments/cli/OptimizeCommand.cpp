@@ -348,13 +348,7 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
         } catch (const std::exception& err) {
             std::fprintf(stderr, "\nerror: %s\n", err.what());
 #ifdef HOPPERLAB_WITH_MPI
-            // A worker may still wait for a task that will not come: end them
-            // all (the journal keeps every finished sample for --resume).
-            if (coordinator && !coordinator->workersReleased()) {
-                std::fflush(stdout);
-                std::fflush(stderr);
-                session->abort(kExitFailure);
-            }
+            endRanksAfterFailure(session, coordinator.get());
 #endif
             return kExitFailure;
         }

@@ -280,13 +280,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
             std::fprintf(stderr, "error: the new results are complete in %s (hopperlab plot redraws its figures); "
                                  "%s is left as it was\n", partial.c_str(), resultsPath.c_str());
 #ifdef HOPPERLAB_WITH_MPI
-        // A worker may still wait for an answer that will not come: end them all
-        // (the journal keeps every finished sample for --resume).
-        if (coordinator && !coordinator->workersReleased()) {
-            std::fflush(stdout);
-            std::fflush(stderr);
-            session->abort(kExitFailure);
-        }
+        endRanksAfterFailure(session, coordinator.get());
 #endif
         return kExitFailure;
     }
