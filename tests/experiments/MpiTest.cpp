@@ -2,8 +2,10 @@
 // bit, with both ranks computing samples; bad input stops every rank at
 // once; --resume hands out only the missing samples. Skipped (with the
 // reason) only when hopperlab was built without MPI or mpirun is missing.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -141,6 +144,26 @@ std::string quote(const std::string& s) {
     return q;
 }
 
+// One mpirun of this suite at a time, across the test processes ctest runs
+// in parallel: two jobs of two ranks each on a 2-core machine oversubscribe
+// it, and two searches started together under load once both overran
+// their timeout. Held (flock) while the command runs; released on close.
+class OneMpiJobAtATime {
+public:
+    OneMpiJobAtATime() : fd_(::open((fs::temp_directory_path() / "hopperlab-mpi-tests.lock").c_str(),
+                                    O_RDWR | O_CREAT | O_CLOEXEC, 0666)) {
+        if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+    }
+    ~OneMpiJobAtATime() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    OneMpiJobAtATime(const OneMpiJobAtATime&) = delete;
+    OneMpiJobAtATime& operator=(const OneMpiJobAtATime&) = delete;
+
+private:
+    int fd_;
+};
+
 // A command through the shell, stdin from /dev/null, stopped after
 // `seconds` (a hang fails the test instead of holding up the suite).
 Outcome shell(const std::vector<std::string>& argv, const fs::path& dir, int seconds = 300) {
@@ -154,7 +177,10 @@ Outcome shell(const std::vector<std::string>& argv, const fs::path& dir, int sec
     command += quote(out.string());
     command += " 2>";
     command += quote(err.string());
+    std::optional<OneMpiJobAtATime> mpiJob;
+    if (!argv.empty() && fs::path(argv.front()).filename().string().rfind("mpi", 0) == 0) mpiJob.emplace();
     const int status = std::system(command.c_str());
+    mpiJob.reset();
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
