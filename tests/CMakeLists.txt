@@ -93,6 +93,7 @@ add_executable(hardening_tests
   hardening/LoaderLimitsTest.cpp
   hardening/OutputLockTest.cpp
   hardening/OutputNamesTest.cpp
+  hardening/RecordedTableTest.cpp
   hardening/SweepPointErrorsTest.cpp)
 target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})
 target_include_directories(hardening_tests PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -66,6 +66,9 @@ int accuracyCommand(const AccuracyCommandArgs& args);
 struct FactorialCommandArgs {
     std::vector<std::string> scans;          // results.h5 of the scan files
     std::vector<std::string> confirmations;  // results.h5 of the confirmation files
+    // factorial.csv of earlier summaries (FactorialRecord.h): the cells whose
+    // results files are not at hand, with their numbers as recorded.
+    std::vector<std::string> recorded;
     std::string outDir = "out/verdict_factorial";
     // --half-fraction minus|plus: -1 or +1, the cells of I = -ABCDE or
     // +ABCDE alone (VerdictFactorial.h halfFraction); 0: every cell.

@@ -6,6 +6,7 @@
 #include "execution/DurableFile.h"
 #include "execution/OutputLock.h"
 #include "figures/FactorialReport.h"
+#include "results/FactorialRecord.h"
 #include "results/ResultsFile.h"
 #include "results/VerdictFactorial.h"
 
@@ -22,6 +23,17 @@ int factorialCommand(const FactorialCommandArgs& args) {
         for (const std::string& p : args.scans) scans.push_back(readResults(p));
         for (const std::string& p : args.confirmations) confirmations.push_back(readResults(p));
         report.cells = gainCells(scans, args.scans);
+        std::vector<GainCell> recorded;
+        for (const std::string& p : args.recorded) {
+            const std::vector<GainCell> table = readFactorialCsv(p);
+            recorded.insert(recorded.end(), table.begin(), table.end());
+            report.recordedTables += (report.recordedTables.empty() ? "" : ", ") + p;
+        }
+        if (!args.recorded.empty()) {
+            const int added = addRecordedCells(report.cells, recorded);
+            std::printf("%d cell(s) from %zu recorded table(s), %zu replaced by the scans given\n", added,
+                        args.recorded.size(), recorded.size() - std::size_t(added));
+        }
         applyConfirmations(report.cells, confirmations, args.confirmations);
         if (args.halfFraction != 0) {
             report.cells = halfFraction(report.cells, args.halfFraction, &report.outside);
@@ -45,10 +57,15 @@ int factorialCommand(const FactorialCommandArgs& args) {
         if (!report.fraction.empty())
             std::printf("(the half fraction %s; %zu measured cell(s) outside it)\n", report.fraction.c_str(),
                         report.outside.size());
-        // Every cell of the fraction not yet confirmed gets its confirmation file.
+        // Every scanned cell of the fraction not yet confirmed gets its
+        // confirmation file; a recorded one has no scan to write it from.
         int unconfirmed = 0;
         for (const GainCell& c : report.cells) {
             if (c.confirmed) continue;
+            if (c.recorded) {
+                std::printf("\ncell %s is recorded unconfirmed: run its scan again to confirm it\n", c.label.c_str());
+                continue;
+            }
             ++unconfirmed;
             writeFileReplacing((out / "confirm" / (c.slug + ".yaml")).string(),
                                confirmationYaml(c, "verdict_factorial_confirm_" + c.slug));

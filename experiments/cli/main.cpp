@@ -286,6 +286,9 @@ int main(int argc, char** argv) {
                      "the confirmation files to re-measure it with fresh seeds, and the effects of each detail");
     factorialCmd->add_option("scans", factorial.scans, "results.h5 of the scan files")->required();
     factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
+    factorialCmd->add_option("--recorded", factorial.recorded,
+                             "factorial.csv of an earlier summary: its cells stand in for scans not at hand (a scan "
+                             "given replaces its cell's row)");
     factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
     factorialCmd
         ->add_option("--half-fraction", factorial.halfFraction,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace hopperlab {
 
@@ -101,6 +102,22 @@ std::string SceneParameter::word(double value) const {
     if (std::isnan(value) && unsetWord) return unsetWord;
     if (rule == ValueRule::Choice && value >= 0.0 && value < double(choices.size())) return choices[std::size_t(value)];
     return "";
+}
+
+std::optional<double> SceneParameter::valueOf(const std::string& text) const {
+    if (unsetWord && text == unsetWord) return NAN;
+    if (rule == ValueRule::Choice) {
+        for (std::size_t k = 0; k < choices.size(); ++k)
+            if (text == choices[k]) return double(k);
+        return std::nullopt;
+    }
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
 }
 
 std::string captionFor(const std::string& path, const std::optional<double>& value) {

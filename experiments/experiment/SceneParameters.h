@@ -35,6 +35,10 @@ struct SceneParameter {
 
     // The YAML text of a value: a choice's word, the unset word, or "".
     std::string word(double value) const;
+    // The value of a text as word() and a number's shortest form write it
+    // (a choice's word, the unset word or a number); nullopt when it is
+    // none of them. It does not check the rule.
+    std::optional<double> valueOf(const std::string& text) const;
 };
 
 const std::vector<SceneParameter>& sceneParameters();

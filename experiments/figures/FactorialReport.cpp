@@ -1,5 +1,6 @@
 #include "figures/FactorialReport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "execution/DurableFile.h"
 #include "experiment/SceneParameters.h"
 #include "figures/Figures.h"
+#include "results/FactorialRecord.h"
 
 namespace hopperlab {
 
@@ -47,29 +49,6 @@ std::string cellTable(const std::vector<GainCell>& cells) {
            << (c.confirmed ? pm(c.openFresh.mean, c.openFresh.stderror) : "not yet") << " | "
            << pm(c.gainD, c.gainDError) << " | " << pm(c.gainH, c.gainHError) << " |\n";
     return md.str();
-}
-
-std::string cellCsv(const std::vector<GainCell>& cells) {
-    std::ostringstream csv;
-    csv.precision(10);
-    for (const std::string& f : verdictFactors()) csv << f << ",";
-    csv << "q_open,q_open_stderr,best_d,q_best_d_scan,q_best_d_scan_stderr,best_h,q_best_h_scan,"
-           "q_best_h_scan_stderr,confirmed,q_open_fresh,q_open_fresh_stderr,q_best_d_fresh,q_best_d_fresh_stderr,"
-           "q_best_h_fresh,q_best_h_fresh_stderr,gain_d,gain_d_stderr,gain_h,gain_h_stderr,source\n";
-    for (const GainCell& c : cells) {
-        for (std::size_t f = 0; f < c.values.size(); ++f) {
-            const SceneParameter* p = findSceneParameter(verdictFactors()[f]);
-            const std::string word = p->word(c.values[f]);
-            csv << (word.empty() ? num(c.values[f]) : word) << ",";
-        }
-        csv << c.open.mean << "," << c.open.stderror << "," << c.bestD << "," << c.scanBestD.mean << ","
-            << c.scanBestD.stderror << "," << c.bestH << "," << c.scanBestH.mean << "," << c.scanBestH.stderror << ","
-            << (c.confirmed ? 1 : 0) << "," << c.openFresh.mean << "," << c.openFresh.stderror << ","
-            << c.bestDFresh.mean << "," << c.bestDFresh.stderror << "," << c.bestHFresh.mean << ","
-            << c.bestHFresh.stderror << "," << c.gainD << "," << c.gainDError << "," << c.gainH << ","
-            << c.gainHError << "," << c.source << "\n";
-    }
-    return csv.str();
 }
 
 std::string effectsTable(const char* title, const FactorialEffects& e) {
@@ -165,9 +144,13 @@ std::string writeFactorialReport(const FactorialReportInput& in, const std::stri
     const fs::path out(outDir);
     const std::vector<GainCell>& cells = in.cells;
     std::ostringstream md;
-    md << "# Verdict factorial\n\n" << cells.size() << " cell(s) from " << in.scanFiles << " scan file(s), "
-       << in.confirmationFiles
-       << " confirmation file(s). Scan: the samples that chose the best D and H (biased upward). Gains: "
+    const long recorded = std::count_if(cells.begin(), cells.end(), [](const GainCell& c) { return c.recorded; });
+    md << "# Verdict factorial\n\n" << cells.size() << " cell(s)"
+       << (recorded ? ": " + std::to_string(cells.size() - std::size_t(recorded)) : "") << " from " << in.scanFiles << " scan file(s) and " << in.confirmationFiles << " confirmation file(s)";
+    if (recorded)
+        md << ", " << recorded << " recorded in " << in.recordedTables
+           << " (an earlier summary's table, its numbers taken as they are: their results files are not at hand)";
+    md << ". Scan: the samples that chose the best D and H (biased upward). Gains: "
           "from the confirmation's fresh seeds, with the combined standard error.\n\n";
     if (!in.fraction.empty())
         md << "The cells of the half fraction " << in.fraction << ", a resolution-V design: every main effect and "
@@ -201,7 +184,7 @@ std::string writeFactorialReport(const FactorialReportInput& in, const std::stri
     std::vector<GainCell> every = cells;
     every.insert(every.end(), in.outside.begin(), in.outside.end());
     writeFileReplacing((out / "factorial.md").string(), md.str());
-    writeFileReplacing((out / "factorial.csv").string(), cellCsv(every));
+    writeFileReplacing((out / "factorial.csv").string(), factorialCsv(every));
     return summary;
 }
 

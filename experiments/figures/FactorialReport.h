@@ -13,6 +13,8 @@ struct FactorialReportInput {
     std::vector<GainCell> outside;
     std::string fraction;  // "I = -ABCDE (...)", or "" for every cell
     std::size_t scanFiles = 0, confirmationFiles = 0;
+    // The earlier summaries' tables the recorded cells come from (--recorded).
+    std::string recordedTables;
 };
 
 // The cell table as factorial.md shows it (markdown), for the terminal too.

@@ -13,9 +13,12 @@
 #             assets/readme/default_*.png.
 #   verdict   experiments/study/README.md, "The verdict factorial". Seconds.
 #             When --out (default out/verdict_factorial) holds finished
-#             parts, first experiments/study/verdict_factorial/run.sh
-#             --summary over them, and over the smaller full factorials
-#             listed below whose parts are all finished, which rewrites
+#             parts or cells, first experiments/study/verdict_factorial/run.sh
+#             --summary over them (with the cells recorded in
+#             record/factorial.csv whose scans are not there), then the
+#             same for each half fraction (--half-fraction minus, plus),
+#             and over the smaller full factorials listed below whose
+#             parts are all finished, which rewrites
 #             verdict_factorial/record/; then the tables between the
 #             "refresh:verdict..." markers from record/ (without finished
 #             parts in --out: from record/ as it is). Running the parts
@@ -36,7 +39,7 @@ while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n "2,28p" "$0"; exit 0 ;;
+    -h|--help) sed -n "2,31p" "$0"; exit 0 ;;
     default|verdict) parts+=("$1"); shift ;;
     *) echo "refresh.sh: unknown part '$1' (default, verdict)" >&2; exit 2 ;;
   esac
@@ -148,11 +151,14 @@ for part in "${parts[@]}"; do
       record="$factorial/record"
       doc="$root/experiments/study/README.md"
       shopt -s nullglob
-      finished=("$out"/*/results.h5)
+      finished=("$out"/*/results.h5 "$out"/cells/*/results.h5)
       shopt -u nullglob
       if ((${#finished[@]})); then
         need_bin
         bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary
+        for sign in minus plus; do
+          bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary --half-fraction "$sign"
+        done
         for subset in "${subsets[@]}"; do
           read -r name members <<<"$subset"
           complete=1

@@ -7,6 +7,7 @@ add_library(hopperlab_results STATIC
   Export.cpp
   ExtxyzTrajectory.cpp
   Factorial.cpp
+  FactorialRecord.cpp
   Fits.cpp
   H5mdTrajectory.cpp
   LocalPeaks.cpp

@@ -34,7 +34,7 @@ std::string factorSetting(int factor, double value) {
     if (!p->word(value).empty())
         s << p->word(value);
     else
-        s << value << (std::string(p->unit).empty() ? "" : " " + std::string(p->unit));
+        s << value << (*p->unit ? " " : "") << p->unit;
     return s.str();
 }
 
@@ -43,6 +43,8 @@ namespace {
 // NaN (wall friction "same") is one value, below every number.
 bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool lessValue(double a, double b) { return std::isnan(b) ? false : std::isnan(a) || a < b; }
+
+}  // namespace
 
 std::string cellLabel(const std::vector<double>& values) {
     std::string label;
@@ -62,9 +64,35 @@ std::string cellSlug(const std::vector<double>& values) {
             s << values[f];
         else
             s << word;
-        slug += (slug.empty() ? "" : "_") + s.str();
+        if (!slug.empty()) slug += '_';
+        slug += s.str();
     }
     return slug;
+}
+
+namespace {
+
+bool sameCell(const GainCell& a, const std::vector<double>& values) {
+    return std::equal(a.values.begin(), a.values.end(), values.begin(), sameValue);
+}
+
+// Levels: each factor takes two values over the cells, the lower is -1; a
+// factor with one value (or more than two) gets 0 everywhere, and
+// gainEffects says why.
+void assignLevels(std::vector<GainCell>& cells) {
+    for (GainCell& c : cells) c.levels.clear();
+    for (std::size_t f = 0; f < verdictFactors().size(); ++f) {
+        std::vector<double> distinct;
+        for (const GainCell& c : cells)
+            if (std::none_of(distinct.begin(), distinct.end(), [&](double v) { return sameValue(v, c.values[f]); }))
+                distinct.push_back(c.values[f]);
+        if (distinct.size() != 2) {
+            for (GainCell& c : cells) c.levels.push_back(0);
+            continue;
+        }
+        const double low = lessValue(distinct[0], distinct[1]) ? distinct[0] : distinct[1];
+        for (GainCell& c : cells) c.levels.push_back(sameValue(c.values[f], low) ? -1 : 1);
+    }
 }
 
 std::vector<double> samplesOf(const StoredResults& r, int point) {
@@ -149,20 +177,25 @@ std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans, const s
             cells.push_back(std::move(c));
         }
     }
-    // Levels: each factor takes two values over the cells, the lower is -1.
-    for (std::size_t f = 0; f < verdictFactors().size(); ++f) {
-        std::vector<double> distinct;
-        for (const GainCell& c : cells)
-            if (std::none_of(distinct.begin(), distinct.end(), [&](double v) { return sameValue(v, c.values[f]); }))
-                distinct.push_back(c.values[f]);
-        if (distinct.size() != 2) {
-            for (GainCell& c : cells) c.levels.push_back(0);  // gainEffects says why
-            continue;
-        }
-        const double low = lessValue(distinct[0], distinct[1]) ? distinct[0] : distinct[1];
-        for (GainCell& c : cells) c.levels.push_back(sameValue(c.values[f], low) ? -1 : 1);
-    }
+    assignLevels(cells);
     return cells;
+}
+
+int addRecordedCells(std::vector<GainCell>& cells, const std::vector<GainCell>& recorded) {
+    const std::size_t scanned = cells.size();
+    int added = 0;
+    for (const GainCell& r : recorded) {
+        const auto same = [&](const GainCell& c) { return sameCell(c, r.values); };
+        if (std::any_of(cells.begin(), cells.begin() + std::ptrdiff_t(scanned), same)) continue;
+        const auto twice = std::find_if(cells.begin() + std::ptrdiff_t(scanned), cells.end(), same);
+        if (twice != cells.end())
+            throw std::invalid_argument("cell " + r.label +
+                                        " is in two recorded tables; give one table that holds it");
+        cells.push_back(r);
+        ++added;
+    }
+    assignLevels(cells);
+    return added;
 }
 
 void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredResults>& confirmations,
@@ -176,6 +209,10 @@ void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredRe
             if (it == cells.end())
                 throw std::invalid_argument(paths[s] + ": cell " + cellLabel(values) + " is in none of the scans");
             GainCell& c = *it;
+            if (c.recorded)
+                throw std::invalid_argument(paths[s] + ": cell " + c.label +
+                                            " is recorded, not scanned here: give its scan's results file to "
+                                            "confirm it");
             if (scan.open < 0 || scan.diameter.size() != 1 || scan.height.size() != 1)
                 throw std::invalid_argument(paths[s] + ": a confirmation holds one point without obstacle, one D and one H");
             const ObstacleDef d = *r.experiment.sceneAt(scan.diameter[0]).hopper.obstacle;

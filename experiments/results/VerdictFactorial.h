@@ -44,7 +44,15 @@ struct GainCell {
     // from which the confirmation is written.
     Experiment scan;
     int openPoint = -1;
+    // Read from an earlier summary's factorial.csv (FactorialRecord.h), not
+    // from a scan: its numbers are the table's, and it has no `scan`.
+    bool recorded = false;
 };
+
+// "r_w = 0.1585 m, μ_w = same, ...": a cell's label from its factor values.
+std::string cellLabel(const std::vector<double>& values);
+// "rw0.1585_wallsame_rest_mu0.3_particle": the same as a file name.
+std::string cellSlug(const std::vector<double>& values);
 
 // One cell per distinct combination of factor values among the scans'
 // points. Throws std::invalid_argument when a scan lacks the no-obstacle
@@ -52,9 +60,16 @@ struct GainCell {
 std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans,
                                 const std::vector<std::string>& paths);
 
+// Adds the recorded cells (readFactorialCsv) that no cell of `cells` holds
+// (a scan at hand replaces its cell's recorded row) and sets every cell's
+// levels anew. Returns how many recorded cells were added. Throws
+// std::invalid_argument when two recorded tables hold the same cell.
+int addRecordedCells(std::vector<GainCell>& cells, const std::vector<GainCell>& recorded);
+
 // Takes each confirmation run's numbers into the cell of the same factor
 // values (a confirmation that matches no cell, or a best point that is not
-// the cell's, is an error: it was written for other scans).
+// the cell's, is an error: it was written for other scans; so is a
+// confirmation of a recorded cell, which has no scan to check it against).
 void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredResults>& confirmations,
                         const std::vector<std::string>& paths);
 

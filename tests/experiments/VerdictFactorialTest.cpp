@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "experiment/ExperimentLoader.h"
+#include "results/FactorialRecord.h"
 #include "results/Statistics.h"
 #include "results/VerdictFactorial.h"
 
@@ -188,6 +189,122 @@ TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
             << err.what();
     }
     EXPECT_THROW(gainCells({scans[0], scans[0]}, {"a.h5", "b.h5"}), std::invalid_argument);  // a cell twice
+}
+
+// A summary's factorial.csv read back: the same cells, and with the thin
+// walls' scans at hand and the thick walls' cells from the table, the same
+// effects as from every scan.
+TEST(VerdictFactorial, ARecordedTableStandsInForTheScansNoLongerAtHand) {
+    const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
+    std::vector<GainCell> cells = gainCells(scans, {"thin.h5", "thick.h5"});
+    std::vector<StoredResults> confirmations;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        confirmations.push_back(synthetic(parseExperiment(confirmationYaml(cells[k], "c"), "c.yaml"), true));
+        names.push_back("c" + std::to_string(k) + ".h5");
+    }
+    applyConfirmations(cells, confirmations, names);
+    cells[5].confirmed = false;  // one row as a summary writes a cell still to confirm
+    cells[5].gainD = cells[5].gainDError = cells[5].gainH = cells[5].gainHError = NAN;
+    const std::string csv = factorialCsv(cells);
+    const std::vector<GainCell> table = parseFactorialCsv(csv, "factorial.csv");
+    ASSERT_EQ(table.size(), cells.size());
+    EXPECT_EQ(factorialCsv(table), csv);  // written again, byte for byte
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const GainCell &a = cells[k], &b = table[k];
+        EXPECT_TRUE(b.recorded);
+        EXPECT_EQ(b.label, a.label);
+        EXPECT_EQ(b.slug, a.slug);
+        EXPECT_EQ(b.source, a.source);
+        EXPECT_EQ(b.confirmed, a.confirmed);
+        EXPECT_NEAR(b.open.mean, a.open.mean, 1e-7);
+        EXPECT_NEAR(b.open.stderror, a.open.stderror, 1e-9);
+        EXPECT_DOUBLE_EQ(b.bestD, a.bestD);
+        EXPECT_DOUBLE_EQ(b.bestH, a.bestH);
+        if (a.confirmed) {
+            EXPECT_NEAR(b.gainD, a.gainD, 1e-7) << a.label;
+            EXPECT_NEAR(b.gainHError, a.gainHError, 1e-9) << a.label;
+        } else {
+            EXPECT_TRUE(std::isnan(b.gainD)) << a.label;
+        }
+    }
+    cells[5] = table[5];
+    cells[5].recorded = false;
+
+    // The thin walls scanned here; the table's 16 thin rows are replaced, its 16 thick ones added.
+    std::vector<GainCell> merged = gainCells({scans[0]}, {"thin.h5"});
+    std::vector<StoredResults> thinConfirmations;
+    std::vector<std::string> thinNames;
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+        thinConfirmations.push_back(synthetic(parseExperiment(confirmationYaml(merged[k], "c"), "c.yaml"), true));
+        thinNames.push_back("t" + std::to_string(k) + ".h5");
+    }
+    std::vector<GainCell> thickRows;
+    for (const GainCell& c : table)
+        if (c.values[0] > 0 && c.confirmed) thickRows.push_back(c);
+    ASSERT_EQ(thickRows.size(), 16u);
+    EXPECT_EQ(addRecordedCells(merged, table), 16);  // every thick row, the unconfirmed one too
+    ASSERT_EQ(addRecordedCells(merged = gainCells({scans[0]}, {"thin.h5"}), thickRows), 16);
+    applyConfirmations(merged, thinConfirmations, thinNames);
+    ASSERT_EQ(merged.size(), 32u);
+    for (const GainCell& c : merged) {
+        EXPECT_EQ(c.recorded, c.values[0] > 0) << c.label;
+        EXPECT_EQ(c.levels.size(), 5u);
+        EXPECT_NE(c.levels[0], 0);
+    }
+    const FactorialEffects gd = gainEffects(halfFraction(merged, -1), GainResponse::GainOverD);
+    for (const Effect& x : gd.interactions)
+        EXPECT_NEAR(x.estimate, (x.factors == std::vector<int>{2, 3}) ? 4.0 : 0.0, 1e-7) << x.factors[0] << x.factors[1];
+    const FactorialEffects open = gainEffects(merged, GainResponse::OpenFlowrate);
+    EXPECT_NEAR(open.main[0].estimate, 10.0, 1e-7);
+
+    // A recorded cell has no scan to check a confirmation against; a cell in two tables is refused.
+    try {
+        // The last cell is a thick wall's, recorded in `merged`.
+        applyConfirmations(merged, {confirmations.back()}, {"again.h5"});
+        FAIL();
+    } catch (const std::invalid_argument& err) {
+        EXPECT_NE(std::string(err.what()).find("is recorded, not scanned here"), std::string::npos) << err.what();
+    }
+    std::vector<GainCell> twice = gainCells({scans[0]}, {"thin.h5"});
+    std::vector<GainCell> doubled = thickRows;
+    doubled.push_back(thickRows[0]);
+    EXPECT_THROW(addRecordedCells(twice, doubled), std::invalid_argument);
+}
+
+// What does not parse is refused with its file, line and column.
+TEST(VerdictFactorial, ARecordedTableThatDoesNotParseIsRefusedWhereItIsWrong) {
+    const std::vector<GainCell> cells = gainCells({synthetic(scanFile("0"), false)}, {"thin.h5"});
+    const std::string csv = factorialCsv(cells);
+    const std::string header = csv.substr(0, csv.find('\n') + 1);
+    const std::string row = csv.substr(header.size(), csv.find('\n', header.size()) + 1 - header.size());
+    auto refusal = [&](const std::string& text) {
+        try {
+            parseFactorialCsv(text, "t.csv");
+        } catch (const std::invalid_argument& err) {
+            return std::string(err.what());
+        }
+        return std::string("accepted");
+    };
+    auto replaced = [](std::string s, const std::string& from, const std::string& to) {
+        return s.replace(s.find(from), from.size(), to);
+    };
+    EXPECT_EQ(refusal("a,b\n" + row).rfind("t.csv: line 1: not a verdict-factorial table", 0), 0u);
+    EXPECT_EQ(refusal(header + replaced(row, "0,", "thin,")),
+              "t.csv: line 2: hopper.wall_thickness: 'thin' is not a value of it");
+    EXPECT_EQ(refusal(header + replaced(row, ",keep,", ",kept,")), "t.csv: line 2: refill: 'kept' is not a value of it");
+    const std::string unconfirmed = ",0,0,0,0,0,0,0,nan,";  // confirmed 0, no fresh numbers, no gains
+    EXPECT_EQ(refusal(header + row + "\n" + replaced(row, unconfirmed, ",0,x,0,0,0,0,0,nan,")),
+              "t.csv: line 4: q_open_fresh: 'x' is not a number");
+    EXPECT_EQ(refusal(header + replaced(row, unconfirmed, ",1,0,0,0,0,0,0,nan,")),
+              "t.csv: line 2: confirmed, but its gains are not numbers");
+    EXPECT_EQ(refusal(header + replaced(row, unconfirmed, ",2,0,0,0,0,0,0,nan,")),
+              "t.csv: line 2: confirmed: expected 0 or 1, got '2'");
+    EXPECT_EQ(refusal(header + row + row).rfind("t.csv: line 3: cell r_w = 0 m", 0), 0u);
+    EXPECT_NE(refusal(header + row + row).find("is in the table twice"), std::string::npos);
+    EXPECT_EQ(refusal(header + "0,0.4,keep\n"), "t.csv: line 2: 3 column(s), expected 25");
+    EXPECT_EQ(parseFactorialCsv(header, "t.csv").size(), 0u);
+    EXPECT_THROW(readFactorialCsv("/nonexistent/factorial.csv"), std::invalid_argument);
 }
 
 }  // namespace

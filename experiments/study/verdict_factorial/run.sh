@@ -4,11 +4,12 @@
 #
 #   run.sh [--bin HOPPERLAB] [--out DIR] PART...   run each part's scan, resumable
 #   run.sh [--bin HOPPERLAB] [--out DIR] --confirm  run every confirmation file written so far
-#   run.sh [--bin HOPPERLAB] [--out DIR] --summary  the cell table and effects into record/
+#   run.sh [--bin HOPPERLAB] [--out DIR] [--recorded CSV] --summary
+#                                                    the cell table and effects into record/
 #   run.sh [--bin HOPPERLAB] [--out DIR] --summary PART... --as NAME
 #                                                    the same over those parts alone (a smaller
 #                                                    full factorial), into record/NAME/
-#   run.sh [--bin HOPPERLAB] [--out DIR] --summary --half-fraction minus|plus
+#   run.sh [--bin HOPPERLAB] [--out DIR] [--recorded CSV] --summary --half-fraction minus|plus
 #                                                    the effects from the half fraction
 #                                                    I = -ABCDE or +ABCDE of every finished
 #                                                    cell, into record/half_fraction_<sign>/
@@ -26,6 +27,11 @@
 # and copies factorial.md and factorial.csv into record/ beside this script,
 # the small summary that experiments/study/README.md quotes
 # (experiments/readme/refresh.sh verdict rewrites its tables from it).
+# record/factorial.csv is also the table of every cell measured so far: a
+# summary (but one of --as) takes from it, as `hopperlab factorial
+# --recorded`, the cells whose scans are not in DIR (results files stay out
+# of git), and a scan in DIR replaces its cell's row; --recorded CSV reads
+# another table instead.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -35,6 +41,7 @@ parts=()
 mode=scan
 name=""
 fraction=""
+recorded="$here/record/factorial.csv"
 while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
@@ -42,9 +49,11 @@ while (($#)); do
     --confirm) mode=confirm; shift ;;
     --summary) mode=summary; shift ;;
     --as) name="$2"; shift 2 ;;
+    --recorded) recorded="$(realpath -m "$2")"; shift 2
+       [[ -f "$recorded" ]] || { echo "run.sh: no table $recorded" >&2; exit 2; } ;;
     --half-fraction) fraction="$2"; shift 2
        [[ "$fraction" == minus || "$fraction" == plus ]] || { echo "run.sh: --half-fraction minus or plus" >&2; exit 2; } ;;
-    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
   esac
@@ -91,6 +100,8 @@ case "$mode" in
     ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
     args=("${scans[@]}")
     ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
+    # The cells measured before, whose scans are not here (not for --as: those parts alone).
+    [[ -z "$name" && -f "$recorded" ]] && args+=(--recorded "$recorded")
     [[ -n "$fraction" ]] && args+=(--half-fraction "$fraction")
     "$bin" factorial "${args[@]}" --out "$result"
     mkdir -p "$record"

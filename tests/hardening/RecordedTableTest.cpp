@@ -1,0 +1,84 @@
+// `hopperlab factorial --recorded TABLE`: an earlier summary's factorial.csv
+// stands in for scans no longer at hand. A table that cannot be read or
+// does not parse stops the command with exit 2, one line naming the file
+// and the line, and nothing written; a scan given replaces its cell's row.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "Launch.h"
+
+namespace hopperlab::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One cell: no obstacle, a D scan and an H scan, a few seconds of simulation.
+const char* kScan = R"(
+name: scan
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep:
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.5, 2]}
+      - {parameter: obstacle.height, values: [2.5, 3]}
+)";
+
+class RecordedTable : public ::testing::Test {
+protected:
+    fs::path dir;
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("hopperlab_recorded_" + std::to_string(getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    std::string write(const std::string& name, const std::string& text) {
+        std::ofstream((dir / name).string()) << text;
+        return (dir / name).string();
+    }
+};
+
+TEST_F(RecordedTable, ABadTableStopsTheSummaryAndAScanReplacesItsRow) {
+    const std::string yaml = write("scan.yaml", kScan);
+    const std::string scan = (dir / "scan" / "results.h5").string();
+    ASSERT_EQ(runHopperlab({"run", yaml, "--out", (dir / "scan").string(), "--quiet"}).exitCode, 0);
+    const Outcome first = runHopperlab({"factorial", scan, "--out", (dir / "first").string()});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const std::string table = readFile((dir / "first" / "factorial.csv").string());
+    ASSERT_NE(table.find("\n"), std::string::npos);
+
+    // The scan given replaces the table's row of its cell: the same table again.
+    const Outcome again = runHopperlab(
+        {"factorial", scan, "--recorded", (dir / "first" / "factorial.csv").string(), "--out", (dir / "again").string()});
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_NE(again.out.find("0 cell(s) from 1 recorded table(s), 1 replaced by the scans given"), std::string::npos)
+        << again.out;
+    EXPECT_EQ(readFile((dir / "again" / "factorial.csv").string()), table);
+
+    // A row whose refill is no refill's word: exit 2, the file and line named, nothing written.
+    std::string bad = table;
+    bad.replace(bad.find(",keep,"), 6, ",kept,");
+    const std::string badTable = write("bad.csv", bad);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"factorial", scan, "--recorded", badTable, "--out", (dir / "bad").string()},
+          std::vector<std::string>{"factorial", scan, "--recorded", (dir / "none.csv").string(), "--out",
+                                   (dir / "bad").string()},
+          std::vector<std::string>{"factorial", scan, "--recorded", yaml, "--out", (dir / "bad").string()}}) {
+        const Outcome o = runHopperlab(args);
+        EXPECT_EQ(o.exitCode, 2) << args[3] << "\n" << o.err;
+        EXPECT_EQ(o.err.rfind("error: " + args[3] + ": ", 0), 0u) << o.err;
+        EXPECT_EQ(o.err.find('\n'), o.err.size() - 1) << "one line:\n" << o.err;
+        EXPECT_FALSE(fs::exists(dir / "bad" / "factorial.md"));
+    }
+    EXPECT_NE(runHopperlab({"factorial", scan, "--recorded", badTable, "--out", (dir / "bad").string()})
+                  .err.find(badTable + ": line 2: refill: 'kept' is not a value of it"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace hopperlab::testing
