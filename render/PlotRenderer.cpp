@@ -500,10 +500,21 @@ Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
     canvas.clearClip();
     drawFrameAndTicks(canvas, axes, t);
 
+    // The title and the x label are centred over the axes, but moved in
+    // where the axes are narrower than the text (a wide legend), so that
+    // neither runs off the image.
     const double middleX = 0.5 * (axes.area.left + axes.area.right);
-    if (!spec.title.empty()) canvas.text(spec.title, t.title, {middleX, t.margin}, HAlign::Center, VAlign::Top, kInk);
+    auto centreWithin = [&](const std::string& text, int size) {
+        const double half = 0.5 * canvas.measure(text, size).width;
+        const double lo = t.margin + half, hi = spec.width - t.margin - half;
+        return lo > hi ? 0.5 * spec.width : std::clamp(middleX, lo, hi);
+    };
+    if (!spec.title.empty())
+        canvas.text(spec.title, t.title, {centreWithin(spec.title, t.title), t.margin}, HAlign::Center, VAlign::Top,
+                    kInk);
     if (!spec.xLabel.empty()) {
-        canvas.text(spec.xLabel, t.label, {middleX, spec.height - t.margin}, HAlign::Center, VAlign::Bottom, kInk);
+        canvas.text(spec.xLabel, t.label, {centreWithin(spec.xLabel, t.label), spec.height - t.margin}, HAlign::Center,
+                    VAlign::Bottom, kInk);
     }
     if (!spec.yLabel.empty()) {
         canvas.text(spec.yLabel, t.label, {t.margin, 0.5 * (axes.area.top + axes.area.bottom)}, HAlign::Center,

@@ -211,8 +211,18 @@ std::vector<std::string> sanitizerEnvironment(const fs::path& dir) {
                         << "\nleak:MPI_Init_thread\nleak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\n"
                            "leak:libevent\nleak:libpmix.so\nleak:libhwloc.so\n";
     const std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
-    return {"LSAN_OPTIONS=" + lsan + (lsan.empty() || lsan.back() == ':' ? "" : ":") + "suppressions=" + file.string(),
-            "ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "fast_unwind_on_malloc=0"};
+    std::vector<std::string> env = {
+        "LSAN_OPTIONS=" + lsan + (lsan.empty() || lsan.back() == ':' ? "" : ":") + "suppressions=" + file.string(),
+        "ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "fast_unwind_on_malloc=0"};
+#ifdef __SANITIZE_ADDRESS__
+    // With full malloc stacks a rank that draws (optimize's plot) deadlocks:
+    // llvmpipe registers its JIT code's unwind tables, libgcc's unwinder then
+    // allocates while holding its own lock, and the sanitizer's malloc
+    // unwinds again into that lock. Mesa's softpipe driver compiles no code,
+    // so the ranks draw with it here.
+    env.push_back("GALLIUM_DRIVER=softpipe");
+#endif
+    return env;
 }
 
 std::vector<std::string> onRanks(int ranks, const fs::path& dir) {

@@ -163,7 +163,9 @@ TEST(Optimize, DoesNotBeatAReferenceAsHighMoreOftenThanChance) {
         f.seed = seed;
         const OptimizeResult r = optimize(settings(64), f.evaluator());
         beats += r.verdict.beats;
-        if (seed == 1) EXPECT_FALSE(r.verdict.beats) << r.verdict.difference << " +- " << r.verdict.combinedError;
+        if (seed == 1) {
+            EXPECT_FALSE(r.verdict.beats) << r.verdict.difference << " +- " << r.verdict.combinedError;
+        }
     }
     EXPECT_LT(beats, 12);
 }

@@ -99,7 +99,9 @@ void expectFramesAreTheEngineState(const Experiment& e, const std::vector<ReadFr
             EXPECT_EQ(f.vy[j], p.vy[i]);
             EXPECT_EQ(f.omega[j], p.omega[i]);
             EXPECT_EQ(f.radius[j], p.radius[i]);
-            if (!f.imageY.empty()) EXPECT_EQ(double(f.imageY[j]), world.wraps()[std::size_t(i)]);
+            if (!f.imageY.empty()) {
+                EXPECT_EQ(double(f.imageY[j]), world.wraps()[std::size_t(i)]);
+            }
         }
     }
     // Otherwise the ids would not have been put to the test.

@@ -100,8 +100,15 @@ case "$mode" in
     ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
     args=("${scans[@]}")
     ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
-    # The cells measured before, whose scans are not here (not for --as: those parts alone).
-    [[ -z "$name" && -f "$recorded" ]] && args+=(--recorded "$recorded")
+    # The cells measured before, whose scans are not here (not for --as:
+    # those parts alone), through a link named as the table's folder, so
+    # the report names it record/factorial.csv on every machine.
+    if [[ -z "$name" && -f "$recorded" ]]; then
+      link="$(basename "$(dirname "$recorded")")"
+      [[ -e "$link" && ! -L "$link" ]] && { echo "run.sh: $out/$link is in the way of a link to $(dirname "$recorded")" >&2; exit 2; }
+      ln -sfn "$(dirname "$recorded")" "$link"
+      args+=(--recorded "$link/$(basename "$recorded")")
+    fi
     [[ -n "$fraction" ]] && args+=(--half-fraction "$fraction")
     "$bin" factorial "${args[@]}" --out "$result"
     mkdir -p "$record"
