@@ -70,9 +70,10 @@ replace_block() {
   mv "$doc.new" "$doc"
 }
 
-# The cell table of a record's factorial.csv: the scan's open hopper, best D
-# and best H, and the confirmation's fresh open hopper and gains; a gain
-# beyond two combined standard errors in bold.
+# The cell table of a record's factorial.csv, a row per cell in the order
+# of the factors' levels: the scan's open hopper, best D and best H, and
+# the confirmation's fresh open hopper and gains; a gain beyond two
+# combined standard errors in bold.
 cell_table() {
   awk -F, '
     function pm(v, e) { return sprintf("%.2f +- %.2f", v, e) }
@@ -94,7 +95,10 @@ cell_table() {
     END {
       print "| cell | Q open, scan | best D | Q there, scan | best H | Q there, scan | Q open, fresh | G_D, fresh | G_H, fresh |"
       print "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-      for (k = 1; k <= n; k++) print rows[k]
+      fflush()
+      # In the order of the levels: thin before d/2, 0.5 before same, keep before rest, ...
+      for (k = 1; k <= n; k++) print rows[k] | "LC_ALL=C sort"
+      close("LC_ALL=C sort")
     }' "$1"
 }
 
