@@ -1,4 +1,4 @@
-# One cell of the verdict factorial (README of this folder): walls of
+# One cell of the verdict factorial (experiments/study/README.md): walls of
 # thickness r_w = 0 m, wall friction 0.5, refill keep, disc
 # friction 0.2, damping mass effective; in the half fraction I = +ABCDE.
 # No obstacle, the D scan 1.6-2.3 m at H = 3 m and the H scan 2.8-3.6 m
