@@ -13,6 +13,18 @@ namespace {
 // than this are refused before they cost it its stack.
 constexpr int kMaxNesting = 64;
 
+// The characters yaml-cpp 0.7 takes into a tag's name (its Tag() pattern:
+// letters, digits, '-' and #;/?:@&=+$_.~*'(), '%' for an escape, and '!'
+// of a handle such as "!!").
+bool tagCharacter(char c) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x80) return false;
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return true;
+    for (const char* k = "-#;/?:@&=+$_.~*'()!%"; *k; ++k)
+        if (c == *k) return true;
+    return false;
+}
+
 }  // namespace
 
 // The scan knows just enough YAML to skip comments, quoted, plain and block
@@ -145,9 +157,27 @@ void checkText(const std::string& text, const std::string& file) {
                 indents.push_back(column + 1);
                 if (int(indents.size()) > kMaxNesting) fail(line, column, tooDeep);
             }
+        } else if (c == '!' && at(i) != '<') {
+            // A tag. yaml-cpp ends its name at the first character that is not
+            // a tag character, and what follows can loop it forever ("!a^ {\n,"
+            // or a non-ASCII letter in the name): the name is refused unless
+            // every character up to a blank or flow indicator is one.
+            const int from = column;
+            while (!blank(at(i)) && !flowIndicator(at(i))) {
+                if (!tagCharacter(at(i)))
+                    fail(line, from, "a tag ('!...') may hold only ASCII letters, digits and -#;/?:@&=+$_.~*'()!%");
+                ++i, ++column;
+            }
         } else if (c == '&' || c == '!' || c == '*') {
-            // An anchor, tag or alias name (yaml-cpp ends it at a flow indicator too).
-            while (!blank(at(i)) && !flowIndicator(at(i))) ++i, ++column;
+            // An anchor or alias name, or a verbatim tag !<...> (yaml-cpp ends
+            // it at a flow indicator too). Its bytes skip the UTF-8 check above,
+            // so a name holds ASCII only.
+            const int from = column;
+            while (!blank(at(i)) && !flowIndicator(at(i))) {
+                if (static_cast<unsigned char>(at(i)) >= 0x80)
+                    fail(line, from, "an anchor, alias or tag name may hold only ASCII characters");
+                ++i, ++column;
+            }
         } else if ((c == '|' || c == '>') && flowDepth == 0) {
             blockScalarParent = lineIndent;
             skipLine = true;  // the header's indicators and comment

@@ -12,8 +12,10 @@ constexpr std::size_t kMaxFileBytes = 1 << 20;
 // hold, found before parsing with the place of the first offending
 // character: bytes that are not UTF-8, control characters, tabs in the
 // indentation, nesting deeper than 64 levels (flow brackets or block
-// levels), and a ',' token outside any [...] or {...} (yaml-cpp 0.7 loops
-// forever on one at the top level, and it is never valid there). Throws
+// levels), an anchor, alias or tag name that is not ASCII or a tag name
+// with a character yaml-cpp does not take into one, and a ',' token outside
+// any [...] or {...} (yaml-cpp 0.7 loops forever on a tag like "!a^ {\n,"
+// and on a top-level ','; neither belongs in an experiment file). Throws
 // InputError naming `file`.
 void checkText(const std::string& text, const std::string& file);
 

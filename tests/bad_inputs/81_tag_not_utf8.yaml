@@ -1,0 +1,2 @@
+!bsep:“  - {paramenp:d{e
+,39, 
