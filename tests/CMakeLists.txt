@@ -35,6 +35,7 @@ add_executable(experiment_tests
   experiments/RunnerTest.cpp
   experiments/ResultsFileTest.cpp
   experiments/CommandLineTest.cpp
+  experiments/AngleStudyTest.cpp
   experiments/FigureTest.cpp
   experiments/FitsTest.cpp
   experiments/JournalTest.cpp
@@ -82,6 +83,7 @@ add_subdirectory(render)
 # Hostile input (bad_inputs/ through the real binary), crash-safe files,
 # the budget and the loader's limits.
 add_executable(hardening_tests
+  hardening/AnglesCommandTest.cpp
   hardening/BadInputTest.cpp
   hardening/BudgetTest.cpp
   hardening/CrashSafeTest.cpp

@@ -43,6 +43,10 @@ int checkCommand(const CheckCommandArgs& args);
 struct PlotCommandArgs {
     std::string resultsFile;
     std::string outDir;  // default: the results file's folder
+    // An experiment file describing the same run (scene, run settings and
+    // sweep equal to the stored ones) whose plots replace the stored
+    // experiment's; "": draw the stored ones.
+    std::string plotsFrom;
 };
 int plotCommand(const PlotCommandArgs& args);
 
@@ -75,6 +79,19 @@ struct FactorialCommandArgs {
     int halfFraction = 0;
 };
 int factorialCommand(const FactorialCommandArgs& args);
+
+// `hopperlab angles`: a reading's best obstacle against the hopper angle
+// from the records of its parts (AngleStudy.h), one experiment file per
+// reading and angle: angles.md, angles.csv and the figures (AngleReport.h).
+struct AnglesCommandArgs {
+    std::vector<std::string> parts;  // the parts' experiment files
+    // The folder holding each part's record, <stem>/points.csv and
+    // <stem>/factorial.csv; "": record/ beside each part's file.
+    std::string recordsDir;
+    std::string referencesFile;      // published values for the figures (loadReferenceSet); "": none
+    std::string outDir = "out/angles";
+};
+int anglesCommand(const AnglesCommandArgs& args);
 
 // `optimize`: the obstacle diameter or height with the highest flowrate
 // within a budget of samples, against no obstacle (OptimizeCommand.cpp).

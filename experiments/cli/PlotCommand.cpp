@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "cli/Commands.h"
+#include "experiment/ExperimentLoader.h"
+#include "experiment/ResolvedYaml.h"
 #include "figures/Figures.h"
 #include "execution/OutputLock.h"
 #include "results/ResultsFile.h"
@@ -12,12 +14,30 @@ namespace hopperlab {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The experiment without what may differ between two files of one run: its
+// outputs.
+std::string withoutOutputs(Experiment e) {
+    e.outputs = OutputsDef{};
+    return resolvedYaml(e);
+}
+
+}  // namespace
+
 // Redraws every plot of a results file, and its report.md, from the file
 // alone, and rewrites the file's /analysis from its data.
 int plotCommand(const PlotCommandArgs& args) {
     StoredResults results;
     try {
         results = readResults(args.resultsFile);
+        if (!args.plotsFrom.empty()) {
+            const Experiment other = loadExperiment(args.plotsFrom);
+            if (withoutOutputs(other) != withoutOutputs(results.experiment))
+                throw std::invalid_argument(args.plotsFrom + ": describes another run than " + args.resultsFile +
+                                            " (its scene, run settings, sweep or name differ; only outputs may)");
+            results.experiment.outputs.plots = other.outputs.plots;
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;

@@ -206,6 +206,9 @@ int main(int argc, char** argv) {
     auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");
     plotCmd->add_option("results", plot.resultsFile, "results.h5 written by hopperlab run")->required();
     plotCmd->add_option("--out", plot.outDir, "Output folder (default: the results file's folder)");
+    plotCmd->add_option("--plots-from", plot.plotsFrom,
+                        "An experiment file of the same run whose outputs.plots to draw instead of the stored ones "
+                        "(e.g. with reference flowrates added after the run)");
 
     AccuracyCommandArgs accuracy;
     auto* accuracyCmd = app.add_subcommand(
@@ -297,6 +300,18 @@ int main(int argc, char** argv) {
                      "other measured cells are listed apart")
         ->transform(CLI::CheckedTransformer(std::map<std::string, int>{{"minus", -1}, {"plus", 1}}));
 
+    AnglesCommandArgs angles;
+    auto* anglesCmd = app.add_subcommand(
+        "angles", "A reading's best obstacle against the hopper angle from its parts' records (one experiment file "
+                  "per angle, each with its points.csv and its confirmed factorial.csv): tables and figures");
+    anglesCmd->add_option("parts", angles.parts, "The parts' experiment files")->required();
+    anglesCmd->add_option("--records", angles.recordsDir,
+                          "The folder of the records, one subfolder per part named as its file without .yaml "
+                          "(default: record/ beside each part's file)");
+    anglesCmd->add_option("--references", angles.referencesFile,
+                          "A YAML file of published values to mark on the figures (lists optimum, gain, aperture)");
+    anglesCmd->add_option("--out", angles.outDir, "Output folder (default: out/angles)");
+
     const Provenance provenance = provenanceOfThisRun({argv, argv + argc}, kBuiltWithMpi);
     run.provenance = optimize.provenance = provenance;
     if (argc == 2 && std::string(argv[1]) == "--version") {
@@ -322,6 +337,7 @@ int main(int argc, char** argv) {
     if (*accuracyCmd) return accuracyCommand(accuracy);
     if (*optimizeCmd) return optimizeCommand(optimize);
     if (*factorialCmd) return factorialCommand(factorial);
+    if (*anglesCmd) return anglesCommand(angles);
     if (*exportCmd) return exportCommand(exportArgs);
     if (*movieCmd) return movieCommand(movie);
     return benchCommand(bench);

@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace hopperlab {
@@ -53,6 +55,15 @@ void writeFileReplacing(const std::string& path, const std::string& content) {
     if (::close(fd) != 0) fail("cannot write", errno);
     refuseNonRegularOutput(path);
     if (::rename(temporary.c_str(), path.c_str()) != 0) fail("cannot replace", errno);
+}
+
+std::string readTableFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::invalid_argument(path + ": cannot be read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw std::invalid_argument(path + ": cannot be read");
+    return text.str();
 }
 
 }  // namespace hopperlab

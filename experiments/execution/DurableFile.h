@@ -14,4 +14,9 @@ void refuseNonRegularOutput(const std::string& path);
 // the path and the reason.
 void writeFileReplacing(const std::string& path, const std::string& content);
 
+// The whole of a small text file a summary reads back (a recorded table);
+// std::invalid_argument "PATH: cannot be read" when it cannot be opened or
+// read, which the commands report as bad input.
+std::string readTableFile(const std::string& path);
+
 }  // namespace hopperlab

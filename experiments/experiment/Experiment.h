@@ -81,12 +81,26 @@ enum class PlotType {
     OptimumVsParameter,   // best Q over D and over H, and Q without obstacle, against x; where the best lies
 };
 
+// A flowrate from elsewhere (a published study, another code) drawn beside
+// the measured ones, so a reader sets them side by side on the figure:
+// with an x, a marker at (x, flowrate) +- error; without, a dotted line at
+// that flowrate across the axes.
+struct ReferenceFlowrate {
+    std::string label;             // the legend's words: "published, no obstacle (theta 26 deg)"
+    double flowrate = 0.0;         // 1/s
+    double error = 0.0;            // 1/s, its standard error; 0: none drawn
+    std::optional<double> x;       // on the plot's x axis
+};
+
 struct PlotOutputs {
     PlotType type = PlotType::FlowrateVsParameter;
     std::string x;        // a swept parameter (not for velocity_density / aperture)
     std::string curves;   // optional second swept parameter: one curve per value
     std::string file;     // PNG name; empty: derived from type and x
     ImageSize size{1000, 700};
+    // Flowrate plots only (flowrate_vs_parameter, flowrate_vs_aperture and
+    // the flowrate figure of optimum_vs_parameter).
+    std::vector<ReferenceFlowrate> references;
 };
 
 // Particle trajectories of chosen samples, for OVITO, ASE or one's own

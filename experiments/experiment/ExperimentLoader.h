@@ -19,4 +19,17 @@ Experiment loadExperiment(const std::string& path);
 // The same for text already read, named `sourceName` in errors.
 Experiment parseExperiment(const std::string& text, const std::string& sourceName);
 
+// Flowrates from elsewhere (a published study) for the figures of
+// `hopperlab angles`, from a YAML map of up to three lists of
+// {label, flowrate, error, x} (the `references` of a plot, Experiment.h):
+// `optimum` on the flowrate-against-angle figure and `gain` on the
+// gain-against-angle one (x: the hopper angle in degrees), `aperture` on
+// the flowrate-against-A/d figures (x: A/d). Bad input throws InputError as
+// loadExperiment does.
+struct ReferenceSet {
+    std::vector<ReferenceFlowrate> optimum, gain, aperture;
+};
+ReferenceSet loadReferenceSet(const std::string& path);
+ReferenceSet parseReferenceSet(const std::string& text, const std::string& sourceName);
+
 }  // namespace hopperlab

@@ -88,7 +88,7 @@ PanelOutputs readPanel(const FieldReader& r, const YAML::Node& node, const std::
 }
 
 PlotOutputs readPlot(const FieldReader& r, const YAML::Node& node, const std::string& path) {
-    r.expectMap(node, path, {"type", "x", "curves", "file", "size"});
+    r.expectMap(node, path, {"type", "x", "curves", "file", "size", "references"});
     PlotOutputs p;
     if (!node["type"]) r.fail(node, path, "missing 'type'");
     const std::string type = r.text(node["type"], path + ".type");
@@ -110,11 +110,35 @@ PlotOutputs readPlot(const FieldReader& r, const YAML::Node& node, const std::st
             r.fail(node["file"], path + ".file", "expected a plain file name ending in .png, not " + problem);
     }
     if (node["size"]) p.size = readSize(r, node["size"], path + ".size");
+    if (node["references"]) p.references = readReferenceFlowrates(r, node["references"], path + ".references");
     r.marks[path] = markOf(node);
     return p;
 }
 
 }  // namespace
+
+std::vector<ReferenceFlowrate> readReferenceFlowrates(const FieldReader& r, const YAML::Node& n,
+                                                      const std::string& path) {
+    if (!n.IsSequence() || n.size() == 0)
+        r.fail(n, path, "expected a non-empty list of {label, flowrate, error, x} entries");
+    std::vector<ReferenceFlowrate> v;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        const std::string at = path + "[" + std::to_string(k) + "]";
+        const YAML::Node& e = n[k];
+        r.expectMap(e, at, {"label", "flowrate", "error", "x"});
+        ReferenceFlowrate ref;
+        if (!e["label"]) r.fail(e, at, "missing 'label': the legend's words for this value");
+        ref.label = r.text(e["label"], at + ".label");
+        if (ref.label.empty()) r.fail(e["label"], at + ".label", "expected a non-empty label");
+        if (!e["flowrate"]) r.fail(e, at, "missing 'flowrate': the value in 1/s");
+        ref.flowrate = r.number(e["flowrate"], at + ".flowrate");
+        if (e["error"]) ref.error = r.checked(e["error"], at + ".error", ValueRule::NonNegative);
+        if (e["x"]) ref.x = r.number(e["x"], at + ".x");
+        v.push_back(ref);
+    }
+    r.marks[path] = markOf(n);
+    return v;
+}
 
 void readOutputs(const FieldReader& r, const YAML::Node& node, OutputsDef& out) {
     r.expectMap(node, "outputs", {"results", "snapshots", "trajectory", "panels", "plots"});

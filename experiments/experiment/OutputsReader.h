@@ -11,4 +11,10 @@ namespace hopperlab {
 // sweep come later (validateOutputs), as the command line may change them.
 void readOutputs(const FieldReader& r, const YAML::Node& node, OutputsDef& out);
 
+// A non-empty list of reference flowrates ({label, flowrate, error, x}), as
+// a plot's `references` takes them (PlotOutputs) and a reference file holds
+// them (ExperimentLoader.h, loadReferenceSet).
+std::vector<ReferenceFlowrate> readReferenceFlowrates(const FieldReader& r, const YAML::Node& n,
+                                                      const std::string& path);
+
 }  // namespace hopperlab

@@ -139,6 +139,17 @@ std::string resolvedYaml(const Experiment& e) {
             if (!p.file.empty()) out << YAML::Key << "file" << YAML::Value << p.file;
             out << YAML::Key << "size" << YAML::Value;
             size(p.size);
+            if (!p.references.empty()) {
+                out << YAML::Key << "references" << YAML::Value << YAML::BeginSeq;
+                for (const ReferenceFlowrate& r : p.references) {
+                    out << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value << r.label
+                        << YAML::Key << "flowrate" << YAML::Value << YAML::Precision(15) << r.flowrate;
+                    if (r.error > 0.0) out << YAML::Key << "error" << YAML::Value << YAML::Precision(15) << r.error;
+                    if (r.x) out << YAML::Key << "x" << YAML::Value << YAML::Precision(15) << *r.x;
+                    out << YAML::EndMap;
+                }
+                out << YAML::EndSeq;
+            }
             out << YAML::EndMap;
         }
         out << YAML::EndSeq;

@@ -112,6 +112,12 @@ void validateOutputs(const Experiment& e) {
             fail(e, at(path), path + ".x", "'" + p.x + "' is not a sweep parameter of this experiment");
         if (!p.curves.empty() && (!swept(p.curves) || p.curves == p.x))
             fail(e, at(path), path + ".curves", "'" + p.curves + "' is not another sweep parameter of this experiment");
+        const bool flowrate = p.type == PlotType::FlowrateVsParameter || p.type == PlotType::FlowrateVsAperture ||
+                              p.type == PlotType::OptimumVsParameter;
+        if (!p.references.empty() && !flowrate)
+            fail(e, at(path + ".references"), path + ".references",
+                 "reference flowrates are drawn on flowrate_vs_parameter, flowrate_vs_aperture and "
+                 "optimum_vs_parameter plots only");
         if (p.type != PlotType::OptimumVsParameter) continue;
         // The best flowrate is taken over an obstacle dimension at each x, so
         // x must vary on its own axis and some other axis must scan D or H.

@@ -3,6 +3,7 @@
 # summary table, animated PNGs and the drawing-cost probe.
 add_library(hopperlab_figures STATIC
   AccuracyReport.cpp
+  AngleReport.cpp
   AnimatedPng.cpp
   DrawCost.cpp
   FactorialReport.cpp
@@ -11,6 +12,7 @@ add_library(hopperlab_figures STATIC
   OptimumPlot.cpp
   PlotFigures.cpp
   PlotWriter.cpp
+  ReferenceFlowrates.cpp
   Report.cpp
   RunReport.cpp
   SnapshotFigures.cpp)

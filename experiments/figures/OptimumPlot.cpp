@@ -8,6 +8,7 @@
 
 #include "experiment/OutputNames.h"
 #include "experiment/SceneParameters.h"
+#include "figures/ReferenceFlowrates.h"
 
 namespace hopperlab {
 
@@ -114,6 +115,7 @@ void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::stri
         q.series.push_back(std::move(line));
         q.series.push_back(std::move(none));
     }
+    addReferenceFlowrates(q, p.references);
     out.save(q, plotFileWithSuffix(file, "_flowrate"));
 
     PlotSpec where = plotSpecOf(p);

@@ -12,6 +12,7 @@
 #include "figures/Figures.h"
 #include "figures/OptimumPlot.h"
 #include "figures/PlotWriter.h"
+#include "figures/ReferenceFlowrates.h"
 #include "results/Fits.h"
 #include "experiment/SceneParameters.h"
 #include "results/Statistics.h"
@@ -224,6 +225,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 addCurves(spec, r, groupPoints(e, {p.x}, p.x), sweptX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
                 addSignificantPeaks(spec, analysis, p.x);
+                addReferenceFlowrates(spec, p.references);
                 out.save(spec, file);
                 break;
             }
@@ -241,6 +243,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 };
                 addCurves(spec, r, groupPoints(e, excluded), apertureX, flowrate, SeriesKind::MarkersWithLine,
                           render::MarkerFill::Filled, 0, "");
+                addReferenceFlowrates(spec, p.references);
                 out.save(spec, file);
                 break;
             }

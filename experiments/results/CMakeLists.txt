@@ -4,6 +4,7 @@
 add_library(hopperlab_results STATIC
   Analysis.cpp
   AnalysisGroup.cpp
+  AngleStudy.cpp
   Export.cpp
   ExtxyzTrajectory.cpp
   Factorial.cpp
@@ -13,6 +14,7 @@ add_library(hopperlab_results STATIC
   LocalPeaks.cpp
   OptimizeFile.cpp
   OptimizeStudy.cpp
+  PointsRecord.cpp
   ResultsFile.cpp
   ResultsReader.cpp
   Statistics.cpp

@@ -1,10 +1,10 @@
 #include "results/FactorialRecord.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "execution/DurableFile.h"
 #include "experiment/SceneParameters.h"
 
 namespace hopperlab {
@@ -151,12 +151,6 @@ std::vector<GainCell> parseFactorialCsv(const std::string& text, const std::stri
     return cells;
 }
 
-std::vector<GainCell> readFactorialCsv(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::invalid_argument(path + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseFactorialCsv(text.str(), path);
-}
+std::vector<GainCell> readFactorialCsv(const std::string& path) { return parseFactorialCsv(readTableFile(path), path); }
 
 }  // namespace hopperlab

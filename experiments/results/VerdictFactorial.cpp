@@ -17,15 +17,11 @@ const std::vector<std::string>& verdictFactors() {
     return factors;
 }
 
-namespace {
-
 std::vector<double> factorValues(const SceneDef& scene) {
     std::vector<double> v;
     for (const std::string& f : verdictFactors()) v.push_back(findSceneParameter(f)->get(scene));
     return v;
 }
-
-}  // namespace
 
 std::string factorSetting(int factor, double value) {
     const SceneParameter* p = findSceneParameter(verdictFactors()[std::size_t(factor)]);
@@ -100,17 +96,6 @@ std::vector<double> samplesOf(const StoredResults& r, int point) {
             r.flowrateSamples.begin() + std::size_t(point + 1) * r.samples};
 }
 
-// The role of a point in a scan or a confirmation: no obstacle, on the D
-// member, on the H member.
-enum class Role { Open, DiameterScan, HeightScan, Other };
-Role roleOf(const Experiment& e, int point) {
-    if (!e.sceneAt(point).hopper.obstacle) return Role::Open;
-    for (const SweepSetting& s : e.pointSettings(point)) {
-        if (s.parameter == "obstacle.diameter") return Role::DiameterScan;
-        if (s.parameter == "obstacle.height") return Role::HeightScan;
-    }
-    return Role::Other;
-}
 
 struct Scan {
     int open = -1;
@@ -126,11 +111,11 @@ std::vector<std::pair<std::vector<double>, Scan>> scansOf(const StoredResults& r
             return std::equal(c.first.begin(), c.first.end(), v.begin(), sameValue);
         });
         if (it == out.end()) it = out.insert(out.end(), {v, Scan{}});
-        switch (roleOf(r.experiment, k)) {
-            case Role::Open: it->second.open = k; break;
-            case Role::DiameterScan: it->second.diameter.push_back(k); break;
-            case Role::HeightScan: it->second.height.push_back(k); break;
-            case Role::Other: break;
+        switch (scanRole(r.experiment, k)) {
+            case ScanRole::Open: it->second.open = k; break;
+            case ScanRole::DiameterScan: it->second.diameter.push_back(k); break;
+            case ScanRole::HeightScan: it->second.height.push_back(k); break;
+            case ScanRole::Other: break;
         }
     }
     return out;
@@ -146,6 +131,15 @@ int bestOf(const StoredResults& r, const std::vector<int>& points) {
 MeanError measured(const StoredResults& r, int point) { return meanAndError(samplesOf(r, point)); }
 
 }  // namespace
+
+ScanRole scanRole(const Experiment& e, int point) {
+    if (!e.sceneAt(point).hopper.obstacle) return ScanRole::Open;
+    for (const SweepSetting& s : e.pointSettings(point)) {
+        if (s.parameter == "obstacle.diameter") return ScanRole::DiameterScan;
+        if (s.parameter == "obstacle.height") return ScanRole::HeightScan;
+    }
+    return ScanRole::Other;
+}
 
 std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans, const std::vector<std::string>& paths) {
     std::vector<GainCell> cells;

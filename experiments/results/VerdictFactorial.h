@@ -49,6 +49,16 @@ struct GainCell {
     bool recorded = false;
 };
 
+// A scene's values of the five factors, in verdictFactors() order (NaN for
+// wall friction "same").
+std::vector<double> factorValues(const SceneDef& scene);
+
+// The role of a point in a scan or a confirmation: no obstacle, on the D
+// scan (a point of the obstacle.diameter axis or union member), on the H
+// scan, or neither.
+enum class ScanRole { Open, DiameterScan, HeightScan, Other };
+ScanRole scanRole(const Experiment& e, int point);
+
 // "r_w = 0.1585 m, μ_w = same, ...": a cell's label from its factor values.
 std::string cellLabel(const std::vector<double>& values);
 // "rw0.1585_wallsame_rest_mu0.3_particle": the same as a file name.

@@ -153,5 +153,54 @@ TEST_F(CommandLine, RunWithFiguresWritesThemAndPlotRedrawsThePlotsFromTheFile) {
     EXPECT_EQ(hopperlab("plot " + (dir / "nothing.h5").string()).exitCode, 2);
 }
 
+// --plots-from draws another file's plots of the same run (reference
+// flowrates added after it); a file of another run is refused, exit 2,
+// and the figures already drawn stay as they were.
+TEST_F(CommandLine, PlotDrawsThePlotsOfAnotherFileOfTheSameRun) {
+    const std::string base = R"(
+name: tiny-plot
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep: {parameter: obstacle.diameter, values: [none, 2]}
+)";
+    const std::string file =
+        write("plain.yaml", base + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter}]}\n");
+    const fs::path out = dir / "out";
+    ASSERT_EQ(hopperlab("run " + file + " --quiet --out " + out.string()).exitCode, 0);
+    auto bytes = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    const fs::path png = out / "flowrate_vs_obstacle_diameter.png";
+    const std::string before = bytes(png);
+    ASSERT_FALSE(before.empty());
+
+    const std::string other = write("other.yaml", R"(
+name: tiny-plot
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 120}
+run: {duration: 2, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
+sweep: {parameter: obstacle.diameter, values: [none, 2.5]}
+outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter}]}
+)");
+    const Outcome refused = hopperlab("plot " + (out / "results.h5").string() + " --plots-from " + other);
+    EXPECT_EQ(refused.exitCode, 2) << refused.output;
+    EXPECT_NE(refused.output.find(other + ": describes another run than"), std::string::npos) << refused.output;
+    EXPECT_EQ(bytes(png), before);
+
+    const std::string annotated = write("annotated.yaml", base + R"(outputs:
+  plots:
+    - type: flowrate_vs_parameter
+      x: obstacle.diameter
+      references: [{label: published, flowrate: 40, error: 2, x: 2}]
+)");
+    const Outcome drawn = hopperlab("plot " + (out / "results.h5").string() + " --plots-from " + annotated);
+    ASSERT_EQ(drawn.exitCode, 0) << drawn.output;
+    EXPECT_NE(bytes(png), before);
+}
+
 }  // namespace
 }  // namespace hopperlab

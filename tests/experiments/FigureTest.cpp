@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "results/Analysis.h"
 #include "experiment/ExperimentLoader.h"
 #include "figures/Figures.h"
+#include "figures/ReferenceFlowrates.h"
 #include "GoldenImage.h"
 
 namespace hopperlab {
@@ -183,6 +186,55 @@ TEST(Figures, CurvesAlongAUnionMemberTakeOnlyItsPointsAndTheNoObstacleLine) {
     EXPECT_EQ(aperture[0].label, "θ = 30°, D varied");
     EXPECT_EQ(aperture[0].reference, "θ = 30°");
     EXPECT_EQ(aperture[1].label, "θ = 30°, H varied");
+}
+
+// A reference with an x is a marker with its error bar, one without a line
+// across the axes; both black and named by their label, after the curves.
+TEST(Figures, ReferenceFlowratesAreAMarkerAtTheirXOrALineAcross) {
+    render::PlotSpec spec;
+    render::Series measured;
+    measured.label = "flowrate Q";
+    spec.series.push_back(measured);
+    ReferenceFlowrate line{"published, no obstacle", 74.2, 0.1, std::nullopt};
+    ReferenceFlowrate point{"published best over D", 77.8, 0.3, 1.9};
+    addReferenceFlowrates(spec, {line, point});
+    ASSERT_EQ(spec.referenceLines.size(), 1u);
+    EXPECT_DOUBLE_EQ(spec.referenceLines[0].y, 74.2);
+    EXPECT_EQ(spec.referenceLines[0].label, "published, no obstacle");
+    EXPECT_EQ(spec.referenceLines[0].colorIndex, render::kBlackColor);
+    ASSERT_EQ(spec.series.size(), 2u);
+    const render::Series& s = spec.series[1];
+    EXPECT_EQ(s.label, "published best over D");
+    EXPECT_EQ(s.kind, render::SeriesKind::Markers);
+    EXPECT_EQ(s.colorIndex, render::kBlackColor);
+    ASSERT_EQ(s.x.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.x[0], 1.9);
+    EXPECT_DOUBLE_EQ(s.y[0], 77.8);
+    EXPECT_DOUBLE_EQ(s.yerr[0], 0.3);
+}
+
+// The plot entry's references reach the figure: the same plot drawn with
+// them differs from the one drawn without.
+TEST(Figures, AFlowratePlotDrawsItsReferences) {
+    StoredResults r = syntheticResults();
+    r.experiment.outputs.plots.resize(1);
+    ASSERT_EQ(r.experiment.outputs.plots[0].type, PlotType::FlowrateVsParameter);
+    const fs::path out = fs::temp_directory_path() / "hopperlab_reference_plot";
+    fs::remove_all(out);
+    auto draw = [&](const std::string& name) {
+        fs::create_directories(out / name);
+        const std::vector<std::string> written = writePlots(r, (out / name).string());
+        EXPECT_EQ(written.size(), 1u);
+        std::ifstream in(out / name / written.at(0), std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string without = draw("without");
+    r.experiment.outputs.plots[0].references = {{"published best", 120.0, 5.0, 1.9},
+                                                {"published, no obstacle", 100.0, 0.0, std::nullopt}};
+    const std::string with = draw("with");
+    EXPECT_GT(without.size(), 1000u);
+    EXPECT_NE(with, without);
+    fs::remove_all(out);
 }
 
 TEST(Figures, RoundUpGivesOneTwoTwoAndAHalfOrFive) {

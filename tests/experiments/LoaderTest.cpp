@@ -188,6 +188,55 @@ outputs:
     for (int k = 0; k < 10; ++k) EXPECT_EQ(b.pointLabel(k), a.pointLabel(k));
 }
 
+TEST(Loader, APlotTakesReferenceFlowratesAndTheResolvedYamlKeepsThem) {
+    const Experiment a = parseExperiment(R"(
+sweep: [{parameter: obstacle.diameter, values: [none, 1.5, 2]}]
+outputs:
+  plots:
+    - type: flowrate_vs_parameter
+      x: obstacle.diameter
+      references:
+        - {label: "published, no obstacle", flowrate: 74.2, error: 0.1}
+        - {label: published best, flowrate: 77.8, error: 0.3, x: 1.9}
+)",
+                                         "a.yaml");
+    const std::vector<ReferenceFlowrate>& refs = a.outputs.plots.at(0).references;
+    ASSERT_EQ(refs.size(), 2u);
+    EXPECT_EQ(refs[0].label, "published, no obstacle");
+    EXPECT_DOUBLE_EQ(refs[0].flowrate, 74.2);
+    EXPECT_DOUBLE_EQ(refs[0].error, 0.1);
+    EXPECT_FALSE(refs[0].x);
+    ASSERT_TRUE(refs[1].x);
+    EXPECT_DOUBLE_EQ(*refs[1].x, 1.9);
+    const std::string yaml = resolvedYaml(a);
+    EXPECT_NE(yaml.find("{label: published best, flowrate: 77.8, error: 0.3, x: 1.9}"), std::string::npos) << yaml;
+    const Experiment b = parseExperiment(yaml, "b.yaml");
+    EXPECT_EQ(resolvedYaml(b), yaml);
+    ASSERT_EQ(b.outputs.plots.at(0).references.size(), 2u);
+    EXPECT_DOUBLE_EQ(b.outputs.plots[0].references[1].flowrate, 77.8);
+}
+
+TEST(Loader, AReferenceFlowrateNeedsALabelAndAValueAndAFlowratePlot) {
+    const std::string sweep = "sweep: [{parameter: obstacle.diameter, values: [none, 1.5, 2]}]\n";
+    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+                              "references: [{label: published}]}]}\n"),
+              "bad.yaml:2:84: outputs.plots[0].references[0]: missing 'flowrate': the value in 1/s");
+    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+                              "references: [{flowrate: 70}]}]}\n"),
+              "bad.yaml:2:84: outputs.plots[0].references[0]: missing 'label': the legend's words for this value");
+    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+                              "references: [{label: a, flowrate: 70, error: -1}]}]}\n"),
+              "bad.yaml:2:116: outputs.plots[0].references[0].error: expected a number >= 0, got -1");
+    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+                              "references: []}]}\n"),
+              "bad.yaml:2:83: outputs.plots[0].references: expected a non-empty list of {label, flowrate, error, x} "
+              "entries");
+    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: band_vs_parameter, x: obstacle.diameter, "
+                              "references: [{label: a, flowrate: 70}]}]}\n"),
+              "bad.yaml:2:79: outputs.plots[0].references: reference flowrates are drawn on flowrate_vs_parameter, "
+              "flowrate_vs_aperture and optimum_vs_parameter plots only");
+}
+
 TEST(Loader, TheOptimumPlotNeedsAWholeAxisAndSomethingToOptimise) {
     const std::string angles = "sweep: [{parameter: hopper.angle, values: [30, 40]}, ";
     EXPECT_EQ(errorOf(angles + "{parameter: particles.count, values: [100, 200]}]\n"
@@ -220,6 +269,25 @@ TEST(Loader, TheStudyFilesLoad) {
     ASSERT_TRUE(e.sweep[1].isUnion());
     EXPECT_EQ(e.pointCount(), 7 * e.sweep[1].size());
     EXPECT_FALSE(e.sceneAt(0).hopper.obstacle);  // theta = 26 deg without obstacle
+}
+
+// The best reading at study fidelity: one file per disc friction and angle,
+// each the open hopper, 11 diameters and 13 heights, 16 samples of 60 s.
+TEST(Loader, TheBestReadingFilesLoad) {
+    const std::string dir = std::string(HOPPERLAB_SOURCE_DIR) + "/experiments/study/best_reading/";
+    for (const char* mu : {"0.2", "0.3"})
+        for (int theta : {26, 30, 35, 40, 45, 50, 55}) {
+            const std::string name = std::string("mu") + mu + "_theta" + std::to_string(theta) + ".yaml";
+            const Experiment e = loadExperiment(dir + name);
+            EXPECT_EQ(e.pointCount(), 25) << name;
+            EXPECT_EQ(e.run.samples, 16) << name;
+            EXPECT_DOUBLE_EQ(e.run.duration, 60.0) << name;
+            EXPECT_DOUBLE_EQ(e.scene.hopper.angleDeg, theta) << name;
+            EXPECT_DOUBLE_EQ(e.scene.contact.friction, std::stod(mu)) << name;
+            EXPECT_DOUBLE_EQ(e.scene.hopper.wallThickness, 0.1585) << name;
+            EXPECT_EQ(e.scene.refill, RefillMode::Rest) << name;
+            EXPECT_EQ(e.scene.contact.dampingMass, DampingMass::Particle) << name;
+        }
 }
 
 TEST(Loader, TheShippedExperimentsLoad) {

@@ -62,7 +62,7 @@ TEST(Flags, AnUnknownCommandOrFlagGetsTheNearestKnownOne) {
     const Outcome command = runHopperlab({"rnu", "x.yaml"});
     EXPECT_EQ(command.exitCode, 2);
     EXPECT_EQ(command.err, "error: unknown command 'rnu'; did you mean 'run'? (commands: run, check, plot, accuracy, "
-                           "optimize, bench, export, movie, factorial; hopperlab --help)\n");
+                           "optimize, bench, export, movie, factorial, angles; hopperlab --help)\n");
     const Outcome flag = runHopperlab({"run", "x.yaml", "--jbos", "2"});
     EXPECT_EQ(flag.exitCode, 2);
     EXPECT_EQ(flag.err, "error: hopperlab run: unknown flag '--jbos'; did you mean '--jobs'? (hopperlab run --help)\n");

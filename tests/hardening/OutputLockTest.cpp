@@ -125,6 +125,19 @@ TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
     ASSERT_EQ(runHopperlab({"run", second, "--out", out.string(), "--quiet"}).exitCode, 0);
     const std::string accuracyYaml = std::string(kSecond) + "accuracy: {dt_fractions: [0.1], sample_counts: [2], durations: [2.5]}\n";
     const std::string accuracy = write("accuracy.yaml", accuracyYaml.c_str());
+    // A record of the scan for `angles` (its one cell confirmed), outside the folder.
+    const fs::path record = out.parent_path() / "records" / "second";
+    ASSERT_EQ(runHopperlab({"factorial", (out / "second.h5").string(), "--out", record.string()}).exitCode, 0);
+    const fs::path confirmation = *fs::directory_iterator(record / "confirm");
+    ASSERT_EQ(runHopperlab({"run", confirmation.string(), "--out", (record / "run").string(), "--quiet"}).exitCode, 0);
+    ASSERT_EQ(runHopperlab({"factorial", (out / "second.h5").string(), "--confirmed",
+                            (record / "run" / "results.h5").string(), "--out", record.string()})
+                  .exitCode,
+              0);
+    ASSERT_EQ(runHopperlab({"export", (out / "second.h5").string(), "--per-point", "--out",
+                            (record / "points.csv").string()})
+                  .exitCode,
+              0);
     const int fd = holdLock("4242");
     const auto before = fs::last_write_time(out / "second.h5");
     const std::vector<std::vector<std::string>> commands = {
@@ -133,6 +146,7 @@ TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
         {"accuracy", accuracy, "--out", out.string(), "--quiet"},
         {"optimize", second, "--out", out.string(), "--budget", "20", "--quiet", "--yes"},
         {"factorial", (out / "second.h5").string(), "--out", out.string()},
+        {"angles", second, "--records", record.parent_path().string(), "--out", out.string()},
     };
     for (const auto& args : commands) {
         const Outcome o = runHopperlab(args);

@@ -1,0 +1,66 @@
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/Commands.h"
+#include "execution/OutputLock.h"
+#include "experiment/ExperimentLoader.h"
+#include "figures/AngleReport.h"
+#include "results/FactorialRecord.h"
+#include "results/PointsRecord.h"
+
+namespace hopperlab {
+
+namespace fs = std::filesystem;
+
+// Each part's record is <records>/<part file's stem>/: its points.csv and
+// factorial.csv, as experiments/study/best_reading/run.sh leaves them.
+int anglesCommand(const AnglesCommandArgs& args) {
+    std::vector<AnglePart> parts;
+    std::vector<std::string> sources;
+    ReferenceSet references;
+    try {
+        for (const std::string& file : args.parts) {
+            const Experiment e = loadExperiment(file);
+            const fs::path records = args.recordsDir.empty() ? fs::path(file).parent_path() / "record"
+                                                             : fs::path(args.recordsDir);
+            const fs::path record = records / fs::path(file).stem();
+            const std::string points = (record / "points.csv").string(), cells = (record / "factorial.csv").string();
+            // The points first: a missing record is named by its points.csv.
+            const std::vector<PointRow> rows = readPointsCsv(points);
+            parts.push_back(anglePart(e, rows, readFactorialCsv(cells), points, cells));
+            sources.push_back(record.string());
+        }
+        std::vector<AnglePart> sorted = sortedParts(parts);
+        // The record names follow the parts into their sorted order.
+        std::vector<std::string> sortedSources;
+        for (const AnglePart& p : sorted)
+            for (std::size_t k = 0; k < parts.size(); ++k)
+                if (parts[k].name == p.name && parts[k].angle == p.angle && parts[k].slug == p.slug)
+                    sortedSources.push_back(sources[k]);
+        parts = std::move(sorted);
+        sources = std::move(sortedSources);
+        if (!args.referencesFile.empty()) references = loadReferenceSet(args.referencesFile);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    std::unique_ptr<OutputLock> lock;  // held to the end
+    try {
+        lock = prepareOutputFolder(args.outDir, "angles");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    try {
+        writeAngleReport(parts, sources, references, args.outDir);
+        std::printf("%zu part(s); wrote %s/angles.md, angles.csv and the figures\n", parts.size(),
+                    args.outDir.c_str());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kExitFailure;
+    }
+    return kExitDone;
+}
+
+}  // namespace hopperlab

@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "experiment/ExperimentLoader.h"
+#include "results/AngleStudy.h"
+
+namespace hopperlab {
+
+// What `hopperlab angles` writes into its folder from the parts (sorted by
+// reading, then angle), written whole or not at all:
+// - angles.md: per reading and angle, the open hopper, the best D and the
+//   best H with A/d there and the fresh-seed flowrates, the gains G_D and
+//   G_H +- their combined standard errors and whether the obstacle raises
+//   the flowrate; then the figures;
+// - angles.csv: the same numbers, one row per part;
+// - optimum_vs_angle.png: the open hopper's flowrate and the best
+//   obstacle's over D and over H against the angle (fresh seeds), with the
+//   reference set's `optimum` values;
+// - gain_vs_angle.png: G_D and G_H against the angle, with `gain`;
+// - flowrate_vs_aperture_<reading slug>.png, one per reading: every scan's
+//   flowrate against A/d, a colour per angle (filled markers: the D scan;
+//   open: the H scan), with `aperture`.
+// `sources` names each part's record in angles.md. Throws
+// std::runtime_error when a file cannot be drawn or written.
+void writeAngleReport(const std::vector<AnglePart>& parts, const std::vector<std::string>& sources,
+                      const ReferenceSet& references, const std::string& outDir);
+
+}  // namespace hopperlab
