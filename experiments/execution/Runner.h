@@ -39,20 +39,20 @@ struct RunOptions {
     int jobs = 1;
     bool progress = true;  // a progress line on stderr
     // Lets figures add frame hooks to chosen (point, sample) tasks.
-    std::function<void(int point, int sample, SampleHooks& hooks)> configureHooks;
+    std::function<void(int point, int sample, SampleHooks& hooks)> configureHooks = {};
     // A sample finished earlier (e.g. read back from a journal): true and
     // filled in, and the task is not run again. Tasks with frame hooks are
     // always run, since their frames are not stored.
-    std::function<bool(int point, int sample, SampleResult& out)> restore;
+    std::function<bool(int point, int sample, SampleResult& out)> restore = {};
     // Called once per computed sample, from the thread that ran it.
-    std::function<void(int point, int sample, const SampleResult& result)> onSampleDone;
+    std::function<void(int point, int sample, const SampleResult& result)> onSampleDone = {};
     // With remote workers, `jobs` threads work here and the calling thread serves them.
     RemoteWorkers* remote = nullptr;
     // Only these (point, sample) tasks, in this order; empty: every task.
     // A search runs a batch at a time (optimize: the samples a round asks
     // for), each with its own seed experiment.seedOf(point, sample); the
     // samples not listed stay SampleResult{} in the result.
-    std::vector<std::pair<int, int>> tasks;
+    std::vector<std::pair<int, int>> tasks = {};
 };
 
 // A wall-clock span as a progress line shows it: "42s", "3m05s", "2h10m"; "?" if unknown.

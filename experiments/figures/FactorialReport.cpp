@@ -146,7 +146,8 @@ std::string writeFactorialReport(const FactorialReportInput& in, const std::stri
     std::ostringstream md;
     const long recorded = std::count_if(cells.begin(), cells.end(), [](const GainCell& c) { return c.recorded; });
     md << "# Verdict factorial\n\n" << cells.size() << " cell(s)"
-       << (recorded ? ": " + std::to_string(cells.size() - std::size_t(recorded)) : "") << " from " << in.scanFiles << " scan file(s) and " << in.confirmationFiles << " confirmation file(s)";
+       << (recorded ? ": " + std::to_string(cells.size() - std::size_t(recorded)) : "") << " from " << in.scanFiles
+       << " scan file(s) and " << in.confirmationFiles << " confirmation file(s)";
     if (recorded)
         md << ", " << recorded << " recorded in " << in.recordedTables
            << " (an earlier summary's table, its numbers taken as they are: their results files are not at hand)";

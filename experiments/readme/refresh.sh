@@ -23,6 +23,12 @@
 #             "refresh:verdict..." markers from record/ (without finished
 #             parts in --out: from record/ as it is). Running the parts
 #             themselves takes hours: see run.sh.
+#   best      experiments/study/README.md, "The best reading at study
+#             fidelity". Seconds: experiments/study/best_reading/run.sh
+#             --summary over every recorded part (record/<part>/), which
+#             rewrites record/angles/, then the table between the
+#             "refresh:best_reading" markers from record/angles/angles.csv.
+#             Measuring a part takes about an hour on 2 cores: see run.sh.
 #
 # Every other measured table of the docs names, beside its numbers, the
 # command that measured it and how long that took: experiments/compare/
@@ -39,12 +45,12 @@ while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n "2,31p" "$0"; exit 0 ;;
-    default|verdict) parts+=("$1"); shift ;;
-    *) echo "refresh.sh: unknown part '$1' (default, verdict)" >&2; exit 2 ;;
+    -h|--help) sed -n "2,37p" "$0"; exit 0 ;;
+    default|verdict|best) parts+=("$1"); shift ;;
+    *) echo "refresh.sh: unknown part '$1' (default, verdict, best)" >&2; exit 2 ;;
   esac
 done
-((${#parts[@]})) || { echo "refresh.sh: name a part: default, verdict" >&2; exit 2; }
+((${#parts[@]})) || { echo "refresh.sh: name a part: default, verdict, best" >&2; exit 2; }
 bin="$(realpath -m "$bin")"
 need_bin() {
   [[ -x "$bin" ]] || { echo "refresh.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
@@ -128,8 +134,39 @@ effects_table() {
     }' "$1"
 }
 
+# The table of a record's angles.csv: per reading and angle the fresh-seed
+# open hopper, best D and best H with A/d there, and the gains, a gain
+# beyond two combined standard errors in bold.
+angles_table() {
+  awk -F, '
+    function pm(v, e) { return sprintf("%.2f +- %.2f", v, e) }
+    function gain(v, e) { s = sprintf("%+.2f +- %.2f", v, e); return (v > 2 * e || -v > 2 * e) ? "**" s "**" : s }
+    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    {
+      mu = $col["reading"]; sub(/.*_mu/, "", mu); sub(/_.*/, "", mu)
+      print "| " mu " | " $col["theta"] " | " pm($col["q_open"], $col["q_open_stderr"]) " | " \
+            $col["best_d"] " (" sprintf("%.2f", $col["a_over_d_best_d"]) ") | " pm($col["q_best_d"], $col["q_best_d_stderr"]) " | " \
+            gain($col["gain_d"], $col["gain_d_stderr"]) " | " \
+            $col["best_h"] " (" sprintf("%.2f", $col["a_over_d_best_h"]) ") | " pm($col["q_best_h"], $col["q_best_h_stderr"]) " | " \
+            gain($col["gain_h"], $col["gain_h_stderr"]) " |"
+    }' "$1"
+}
+
 for part in "${parts[@]}"; do
   case "$part" in
+    best)
+      need_bin
+      best="$root/experiments/study/best_reading"
+      bash "$best/run.sh" --bin "$bin" --summary
+      body="$(mktemp)"
+      {
+        echo "| μ | θ (°) | Q open (1/s) | best D (m) (A/d) | Q there (1/s) | G_D | best H (m) (A/d) | Q there (1/s) | G_H |"
+        echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        angles_table "$best/record/angles/angles.csv"
+      } > "$body"
+      replace_block "$root/experiments/study/README.md" best_reading "$body"
+      rm -f "$body"
+      echo "refresh.sh: the best reading's table in experiments/study/README.md regenerated from record/angles/" ;;
     default)
       need_bin
       run="$root/out/readme/default"

@@ -155,7 +155,7 @@ std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans, const s
                 throw std::invalid_argument(paths[s] + ": cell " + c.label +
                                             " needs a point without obstacle, a D scan and an H scan");
             for (const GainCell& other : cells)
-                if (std::equal(other.values.begin(), other.values.end(), values.begin(), sameValue))
+                if (sameCell(other, values))
                     throw std::invalid_argument(paths[s] + ": cell " + c.label + " is also in " + other.source);
             const int bd = bestOf(r, scan.diameter), bh = bestOf(r, scan.height);
             if (bd < 0 || bh < 0) throw std::invalid_argument(paths[s] + ": cell " + c.label + " has a scan without a valid sample");
@@ -197,9 +197,7 @@ void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredRe
     for (std::size_t s = 0; s < confirmations.size(); ++s) {
         const StoredResults& r = confirmations[s];
         for (const auto& [values, scan] : scansOf(r)) {
-            auto it = std::find_if(cells.begin(), cells.end(), [&](const GainCell& c) {
-                return std::equal(c.values.begin(), c.values.end(), values.begin(), sameValue);
-            });
+            auto it = std::find_if(cells.begin(), cells.end(), [&](const GainCell& c) { return sameCell(c, values); });
             if (it == cells.end())
                 throw std::invalid_argument(paths[s] + ": cell " + cellLabel(values) + " is in none of the scans");
             GainCell& c = *it;

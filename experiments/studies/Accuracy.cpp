@@ -63,7 +63,7 @@ AccuracyReport runAccuracyStudy(const Experiment& e, int jobs, bool progress) {
         if (progress)
             std::fprintf(stderr, "%s, dt = t_c * %g:\n", integratorTitle(integrator).c_str(), fraction);
         const Experiment v = variant(e, integrator, fraction);
-        const ExperimentResult r = runExperiment(v, {jobs, progress, {}});
+        const ExperimentResult r = runExperiment(v, {.jobs = jobs, .progress = progress});
         AccuracyRow row;
         row.integrator = integrator;
         row.dtFraction = fraction;

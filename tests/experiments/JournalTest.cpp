@@ -85,7 +85,7 @@ TEST_F(Journal, AJournalOfAnotherExperimentIsRefused) {
 
 TEST_F(Journal, RunnerRecomputesOnlyWhatIsMissing) {
     const Experiment e = testing::tinyExperiment();
-    const ExperimentResult whole = runExperiment(e, {2, false, {}, {}, {}});
+    const ExperimentResult whole = runExperiment(e, {.jobs = 2, .progress = false});
     {
         SampleJournal j(path, "tiny", false);
         j.record(0, 0, whole.points[0].samples[0]);
@@ -93,7 +93,7 @@ TEST_F(Journal, RunnerRecomputesOnlyWhatIsMissing) {
     }
     SampleJournal j(path, "tiny", true);
     int computed = 0;
-    RunOptions options{2, false, {}, {}, {}};
+    RunOptions options{.jobs = 2, .progress = false};
     options.restore = [&](int p, int s, SampleResult& out) { return j.restore(p, s, out); };
     options.onSampleDone = [&](int p, int s, const SampleResult& r) {
         ++computed;

@@ -46,7 +46,7 @@ protected:
         dir = fs::temp_directory_path() / ("hopperlab-results-" + std::to_string(::getpid()));
         fs::create_directories(dir);
         experiment = testing::tinyExperiment();
-        result = runExperiment(experiment, {2, false});
+        result = runExperiment(experiment, {.jobs = 2, .progress = false});
     }
     void TearDown() override { fs::remove_all(dir); }
     fs::path dir;
@@ -145,7 +145,7 @@ protected:
         dir = fs::temp_directory_path() / ("hopperlab-analysis-" + std::to_string(::getpid()));
         fs::create_directories(dir);
         experiment = parseExperiment(kTinyUnionYaml, "tiny-union.yaml");
-        result = runExperiment(experiment, {2, false});
+        result = runExperiment(experiment, {.jobs = 2, .progress = false});
     }
 };
 

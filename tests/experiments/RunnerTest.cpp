@@ -11,9 +11,9 @@ namespace {
 
 TEST(Runner, ResultsAreIdenticalForEveryThreadCount) {
     const Experiment e = testing::tinyExperiment();
-    const ExperimentResult one = runExperiment(e, {1, false});
-    const ExperimentResult two = runExperiment(e, {2, false});
-    const ExperimentResult three = runExperiment(e, {3, false});
+    const ExperimentResult one = runExperiment(e, {.jobs = 1, .progress = false});
+    const ExperimentResult two = runExperiment(e, {.jobs = 2, .progress = false});
+    const ExperimentResult three = runExperiment(e, {.jobs = 3, .progress = false});
     for (int k = 0; k < 2; ++k)
         for (int s = 0; s < 3; ++s) {
             const SampleResult& a = one.points[k].samples[s];
@@ -33,7 +33,7 @@ TEST(Runner, ResultsAreIdenticalForEveryThreadCount) {
 }
 
 TEST(Runner, SamplesDifferAndFlowHappens) {
-    const ExperimentResult r = runExperiment(testing::tinyExperiment(), {2, false});
+    const ExperimentResult r = runExperiment(testing::tinyExperiment(), {.jobs = 2, .progress = false});
     const PointResult& open = r.points[0];
     EXPECT_EQ(open.samples[0].bandDensity.size(), 20u);
     EXPECT_NE(open.samples[0].bandDensity, open.samples[1].bandDensity);

@@ -53,6 +53,18 @@ StoredResults synthetic(const Experiment& e, bool fresh) {
     return r;
 }
 
+// Confirms every cell from the file confirmationYaml writes for it, filled
+// with the fresh seeds' known flowrates.
+void confirmAll(std::vector<GainCell>& cells) {
+    std::vector<StoredResults> confirmations;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        confirmations.push_back(synthetic(parseExperiment(confirmationYaml(cells[k], "c"), "c.yaml"), true));
+        names.push_back("c" + std::to_string(k) + ".h5");
+    }
+    applyConfirmations(cells, confirmations, names);
+}
+
 Experiment scanFile(const std::string& thickness) {
     return parseExperiment(R"(
 name: scan
@@ -125,13 +137,7 @@ TEST(VerdictFactorial, FindsEachCellsBestPointsAndRecoversTheEffectsFromFreshSee
 TEST(VerdictFactorial, AHalfFractionRecoversEveryMainEffectAndInteraction) {
     const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
     std::vector<GainCell> cells = gainCells(scans, {"thin.h5", "thick.h5"});
-    std::vector<StoredResults> confirmations;
-    std::vector<std::string> names;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-        confirmations.push_back(synthetic(parseExperiment(confirmationYaml(cells[k], "c"), "c.yaml"), true));
-        names.push_back("c" + std::to_string(k) + ".h5");
-    }
-    applyConfirmations(cells, confirmations, names);
+    confirmAll(cells);
     std::vector<GainCell> outside;
     const std::vector<GainCell> half = halfFraction(cells, -1, &outside);
     ASSERT_EQ(half.size(), 16u);
@@ -197,13 +203,7 @@ TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
 TEST(VerdictFactorial, ARecordedTableStandsInForTheScansNoLongerAtHand) {
     const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
     std::vector<GainCell> cells = gainCells(scans, {"thin.h5", "thick.h5"});
-    std::vector<StoredResults> confirmations;
-    std::vector<std::string> names;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-        confirmations.push_back(synthetic(parseExperiment(confirmationYaml(cells[k], "c"), "c.yaml"), true));
-        names.push_back("c" + std::to_string(k) + ".h5");
-    }
-    applyConfirmations(cells, confirmations, names);
+    confirmAll(cells);
     cells[5].confirmed = false;  // one row as a summary writes a cell still to confirm
     cells[5].gainD = cells[5].gainDError = cells[5].gainH = cells[5].gainHError = NAN;
     const std::string csv = factorialCsv(cells);
@@ -261,7 +261,8 @@ TEST(VerdictFactorial, ARecordedTableStandsInForTheScansNoLongerAtHand) {
     // A recorded cell has no scan to check a confirmation against; a cell in two tables is refused.
     try {
         // The last cell is a thick wall's, recorded in `merged`.
-        applyConfirmations(merged, {confirmations.back()}, {"again.h5"});
+        applyConfirmations(merged, {synthetic(parseExperiment(confirmationYaml(cells.back(), "c"), "c.yaml"), true)},
+                           {"again.h5"});
         FAIL();
     } catch (const std::invalid_argument& err) {
         EXPECT_NE(std::string(err.what()).find("is recorded, not scanned here"), std::string::npos) << err.what();

@@ -11,27 +11,18 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "TinyScan.h"
 
 namespace hopperlab::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-// One part at one angle: no obstacle, a D scan and an H scan, a few seconds
-// of simulation.
+// One part at one angle.
 std::string partYaml(int theta) {
-    return "name: part_theta" + std::to_string(theta) + R"(
-scene:
-  hopper: {angle: )" + std::to_string(theta) + R"(}
-  obstacle: {diameter: 2, height: 3}
-  particles: {count: 120}
-run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
-sweep:
-  - union:
-      - {parameter: obstacle.diameter, values: [none, 1.5, 2]}
-      - {parameter: obstacle.height, values: [2.5, 3]}
-)";
+    return tinyScanYaml("part_theta" + std::to_string(theta), "hopper: {angle: " + std::to_string(theta) + "}");
 }
+
 
 class AnglesCommand : public ::testing::Test {
 protected:

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "TinyScan.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -107,21 +108,10 @@ TEST_F(OutputLock, ASecondRunIntoTheSameFolderExitsTwoNamingTheFirstAndTheFirstF
 }
 
 // A scan the verdict factorial reads: no obstacle, a D scan and an H scan.
-const char* kScan = R"(
-name: second
-scene:
-  obstacle: {diameter: 2, height: 3}
-  particles: {count: 120}
-run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
-sweep:
-  - union:
-      - {parameter: obstacle.diameter, values: [none, 1.5, 2]}
-      - {parameter: obstacle.height, values: [2.5, 3]}
-outputs: {results: second.h5}
-)";
+const std::string kScan = tinyScanYaml("second", "", "outputs: {results: second.h5}\n");
 
 TEST_F(OutputLock, EveryCommandThatWritesIntoTheFolderWaitsItsTurn) {
-    const std::string second = write("second.yaml", kScan);
+    const std::string second = write("second.yaml", kScan.c_str());
     ASSERT_EQ(runHopperlab({"run", second, "--out", out.string(), "--quiet"}).exitCode, 0);
     const std::string accuracyYaml = std::string(kSecond) + "accuracy: {dt_fractions: [0.1], sample_counts: [2], durations: [2.5]}\n";
     const std::string accuracy = write("accuracy.yaml", accuracyYaml.c_str());

@@ -9,24 +9,14 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "TinyScan.h"
 
 namespace hopperlab::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-// One cell: no obstacle, a D scan and an H scan, a few seconds of simulation.
-const char* kScan = R"(
-name: scan
-scene:
-  obstacle: {diameter: 2, height: 3}
-  particles: {count: 120}
-run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
-sweep:
-  - union:
-      - {parameter: obstacle.diameter, values: [none, 1.5, 2]}
-      - {parameter: obstacle.height, values: [2.5, 3]}
-)";
+const std::string kScan = tinyScanYaml("scan");
 
 class RecordedTable : public ::testing::Test {
 protected:
