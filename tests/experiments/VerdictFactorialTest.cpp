@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "experiment/ExperimentLoader.h"
+#include "figures/FactorialReport.h"
 #include "results/FactorialRecord.h"
 #include "results/Statistics.h"
 #include "results/VerdictFactorial.h"
@@ -159,6 +164,31 @@ TEST(VerdictFactorial, AHalfFractionRecoversEveryMainEffectAndInteraction) {
     EXPECT_THROW(gainEffects(quarter, GainResponse::GainOverD), std::invalid_argument);
     EXPECT_THROW(halfFraction(cells, 0), std::invalid_argument);
     EXPECT_EQ(halfFractionName(-1).rfind("I = -ABCDE (A ", 0), 0u) << halfFractionName(-1);
+}
+
+// factorial.md tables the effects with the interaction built in (refill x
+// friction on G_D: +4, as the synthetic gain 2 x_refill x_friction makes
+// it), and both figures are drawn.
+TEST(VerdictFactorial, TheReportTablesTheEffectsAndDrawsTheirFigures) {
+    const std::vector<StoredResults> scans = {synthetic(scanFile("0"), false), synthetic(scanFile("0.1585"), false)};
+    FactorialReportInput input;
+    input.cells = gainCells(scans, {"thin.h5", "thick.h5"});
+    confirmAll(input.cells);
+    input.scanFiles = 2;
+    input.confirmationFiles = 32;
+    namespace fs = std::filesystem;
+    const fs::path out = fs::temp_directory_path() / ("hopperlab_factorial_report_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    fs::create_directories(out);
+    EXPECT_EQ(writeFactorialReport(input, out.string()), "");
+    std::ifstream in(out / "factorial.md");
+    std::stringstream md;
+    md << in.rdbuf();
+    EXPECT_NE(md.str().find("32 cell(s) from 2 scan file(s) and 32 confirmation file(s)"), std::string::npos);
+    EXPECT_NE(md.str().find("| refill x friction coefficient μ | 4.00 +- 0.14 |"), std::string::npos) << md.str();
+    for (const char* png : {"gain_effects.png", "gain_interaction.png"})
+        EXPECT_GT(fs::file_size(out / png), 1000u) << png;
+    if (!std::getenv("HOPPERLAB_KEEP_TEST_FIGURES")) fs::remove_all(out);
 }
 
 TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {

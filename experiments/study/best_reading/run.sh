@@ -25,7 +25,8 @@
 # (the gains). Results files stay in DIR (default: out/best_reading), out
 # of git. --summary runs `hopperlab angles` over every part with a finished
 # record (record/<part>/factorial.csv), with the published values of
-# published.yaml: record/angles/ gets angles.md, angles.csv and the figures.
+# published.yaml, into DIR/angles/, and copies angles.md, angles.csv and the
+# figures into record/angles/.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -44,6 +45,7 @@ while (($#)); do
   esac
 done
 bin="$(realpath -m "$bin")"
+out="$(realpath -m "$out")"
 [[ -x "$bin" ]] || { echo "run.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
 
 if ((summary)); then
@@ -58,7 +60,9 @@ if ((summary)); then
     [[ -f "$rel/$part.yaml" ]] && recorded+=("$rel/$part.yaml")
   done
   ((${#recorded[@]})) || { echo "run.sh: no part has a record in $rel/record yet" >&2; exit 2; }
-  "$bin" angles "${recorded[@]}" --references "$rel/published.yaml" --out "$rel/record/angles"
+  "$bin" angles "${recorded[@]}" --references "$rel/published.yaml" --out "$out/angles"
+  mkdir -p "$rel/record/angles"
+  cp "$out"/angles/angles.md "$out"/angles/angles.csv "$out"/angles/*.png "$rel/record/angles/"
   exit 0
 fi
 ((${#parts[@]})) || { echo "run.sh: name at least one part (run.sh --help)" >&2; exit 2; }
