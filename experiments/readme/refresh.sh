@@ -152,6 +152,29 @@ angles_table() {
     }' "$1"
 }
 
+# Per recorded part of the best reading, the fresh-seed samples of its
+# open hopper, best D and best H (confirmation_samples.csv): lowest,
+# median and highest flowrate, and how many lie above the open hopper's
+# highest sample.
+spread_table() {
+  python3 - "$1" <<'PY'
+import csv, glob, os, statistics, sys
+print("| part | point | samples | lowest | median | highest | above the open hopper's highest |")
+print("| --- | --- | --- | --- | --- | --- | --- |")
+for path in sorted(glob.glob(os.path.join(sys.argv[1], "*", "confirmation_samples.csv"))):
+    part = os.path.basename(os.path.dirname(path))
+    by_label = {}
+    for row in csv.DictReader(open(path)):
+        if row["failed"] == "0":
+            by_label.setdefault(row["label"], []).append(float(row["flowrate"]))
+    open_high = max(v for k, vs in by_label.items() if k.endswith("= none") for v in vs)
+    for label, values in by_label.items():
+        above = "-" if label.endswith("= none") else str(sum(v > open_high for v in values))
+        print(f"| {part} | {label} | {len(values)} | {min(values):.1f} | {statistics.median(values):.1f} | "
+              f"{max(values):.1f} | {above} |")
+PY
+}
+
 for part in "${parts[@]}"; do
   case "$part" in
     best)
@@ -165,6 +188,8 @@ for part in "${parts[@]}"; do
         angles_table "$best/record/angles/angles.csv"
       } > "$body"
       replace_block "$root/experiments/study/README.md" best_reading "$body"
+      spread_table "$best/record" > "$body"
+      replace_block "$root/experiments/study/README.md" best_reading:samples "$body"
       rm -f "$body"
       echo "refresh.sh: the best reading's table in experiments/study/README.md regenerated from record/angles/" ;;
     default)

@@ -21,7 +21,9 @@
 #      G_H from the fresh seeds, each +- its combined standard error.
 # The small summary goes to record/<part>/ beside this script: the scan's
 # report.md and figures, points.csv (`hopperlab export --per-point`: every
-# point's A, A/d, Q +- its standard error), factorial.md and factorial.csv
+# point's A, A/d, Q +- its standard error), samples.csv and
+# confirmation_samples.csv (`hopperlab export`: every sample's flowrate,
+# of the scan and of the confirmation), factorial.md and factorial.csv
 # (the gains). Results files stay in DIR (default: out/best_reading), out
 # of git. --summary runs `hopperlab angles` over every part with a finished
 # record (record/<part>/factorial.csv), with the published values of
@@ -39,7 +41,7 @@ while (($#)); do
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --summary) summary=1; shift ;;
-    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
   esac
@@ -95,6 +97,8 @@ for part in "${parts[@]}"; do
   # published values added after the scan ran).
   "$bin" plot results.h5 --plots-from "$here/$part.yaml" >/dev/null
   "$bin" export results.h5 --per-point --out points.csv
-  cp report.md points.csv ./*.png factorial/factorial.md factorial/factorial.csv "$record/"
+  "$bin" export results.h5 --out samples.csv
+  "$bin" export confirm/results.h5 --out confirmation_samples.csv
+  cp report.md points.csv samples.csv confirmation_samples.csv ./*.png factorial/factorial.md factorial/factorial.csv "$record/"
   cd - >/dev/null
 done
