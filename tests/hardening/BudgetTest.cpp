@@ -112,9 +112,11 @@ TEST_F(Budget, ARunNeedingMoreMemoryThanThereIsDoesNotStart) {
     EXPECT_FALSE(fs::exists(out));
 }
 
-// Drawing counts: 251 frames of 8000 x 14000 px take minutes to draw and
-// write (about 80 ns per pixel measured here), far more than the 3 minutes
-// of budget, while the simulation takes seconds.
+// Drawing counts: 251 frames of 8000 x 14000 px take 2-3 min to draw and
+// write (4.7-6.2 ns per pixel measured from run to run on the 2-core
+// development machine), several times the 36 s of budget, while the
+// simulation takes seconds. A budget of 3 min was within the spread of the
+// draw speed, and the gate let the run start one time in two.
 const char* kManyLargeFrames = R"(
 name: many-frames
 scene:
@@ -126,16 +128,16 @@ outputs:
 
 TEST_F(Budget, DrawingTheFramesCountsInTheTimeAndARunWhoseFiguresTakeTooLongDoesNotStart) {
     const std::string file = write(kManyLargeFrames);
-    const Outcome check = runHopperlab({"check", file, "--budget", "0.05"});
+    const Outcome check = runHopperlab({"check", file, "--budget", "0.01"});
     ASSERT_EQ(check.exitCode, 0) << check.err;
     for (const char* s : {"figures: 251 frame(s) and panel(s), 0 plot file(s), up to 8000 x 14000 px, 2.81e+04 megapixels",
                           "drawing and writing them takes about", "of PNG (measured on ", " ns per pixel",
                           "B per pixel)", "exceeded (time"})
         EXPECT_NE(check.out.find(s), std::string::npos) << s << "\n" << check.out;
-    const Outcome o = runHopperlab({"run", file, "--out", out.string(), "--budget", "0.05"});
+    const Outcome o = runHopperlab({"run", file, "--out", out.string(), "--budget", "0.01"});
     EXPECT_EQ(o.exitCode, 2) << o.err;
     EXPECT_EQ(o.err.rfind("error: this run is estimated to take at least ", 0), 0u) << o.err;
-    for (const char* s : {"drawing 251 figure(s) of up to 8000 x 14000 px", "more than the budget of 3 min",
+    for (const char* s : {"drawing 251 figure(s) of up to 8000 x 14000 px", "more than the budget of 36 s",
                           "not started. Pass --yes to start it anyway", "draw fewer or smaller figures"})
         EXPECT_NE(o.err.find(s), std::string::npos) << s << "\n" << o.err;
     EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
