@@ -43,6 +43,11 @@ void checkText(const std::string& text, const std::string& file) {
     int line = 1, column = 0, flowDepth = 0, lineIndent = 0;
     int blockScalarParent = -1;  // indentation of the line that opened a | or > scalar
     bool lineStart = true, skipLine = false, afterBlank = true, plain = false;
+    // Until a document's first node: a tag or anchor there is refused.
+    bool documentStart = true;
+    const std::string rootProperty =
+        "a tag or anchor on the document's top-level node; an experiment file's top level is a plain map "
+        "(name:, scene:, run:, sweep:, outputs:)";
     char quote = 0;  // ' or " inside a quoted scalar
     std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a byte-order mark
     while (i < text.size()) {
@@ -121,6 +126,7 @@ void checkText(const std::string& text, const std::string& file) {
             if (!skipLine && column == 1 &&
                 (text.compare(i - 1, 3, "---") == 0 || text.compare(i - 1, 3, "...") == 0) && blank(at(i + 2))) {
                 i += 2, column += 2;
+                documentStart = true;
                 continue;
             }
         }
@@ -135,6 +141,11 @@ void checkText(const std::string& text, const std::string& file) {
             skipLine = true;  // a comment, to the end of the line
             continue;
         }
+        // yaml-cpp 0.7 loops forever on a tagged or anchored top-level
+        // scalar followed by a '?' line ("! x\n? :", "&a a\n?"); the top
+        // level of an experiment file is a map with no use for either.
+        const bool rootNode = documentStart && flowDepth == 0;
+        documentStart = false;
         if (plain) {
             // A plain scalar ends at ": ", and in [...] or {...} at , [ ] { }.
             if (c == ':' && (blank(at(i)) || (flowDepth > 0 && flowIndicator(at(i))))) {
@@ -168,6 +179,7 @@ void checkText(const std::string& text, const std::string& file) {
                     fail(line, from, "a tag ('!...') may hold only ASCII letters, digits and -#;/?:@&=+$_.~*'()!%");
                 ++i, ++column;
             }
+            if (rootNode) fail(line, from, rootProperty);
         } else if (c == '&' || c == '!' || c == '*') {
             // An anchor or alias name, or a verbatim tag !<...> (yaml-cpp ends
             // it at a flow indicator too). Its bytes skip the UTF-8 check above,
@@ -178,6 +190,7 @@ void checkText(const std::string& text, const std::string& file) {
                     fail(line, from, "an anchor, alias or tag name may hold only ASCII characters");
                 ++i, ++column;
             }
+            if (rootNode && c != '*') fail(line, from, rootProperty);
         } else if ((c == '|' || c == '>') && flowDepth == 0) {
             blockScalarParent = lineIndent;
             skipLine = true;  // the header's indicators and comment

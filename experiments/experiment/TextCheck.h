@@ -13,10 +13,11 @@ constexpr std::size_t kMaxFileBytes = 1 << 20;
 // character: bytes that are not UTF-8, control characters, tabs in the
 // indentation, nesting deeper than 64 levels (flow brackets or block
 // levels), an anchor, alias or tag name that is not ASCII or a tag name
-// with a character yaml-cpp does not take into one, and a ',' token outside
-// any [...] or {...} (yaml-cpp 0.7 loops forever on a tag like "!a^ {\n,"
-// and on a top-level ','; neither belongs in an experiment file). Throws
-// InputError naming `file`.
+// with a character yaml-cpp does not take into one, a ',' token outside
+// any [...] or {...}, and a tag or anchor on a document's top-level node
+// (yaml-cpp 0.7 loops forever on a tag like "!a^ {\n,", on a top-level ','
+// and on a tagged top-level scalar followed by a '?' line, "! x\n? :";
+// none belongs in an experiment file). Throws InputError naming `file`.
 void checkText(const std::string& text, const std::string& file);
 
 }  // namespace hopperlab

@@ -46,8 +46,20 @@ TEST(LoaderLimits, NestingIsRefusedAtTheFirstTooDeepOpener) {
 
 TEST(LoaderLimits, ACommaOutsideAListIsRefusedNotLoopedOn) {
     // yaml-cpp 0.7 never returns from these.
-    for (const char* yaml : {",\n", "  , 1400]}\n", "\"a\",\n", "{a: 1},\n", "&0,\n", "--- ,\n", "%: {\n,\n"})
+    for (const char* yaml : {",\n", "  , 1400]}\n", "\"a\",\n", "{a: 1},\n", "- &0,\n", "--- ,\n", "%: {\n,\n"})
         EXPECT_NE(errorOf(yaml).find("',' outside a [...] or {...} list"), std::string::npos) << yaml;
+}
+
+TEST(LoaderLimits, ATagOrAnchorOnATopLevelNodeIsRefusedNotLoopedOn) {
+    // yaml-cpp 0.7 never returns from the first five (the fuzzer found
+    // "! 7]sa \t \n?  :\n "); the top level of an experiment file is a plain map.
+    for (const char* yaml : {"! x\n? :\n", "&a a\n?\n", "!!str a\n?\n", "# c\n!<t> a\n?\n",
+                             "name: x\n---\n! a\n?\n", "--- &a\nname: x\n", "&0,\n"})
+        EXPECT_NE(errorOf(yaml).find("a tag or anchor on the document's top-level node"), std::string::npos)
+            << yaml << " -> " << errorOf(yaml);
+    // Below the top level both stay what YAML makes them.
+    for (const char* yaml : {"name: !t x\n", "scene: &s {gravity: 10}\n"})
+        EXPECT_EQ(errorOf(yaml).find("top-level node"), std::string::npos) << yaml;
 }
 
 TEST(LoaderLimits, MalformedBytesAreRefusedWithTheirPlace) {
