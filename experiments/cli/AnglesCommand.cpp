@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 // factorial.csv, as experiments/study/best_reading/run.sh leaves them.
 int anglesCommand(const AnglesCommandArgs& args) {
     std::vector<AnglePart> parts;
-    std::vector<std::string> sources;
     ReferenceSet references;
     try {
         for (const std::string& file : args.parts) {
@@ -29,17 +28,9 @@ int anglesCommand(const AnglesCommandArgs& args) {
             // The points first: a missing record is named by its points.csv.
             const std::vector<PointRow> rows = readPointsCsv(points);
             parts.push_back(anglePart(e, rows, readFactorialCsv(cells), points, cells));
-            sources.push_back(record.string());
+            parts.back().record = record.string();
         }
-        std::vector<AnglePart> sorted = sortedParts(parts);
-        // The record names follow the parts into their sorted order.
-        std::vector<std::string> sortedSources;
-        for (const AnglePart& p : sorted)
-            for (std::size_t k = 0; k < parts.size(); ++k)
-                if (parts[k].name == p.name && parts[k].angle == p.angle && parts[k].slug == p.slug)
-                    sortedSources.push_back(sources[k]);
-        parts = std::move(sorted);
-        sources = std::move(sortedSources);
+        parts = sortedParts(std::move(parts));
         if (!args.referencesFile.empty()) references = loadReferenceSet(args.referencesFile);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
@@ -53,7 +44,7 @@ int anglesCommand(const AnglesCommandArgs& args) {
         return kExitBadInput;
     }
     try {
-        writeAngleReport(parts, sources, references, args.outDir);
+        writeAngleReport(parts, references, args.outDir);
         std::printf("%zu part(s); wrote %s/angles.md, angles.csv and the figures\n", parts.size(),
                     args.outDir.c_str());
     } catch (const std::exception& e) {

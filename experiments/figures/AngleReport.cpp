@@ -209,8 +209,8 @@ std::string csvOf(const std::vector<AnglePart>& parts) {
 
 }  // namespace
 
-void writeAngleReport(const std::vector<AnglePart>& parts, const std::vector<std::string>& sources,
-                      const ReferenceSet& references, const std::string& outDir) {
+void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& references,
+                      const std::string& outDir) {
     const fs::path out(outDir);
     const std::vector<Reading> readings = readingsOf(parts);
     std::ostringstream md;
@@ -236,7 +236,7 @@ void writeAngleReport(const std::vector<AnglePart>& parts, const std::vector<std
         }
     }
     md << "\nRecords:";
-    for (std::size_t k = 0; k < parts.size(); ++k) md << (k ? ", " : " ") << sources[k];
+    for (std::size_t k = 0; k < parts.size(); ++k) md << (k ? ", " : " ") << parts[k].record;
     md << ".\n\n![best flowrate against the angle](optimum_vs_angle.png)\n\n"
           "![gain against the angle](gain_vs_angle.png)\n";
     drawOptimum(readings, references, out / "optimum_vs_angle.png");

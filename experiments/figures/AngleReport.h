@@ -21,9 +21,9 @@ namespace hopperlab {
 // - flowrate_vs_aperture_<reading slug>.png, one per reading: every scan's
 //   flowrate against A/d, a colour per angle (filled markers: the D scan;
 //   open: the H scan), with `aperture`.
-// `sources` names each part's record in angles.md. Throws
+// angles.md names each part's record (AnglePart::record). Throws
 // std::runtime_error when a file cannot be drawn or written.
-void writeAngleReport(const std::vector<AnglePart>& parts, const std::vector<std::string>& sources,
-                      const ReferenceSet& references, const std::string& outDir);
+void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& references,
+                      const std::string& outDir);
 
 }  // namespace hopperlab

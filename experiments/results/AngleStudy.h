@@ -26,6 +26,7 @@ struct ScanPoint {
 
 struct AnglePart {
     std::string name;     // the experiment's name
+    std::string record;   // where its record was read (the command sets it), named in angles.md
     std::string reading;  // the five details, cellLabel
     std::string slug;     // the same as a file name, cellSlug
     double angle = 0.0;   // deg

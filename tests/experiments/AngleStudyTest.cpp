@@ -204,13 +204,14 @@ TEST(AngleStudy, TheReportTablesEveryPartAndDrawsTheFigures) {
     std::vector<AnglePart> parts;
     for (const Experiment* e : {&a, &b, &c}) parts.push_back(anglePart(*e, points(*e), {confirmedCell(*e)}, "p", "f"));
     parts = sortedParts(parts);
+    for (AnglePart& p : parts) p.record = "r/" + p.name;
     const fs::path out = fs::temp_directory_path() / ("hopperlab_angles_" + std::to_string(::getpid()));
     fs::remove_all(out);
     fs::create_directories(out);
     ReferenceSet refs = parseReferenceSet("optimum: [{label: published, flowrate: 74.2, error: 0.1, x: 26}]\n"
                                           "gain: [{label: published G_D, flowrate: 3.6, x: 26}]\n",
                                           "refs.yaml");
-    writeAngleReport(parts, {"r/a", "r/b", "r/c"}, refs, out.string());
+    writeAngleReport(parts, refs, out.string());
     std::ifstream md(out / "angles.md");
     std::stringstream text;
     text << md.rdbuf();
@@ -220,6 +221,9 @@ TEST(AngleStudy, TheReportTablesEveryPartAndDrawsTheFigures) {
         << text.str();
     EXPECT_NE(text.str().find("## r_w = 0.1585 m, μ_w = same, refill = rest, μ = 0.2, damping mass = particle"),
               std::string::npos);
+    EXPECT_NE(text.str().find("Records: r/part_mu0.2_theta26, r/part_mu0.3_theta26, r/part_mu0.3_theta40."),
+              std::string::npos)
+        << text.str();
     std::ifstream csv(out / "angles.csv");
     std::string header, row;
     std::getline(csv, header);
