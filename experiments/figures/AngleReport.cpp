@@ -196,13 +196,14 @@ std::string csvOf(const std::vector<AnglePart>& parts) {
     std::ostringstream csv;
     csv.precision(10);
     csv << "reading,theta,q_open,q_open_stderr,best_d,a_over_d_best_d,q_best_d,q_best_d_stderr,gain_d,gain_d_stderr,"
-           "best_h,a_over_d_best_h,q_best_h,q_best_h_stderr,gain_h,gain_h_stderr,part\n";
+           "verdict_d,best_h,a_over_d_best_h,q_best_h,q_best_h_stderr,gain_h,gain_h_stderr,verdict_h,part\n";
     for (const AnglePart& p : parts) {
         const GainCell& c = p.cell;
         csv << p.slug << "," << p.angle << "," << c.openFresh.mean << "," << c.openFresh.stderror << "," << c.bestD
             << "," << p.apertureBestD << "," << c.bestDFresh.mean << "," << c.bestDFresh.stderror << "," << c.gainD
-            << "," << c.gainDError << "," << c.bestH << "," << p.apertureBestH << "," << c.bestHFresh.mean << ","
-            << c.bestHFresh.stderror << "," << c.gainH << "," << c.gainHError << "," << p.name << "\n";
+            << "," << c.gainDError << "," << gainVerdict(c.gainD, c.gainDError) << "," << c.bestH << ","
+            << p.apertureBestH << "," << c.bestHFresh.mean << "," << c.bestHFresh.stderror << "," << c.gainH << ","
+            << c.gainHError << "," << gainVerdict(c.gainH, c.gainHError) << "," << p.name << "\n";
     }
     return csv.str();
 }

@@ -26,9 +26,18 @@
 #   best      experiments/study/README.md, "The best reading at study
 #             fidelity". Seconds: experiments/study/best_reading/run.sh
 #             --summary over every recorded part (record/<part>/), which
-#             rewrites record/angles/, then the table between the
-#             "refresh:best_reading" markers from record/angles/angles.csv.
-#             Measuring a part takes about an hour on 2 cores: see run.sh.
+#             rewrites record/angles/, then the tables between the
+#             "refresh:best_reading" markers (from record/angles/angles.csv)
+#             and the "refresh:best_reading:samples" markers (from each
+#             part's confirmation_samples.csv). Measuring a part takes
+#             about 1 h 20 min on 2 cores: see run.sh.
+#   published experiments/study/README.md, "Side by side with the
+#             published table, at study fidelity". Seconds: the same for
+#             experiments/study/published_comparison/ (markers
+#             "refresh:published_comparison" and ":samples"), and the
+#             published table beside each recorded reading (markers
+#             "refresh:published_comparison:published"). Measuring a
+#             part takes about an hour on 2 cores: see run.sh.
 #
 # Every other measured table of the docs names, beside its numbers, the
 # command that measured it and how long that took: experiments/compare/
@@ -45,12 +54,12 @@ while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n "2,37p" "$0"; exit 0 ;;
-    default|verdict|best) parts+=("$1"); shift ;;
-    *) echo "refresh.sh: unknown part '$1' (default, verdict, best)" >&2; exit 2 ;;
+    -h|--help) sed -n "2,46p" "$0"; exit 0 ;;
+    default|verdict|best|published) parts+=("$1"); shift ;;
+    *) echo "refresh.sh: unknown part '$1' (default, verdict, best, published)" >&2; exit 2 ;;
   esac
 done
-((${#parts[@]})) || { echo "refresh.sh: name a part: default, verdict, best" >&2; exit 2; }
+((${#parts[@]})) || { echo "refresh.sh: name a part: default, verdict, best, published" >&2; exit 2; }
 bin="$(realpath -m "$bin")"
 need_bin() {
   [[ -x "$bin" ]] || { echo "refresh.sh: no hopperlab at $bin (build first: bash .ci/setup)" >&2; exit 2; }
@@ -136,23 +145,32 @@ effects_table() {
 
 # The table of a record's angles.csv: per reading and angle the fresh-seed
 # open hopper, best D and best H with A/d there, and the gains, a gain
-# beyond two combined standard errors in bold.
+# beyond two combined standard errors in bold. The first column names
+# the readings by what sets them apart: $2 is mu (disc friction) or walls
+# (r_w).
 angles_table() {
-  awk -F, '
+  awk -F, -v key="$2" '
     function pm(v, e) { return sprintf("%.2f +- %.2f", v, e) }
-    function gain(v, e) { s = sprintf("%+.2f +- %.2f", v, e); return (v > 2 * e || -v > 2 * e) ? "**" s "**" : s }
-    NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    function gain(v, e, verdict) { s = sprintf("%+.2f +- %.2f", v, e); return verdict == "within 2 standard errors" ? s : "**" s "**" }
+    function part(slug, prefix) { sub(".*(^|_)" prefix, "", slug); sub(/_.*/, "", slug); return slug }
+    NR == 1 {
+      for (i = 1; i <= NF; i++) col[$i] = i
+      print "| " (key == "mu" ? "μ" : "walls") " | θ (°) | Q open (1/s) | best D (m) (A/d) | Q there (1/s) | G_D | best H (m) (A/d) | Q there (1/s) | G_H |"
+      print "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+      next
+    }
     {
-      mu = $col["reading"]; sub(/.*_mu/, "", mu); sub(/_.*/, "", mu)
-      print "| " mu " | " $col["theta"] " | " pm($col["q_open"], $col["q_open_stderr"]) " | " \
+      if (key == "mu") name = part($col["reading"], "mu")
+      else { rw = part($col["reading"], "rw") + 0; name = rw == 0 ? "thin" : (rw == 0.1585 ? "r_w = d/2" : "r_w = " rw " m") }
+      print "| " name " | " $col["theta"] " | " pm($col["q_open"], $col["q_open_stderr"]) " | " \
             $col["best_d"] " (" sprintf("%.2f", $col["a_over_d_best_d"]) ") | " pm($col["q_best_d"], $col["q_best_d_stderr"]) " | " \
-            gain($col["gain_d"], $col["gain_d_stderr"]) " | " \
+            gain($col["gain_d"], $col["gain_d_stderr"], $col["verdict_d"]) " | " \
             $col["best_h"] " (" sprintf("%.2f", $col["a_over_d_best_h"]) ") | " pm($col["q_best_h"], $col["q_best_h_stderr"]) " | " \
-            gain($col["gain_h"], $col["gain_h_stderr"]) " |"
+            gain($col["gain_h"], $col["gain_h_stderr"], $col["verdict_h"]) " |"
     }' "$1"
 }
 
-# Per recorded part of the best reading, the fresh-seed samples of its
+# Per recorded part of a study folder, the fresh-seed samples of its
 # open hopper, best D and best H (confirmation_samples.csv): lowest,
 # median and highest flowrate, and how many lie above the open hopper's
 # highest sample.
@@ -175,23 +193,87 @@ for path in sorted(glob.glob(os.path.join(sys.argv[1], "*", "confirmation_sample
 PY
 }
 
+# The published table (experiments/study/published.yaml: its values at
+# theta = 26 deg and its verdict) beside each reading of a record's
+# angles.csv: the fresh-seed open hopper, best obstacle and gain at 26 deg,
+# and each angle's verdict over D and over H.
+published_table() {
+  python3 - "$1" "$2" <<'PY'
+import csv, re, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+published = {}
+section = None
+for line in open(sys.argv[2]):
+    if re.match(r"^\w+:", line):
+        section = line.split(":")[0]
+    m = re.search(r'label: "([^"]*)", flowrate: ([-+\d.]+), error: ([\d.]+)', line)
+    if m and section in ("optimum", "gain"):
+        # "published, θ = 26°: best over D, 77.8" -> "best over D"; "...: G_D = +3.6" -> "G_D"
+        name = re.split(r",| =", m.group(1).split(": ")[-1])[0]
+        published[(section, name)] = (float(m.group(2)), float(m.group(3)))
+def reading(slug):
+    rw = float(re.search(r"(?:^|_)rw([\d.]+)", slug).group(1))
+    return "thin walls" if rw == 0 else ("walls r_w = d/2" if rw == 0.1585 else f"walls r_w = {rw:g} m")
+readings = list(dict.fromkeys(r["reading"] for r in rows))
+at = {(r["reading"], float(r["theta"])): r for r in rows}
+def pm(v, e): return f"{float(v):.2f} +- {float(e):.2f}"
+def gain(v, e, verdict):
+    s = f"{float(v):+.2f} +- {float(e):.2f}"
+    return s if verdict == "within 2 standard errors" else f"**{s}**"
+def ours(slug, what):
+    r = at.get((slug, 26.0))
+    if r is None: return "not recorded"
+    if what == "open": return pm(r["q_open"], r["q_open_stderr"])
+    k, where = ("d", f"D = {r['best_d']} m") if what == "d" else ("h", f"H = {r['best_h']} m")
+    return f"{pm(r['q_best_' + k], r['q_best_' + k + '_stderr'])} ({where}), gain {gain(r['gain_' + k], r['gain_' + k + '_stderr'], r['verdict_' + k])}"
+open_q = published[("optimum", "no obstacle")]
+print("| published (θ = 26°, 32 samples of 60 s) | value | " + " | ".join(reading(s) for s in readings) + " |")
+print("| --- | --- | " + " | ".join("---" for _ in readings) + " |")
+print(f"| no obstacle | {open_q[0]} +- {open_q[1]} | " + " | ".join(ours(s, "open") for s in readings) + " |")
+for k, what in (("D", "d"), ("H", "h")):
+    q, g = published[("optimum", f"best over {k}")], published[("gain", f"G_{k}")]
+    print(f"| best obstacle over {k} ({'H = 3 m' if k == 'D' else 'D = 2 m'}) | {q[0]} +- {q[1]}, gain {g[0]:+.1f} +- {g[1]:.1f} | "
+          + " | ".join(ours(s, what) for s in readings) + " |")
+for theta in sorted({float(r["theta"]) for r in rows}):
+    verdicts = []
+    for s in readings:
+        r = at.get((s, theta))
+        verdicts.append("not recorded" if r is None else f"over D {r['verdict_d']}, over H {r['verdict_h']}")
+    print(f"| does the best obstacle raise the flowrate at θ = {theta:g}°? | {'yes (below 40°)' if theta < 40 else 'no (40° and above)'} | "
+          + " | ".join(verdicts) + " |")
+PY
+}
+
+# A study folder's summary (run.sh --summary: record/angles/ from every
+# recorded part) and the two tables of experiments/study/README.md quoting
+# it, between the "refresh:BLOCK" and "refresh:BLOCK:samples" markers: $1
+# the folder, $2 what sets its readings apart (mu, walls), $3 BLOCK.
+study_folder_tables() {
+  local folder="$root/experiments/study/$1" body
+  bash "$folder/run.sh" --bin "$bin" --summary
+  body="$(mktemp)"
+  angles_table "$folder/record/angles/angles.csv" "$2" > "$body"
+  replace_block "$root/experiments/study/README.md" "$3" "$body"
+  spread_table "$folder/record" > "$body"
+  replace_block "$root/experiments/study/README.md" "$3:samples" "$body"
+  rm -f "$body"
+}
+
 for part in "${parts[@]}"; do
   case "$part" in
     best)
       need_bin
-      best="$root/experiments/study/best_reading"
-      bash "$best/run.sh" --bin "$bin" --summary
+      study_folder_tables best_reading mu best_reading
+      echo "refresh.sh: the best reading's tables in experiments/study/README.md regenerated from best_reading/record/" ;;
+    published)
+      need_bin
+      study_folder_tables published_comparison walls published_comparison
       body="$(mktemp)"
-      {
-        echo "| μ | θ (°) | Q open (1/s) | best D (m) (A/d) | Q there (1/s) | G_D | best H (m) (A/d) | Q there (1/s) | G_H |"
-        echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-        angles_table "$best/record/angles/angles.csv"
-      } > "$body"
-      replace_block "$root/experiments/study/README.md" best_reading "$body"
-      spread_table "$best/record" > "$body"
-      replace_block "$root/experiments/study/README.md" best_reading:samples "$body"
+      published_table "$root/experiments/study/published_comparison/record/angles/angles.csv" \
+        "$root/experiments/study/published.yaml" > "$body"
+      replace_block "$root/experiments/study/README.md" published_comparison:published "$body"
       rm -f "$body"
-      echo "refresh.sh: the best reading's table in experiments/study/README.md regenerated from record/angles/" ;;
+      echo "refresh.sh: the side-by-side tables in experiments/study/README.md regenerated from published_comparison/record/" ;;
     default)
       need_bin
       run="$root/out/readme/default"

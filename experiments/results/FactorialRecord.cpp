@@ -6,6 +6,7 @@
 
 #include "execution/DurableFile.h"
 #include "experiment/SceneParameters.h"
+#include "results/CsvFields.h"
 
 namespace hopperlab {
 
@@ -123,16 +124,7 @@ std::vector<GainCell> parseFactorialCsv(const std::string& text, const std::stri
                 c.confirmed = field == "1";
                 continue;
             }
-            std::size_t used = 0;
-            double v = NAN;
-            try {
-                v = std::stod(field, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (field.empty() || used != field.size())
-                throw std::invalid_argument(where + column + ": '" + field + "' is not a number");
-            *numbers[k] = v;
+            *numbers[k] = csvNumber(field, where, column);
         }
         // An unconfirmed cell has no gains; a confirmed one has every number.
         const bool gainsMeasured = std::isfinite(c.gainD) && std::isfinite(c.gainDError) && std::isfinite(c.gainH) &&

@@ -6,46 +6,15 @@
 #include <stdexcept>
 
 #include "execution/DurableFile.h"
+#include "results/CsvFields.h"
 
 namespace hopperlab {
 
 namespace {
 
-// The fields of one CSV line; a quoted field may hold commas and doubled
-// quotes (Export.cpp quotes a label that holds a comma).
-std::vector<std::string> fieldsOf(const std::string& line, const std::string& where) {
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (std::size_t k = 0; k < line.size(); ++k) {
-        const char c = line[k];
-        if (quoted) {
-            if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') out.back() += '"', ++k;
-            else if (c == '"') quoted = false;
-            else out.back() += c;
-        } else if (c == '"' && out.back().empty()) {
-            quoted = true;
-        } else if (c == ',') {
-            out.emplace_back();
-        } else {
-            out.back() += c;
-        }
-    }
-    if (quoted) throw std::invalid_argument(where + "a quoted field is not closed");
-    return out;
-}
-
 // An empty field is a point without a valid sample (NaN), as Export writes it.
 double numberIn(const std::string& field, const std::string& where, const std::string& column) {
-    if (field.empty()) return NAN;
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-        v = std::stod(field, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != field.size()) throw std::invalid_argument(where + column + ": '" + field + "' is not a number");
-    return v;
+    return field.empty() ? NAN : csvNumber(field, where, column);
 }
 
 }  // namespace
@@ -55,7 +24,7 @@ std::vector<PointRow> parsePointsCsv(const std::string& text, const std::string&
     std::string line;
     if (!std::getline(in, line)) throw std::invalid_argument(path + ": line 1: empty; expected a points table");
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> header = fieldsOf(line, path + ": line 1: ");
+    const std::vector<std::string> header = csvFields(line, path + ": line 1: ");
     std::map<std::string, std::size_t> column;
     for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
     const std::vector<std::string> needed = {"point",         "label",         "aperture_over_d",
@@ -69,7 +38,7 @@ std::vector<PointRow> parsePointsCsv(const std::string& text, const std::string&
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
         const std::string where = path + ": line " + std::to_string(lineNumber) + ": ";
-        const std::vector<std::string> f = fieldsOf(line, where);
+        const std::vector<std::string> f = csvFields(line, where);
         if (f.size() != header.size())
             throw std::invalid_argument(where + std::to_string(f.size()) + " column(s), expected " +
                                         std::to_string(header.size()));

@@ -228,8 +228,8 @@ TEST(AngleStudy, TheReportTablesEveryPartAndDrawsTheFigures) {
     std::string header, row;
     std::getline(csv, header);
     std::getline(csv, row);
-    EXPECT_EQ(row, "rw0.1585_wallsame_rest_mu0.2_particle,26,69,0.3,1.8,4.2,73,0.4,4,0.5,3.1,4.5,69.4,0.4,0.4,0.5,"
-                   "part_mu0.2_theta26");
+    EXPECT_EQ(row, "rw0.1585_wallsame_rest_mu0.2_particle,26,69,0.3,1.8,4.2,73,0.4,4,0.5,raises,3.1,4.5,69.4,0.4,0.4,0.5,"
+                   "within 2 standard errors,part_mu0.2_theta26");
     for (const char* name : {"optimum_vs_angle.png", "gain_vs_angle.png",
                              "flowrate_vs_aperture_rw0.1585_wallsame_rest_mu0.3_particle.png",
                              "flowrate_vs_aperture_rw0.1585_wallsame_rest_mu0.2_particle.png"})
