@@ -37,7 +37,11 @@ struct Typography {
     int tick, label, title, legend;
     double margin, frame, tickLength, pad;
     PlotStroke stroke;
-    std::vector<double> referenceDashes, markerDashes, seriesDashes;
+    std::vector<double> markerDashes, seriesDashes;
+    std::vector<double> referenceDashes[kReferenceDashCount];
+    const std::vector<double>& referenceDash(int index) const {
+        return referenceDashes[((index % kReferenceDashCount) + kReferenceDashCount) % kReferenceDashCount];
+    }
 };
 
 Typography typography(const PlotSpec& spec) {
@@ -55,7 +59,9 @@ Typography typography(const PlotSpec& spec) {
     t.stroke.markerRadius = std::round(0.36 * base);
     t.stroke.markerStroke = std::max(1.5, 0.1 * base);
     t.stroke.dotRadius = std::max(1.2, 0.1 * base);
-    t.referenceDashes = {0.6 * base, 0.35 * base};
+    t.referenceDashes[0] = {0.6 * base, 0.35 * base};
+    t.referenceDashes[1] = {0.15 * base, 0.3 * base};
+    t.referenceDashes[2] = {1.4 * base, 0.4 * base};
     t.markerDashes = {0.6 * base, 0.25 * base, 0.12 * base, 0.25 * base};
     t.seriesDashes = {0.7 * base, 0.35 * base};
     return t;
@@ -344,7 +350,7 @@ std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<R
         if (line.label.empty() || !(spec.yLog ? line.y > 0.0 : true)) continue;
         entries.push_back({SwatchKind::Dashes, line.label,
                            line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey, MarkerShape::Circle,
-                           false, t.referenceDashes});
+                           false, t.referenceDash(line.dashIndex)});
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
         if (marker.label.empty() || !(spec.xLog ? marker.x > 0.0 : true)) continue;
@@ -362,7 +368,7 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
         if (!onAxis(line.y, axes.yLog)) continue;
         const Rgba color = line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey;
         canvas.dashedPolyline({axes.map(axes.x0, line.y), axes.map(axes.x1, line.y)}, st.lineWidth, color,
-                              t.referenceDashes);
+                              t.referenceDash(line.dashIndex));
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
         if (!onAxis(marker.x, axes.xLog)) continue;

@@ -126,10 +126,15 @@ struct Series {
 };
 
 // A horizontal dashed line across the plot, e.g. the no-obstacle flowrate.
+// Several lines of one colour (published values, all black) stay apart in
+// the plot and the legend by their dash pattern: dashIndex 0 dashes, 1
+// dots, 2 long dashes (modulo kReferenceDashCount).
+inline constexpr int kReferenceDashCount = 3;
 struct ReferenceLine {
     double y = 0.0;
     std::string label;
     int colorIndex = -1;        // -1: dark grey
+    int dashIndex = 0;
 };
 
 // A vertical dash-dotted line, e.g. a fitted breakpoint (critical density).

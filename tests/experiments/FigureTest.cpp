@@ -213,6 +213,17 @@ TEST(Figures, ReferenceFlowratesAreAMarkerAtTheirXOrALineAcross) {
     EXPECT_DOUBLE_EQ(s.yerr[0], 0.3);
 }
 
+// Several published lines, all black, stay apart by their dash patterns.
+TEST(Figures, ReferenceLinesTakeOneDashPatternEach) {
+    render::PlotSpec spec;
+    addReferenceFlowrates(spec, {{"published: no obstacle", 74.2, 0.1, std::nullopt},
+                                 {"published: best over D", 77.8, 0.3, 1.9},
+                                 {"published: best over H", 85.7, 0.1, std::nullopt}});
+    ASSERT_EQ(spec.referenceLines.size(), 2u);
+    EXPECT_EQ(spec.referenceLines[0].dashIndex, 0);
+    EXPECT_EQ(spec.referenceLines[1].dashIndex, 1);
+}
+
 // The plot entry's references reach the figure: the same plot drawn with
 // them differs from the one drawn without.
 TEST(Figures, AFlowratePlotDrawsItsReferences) {

@@ -18,6 +18,7 @@ add_executable(render_tests
   GoldenTest.cpp
   InputValidationTest.cpp
   PngTest.cpp
+  ReferenceLineTest.cpp
   SnapshotPixelTest.cpp
   TicksTest.cpp
 )
