@@ -67,6 +67,9 @@ Typography typography(const PlotSpec& spec) {
     return t;
 }
 
+// Whether v can be drawn on an axis: finite, and positive on a log axis.
+bool onAxis(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
+
 void validate(const PlotSpec& spec) {
     if (spec.width < 200 || spec.height < 150) {
         throw RenderError("plot: image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
@@ -101,6 +104,13 @@ void validate(const PlotSpec& spec) {
     checkLogLimit(spec.xLog, spec.xMax, "xMax");
     checkLogLimit(spec.yLog, spec.yMin, "yMin");
     checkLogLimit(spec.yLog, spec.yMax, "yMax");
+    for (size_t i = 0; i < spec.xTicks.size(); ++i) {
+        const double v = spec.xTicks[i].value;
+        if (!onAxis(v, spec.xLog) || (i > 0 && !(v > spec.xTicks[i - 1].value))) {
+            throw RenderError("plot: x tick " + std::to_string(i) + " ('" + spec.xTicks[i].label +
+                              "') must be finite, " + (spec.xLog ? "positive, " : "") + "and above the tick before it");
+        }
+    }
 }
 
 // Explicit indices are honoured; the others take the first curve colours
@@ -157,8 +167,6 @@ std::pair<double, double> logAxisLimits(Range range, std::optional<double> lo, s
     return {lo ? *lo : std::pow(10.0, a - pad), hi ? *hi : std::pow(10.0, b + pad)};
 }
 
-// Whether v can be drawn on an axis: finite, and positive on a log axis.
-bool onAxis(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
 
 struct Axes {
     Rect area;                 // the framed plotting rectangle, whole pixels
@@ -228,7 +236,17 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
     for (int pass = 0; pass < 2; ++pass) {
         const double plotWidth = right - left;
         int maxXTicks = std::max(3, static_cast<int>(plotWidth / (4.5 * t.tick)));
-        for (;; --maxXTicks) {
+        // Ticks given by hand are drawn where given; otherwise the tick
+        // count drops until the labels keep apart.
+        if (!spec.xTicks.empty()) {
+            axes.xTicks = {};
+            for (const AxisTick& tick : spec.xTicks) {
+                if (tick.value < axes.x0 || tick.value > axes.x1) continue;
+                axes.xTicks.values.push_back(tick.value);
+                axes.xTicks.labels.push_back(tick.label);
+            }
+        }
+        for (; spec.xTicks.empty(); --maxXTicks) {  // skipped for ticks given by hand
             if (spec.xLog) {
                 axes.xTicks = logTicks(axes.x0, axes.x1, maxXTicks);
                 const auto fraction = [&](double v) { return axes.fractionX(v); };

@@ -23,7 +23,7 @@ namespace hopperlab::render {
 
 // Bumped whenever a struct below or the Api table changes layout; the loader
 // refuses a module built against another version.
-inline constexpr std::uint32_t kRenderApiVersion = 3;
+inline constexpr std::uint32_t kRenderApiVersion = 4;
 
 // Scenes are in SI units (metres, m/s, seconds) with y pointing up.
 
@@ -144,6 +144,12 @@ struct VerticalMarker {
     int colorIndex = -1;        // -1: dark grey
 };
 
+// A labelled tick of an axis ticked by hand, e.g. a factor's two levels.
+struct AxisTick {
+    double value = 0.0;
+    std::string label;
+};
+
 // Axis limits default to the data (error bars and reference lines included)
 // plus a small margin; ticks sit at round numbers (1, 2, 2.5, 5 x 10^k).
 // Text is UTF-8 and may use Greek letters, superscripts, ± etc.
@@ -173,6 +179,10 @@ struct PlotSpec {
     std::vector<ReferenceLine> referenceLines;
     std::vector<VerticalMarker> verticalMarkers;
     std::optional<double> xMin, xMax, yMin, yMax;
+    // Given, the x axis is ticked and labelled at these values only (inside
+    // the limits; ascending, finite), instead of at round numbers: for an
+    // axis of categories, e.g. a factor's low and high level.
+    std::vector<AxisTick> xTicks;
     bool xLog = false;          // logarithmic x axis (see above)
     bool yLog = false;          // logarithmic y axis
 };

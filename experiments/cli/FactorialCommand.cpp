@@ -18,6 +18,11 @@ int factorialCommand(const FactorialCommandArgs& args) {
     FactorialReportInput report;
     report.scanFiles = args.scans.size();
     report.confirmationFiles = args.confirmations.size();
+    if (args.scans.empty() && args.recorded.empty()) {
+        std::fprintf(stderr, "error: give the scans' results.h5, or an earlier summary's factorial.csv with --recorded "
+                             "(hopperlab factorial --help)\n");
+        return kExitBadInput;
+    }
     try {
         std::vector<StoredResults> scans, confirmations;
         for (const std::string& p : args.scans) scans.push_back(readResults(p));

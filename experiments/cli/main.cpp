@@ -287,7 +287,8 @@ int main(int argc, char** argv) {
     auto* factorialCmd = app.add_subcommand(
         "factorial", "The verdict factorial from finished scans: per cell the gain of the best obstacle over none, "
                      "the confirmation files to re-measure it with fresh seeds, and the effects of each detail");
-    factorialCmd->add_option("scans", factorial.scans, "results.h5 of the scan files")->required();
+    factorialCmd->add_option("scans", factorial.scans,
+                             "results.h5 of the scan files (none: the cells of --recorded alone)");
     factorialCmd->add_option("--confirmed", factorial.confirmations, "results.h5 of finished confirmation runs");
     factorialCmd->add_option("--recorded", factorial.recorded,
                              "factorial.csv of an earlier summary: its cells stand in for scans not at hand (a scan "

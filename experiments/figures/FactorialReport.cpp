@@ -86,9 +86,10 @@ void drawEffects(const FactorialEffects& e, const std::string& held, const fs::p
             spec.series.push_back(s);
         }
     spec.referenceLines.push_back({0.0, "no effect", -1});
-    // A unit of margin on each side, so the axis ticks whole effect numbers.
+    // A unit of margin on each side, and a tick at every effect number.
     spec.xMin = 0.0;
     spec.xMax = k + 1.0;
+    for (int i = 1; i <= k; ++i) spec.xTicks.push_back({double(i), std::to_string(i)});
     const Api& api = renderer();
     Image image;
     std::string error;
@@ -106,24 +107,28 @@ void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const 
     spec.width = 1000;
     spec.height = 700;
     spec.title = std::string("Interaction of ") + pa->label + " and " + pb->label + " on the gain over D";
-    spec.xLabel = std::string(pa->label) + ": low (-1) and high (+1)";
+    spec.xLabel = std::string(pa->label) + ", low and high level";
     spec.yLabel = "mean G_D over the other cells (s⁻¹)";
+    // The value of factor k at level (-1 or +1), as the scene file writes it.
+    const auto levelWord = [&](int k, const SceneParameter* p, int level) {
+        for (const GainCell& c : cells)
+            if (c.levels[k] == level) return p->word(c.values[k]).empty() ? num(c.values[k]) : p->word(c.values[k]);
+        return std::string();
+    };
+    // A two-level factor's axis is ticked at its two levels only.
+    spec.xTicks = {{-1.0, "low: " + levelWord(a, pa, -1)}, {1.0, "high: " + levelWord(a, pa, 1)}};
     for (int lb : {-1, 1}) {
         Series s;
         s.kind = SeriesKind::MarkersWithLine;
         for (int la : {-1, 1}) {
             double sum = 0.0, var = 0.0;
             int n = 0;
-            std::string word;
             for (const GainCell& c : cells)
-                if (c.levels[a] == la && c.levels[b] == lb) {
-                    sum += c.gainD, var += c.gainDError * c.gainDError, ++n;
-                    word = pb->word(c.values[b]).empty() ? num(c.values[b]) : pb->word(c.values[b]);
-                }
+                if (c.levels[a] == la && c.levels[b] == lb) sum += c.gainD, var += c.gainDError * c.gainDError, ++n;
             s.x.push_back(la);
             s.y.push_back(sum / n);
             s.yerr.push_back(std::sqrt(var) / n);
-            s.label = std::string(pb->symbol) + " = " + word;
+            s.label = std::string(pb->symbol) + " = " + levelWord(b, pb, lb);
         }
         spec.series.push_back(s);
     }

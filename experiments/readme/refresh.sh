@@ -12,17 +12,17 @@
 #             and velocity-density plots (linked from README) into
 #             assets/readme/default_*.png.
 #   verdict   experiments/study/README.md, "The verdict factorial". Seconds.
-#             When --out (default out/verdict_factorial) holds finished
-#             parts or cells, first experiments/study/verdict_factorial/run.sh
-#             --summary over them (with the cells recorded in
-#             record/factorial.csv whose scans are not there), then the
-#             same for each half fraction (--half-fraction minus, plus),
-#             and over the smaller full factorials listed below whose
-#             parts are all finished, which rewrites
-#             verdict_factorial/record/; then the tables between the
-#             "refresh:verdict..." markers from record/ (without finished
-#             parts in --out: from record/ as it is). Running the parts
-#             themselves takes hours: see run.sh.
+#             First experiments/study/verdict_factorial/run.sh --summary
+#             over the finished parts and cells in --out (default
+#             out/verdict_factorial) and the cells recorded in
+#             record/factorial.csv whose scans are not there (with none
+#             in --out, the recorded cells alone), then the same for each
+#             half fraction (--half-fraction minus, plus), and over the
+#             smaller full factorials listed below whose parts are all
+#             finished in --out; this rewrites verdict_factorial/record/
+#             (tables and figures); then the tables between the
+#             "refresh:verdict..." markers from record/. Running the
+#             parts themselves takes hours: see run.sh.
 #   best      experiments/study/README.md, "The best reading at study
 #             fidelity". Seconds: experiments/study/best_reading/run.sh
 #             --summary over every recorded part (record/<part>/), which
@@ -301,12 +301,14 @@ for part in "${parts[@]}"; do
       shopt -s nullglob
       finished=("$out"/*/results.h5 "$out"/cells/*/results.h5)
       shopt -u nullglob
+      # The whole design and its halves from the scans at hand and
+      # record/factorial.csv (the recorded table alone when no scan is here).
+      need_bin
+      bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary
+      for sign in minus plus; do
+        bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary --half-fraction "$sign"
+      done
       if ((${#finished[@]})); then
-        need_bin
-        bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary
-        for sign in minus plus; do
-          bash "$factorial/run.sh" --bin "$bin" --out "$out" --summary --half-fraction "$sign"
-        done
         for subset in "${subsets[@]}"; do
           read -r name members <<<"$subset"
           complete=1
@@ -319,7 +321,7 @@ for part in "${parts[@]}"; do
           fi
         done
       else
-        echo "refresh.sh: no finished part in $out: the tables are rewritten from record/ as it is" >&2
+        echo "refresh.sh: no finished part in $out: the smaller factorials of record/ are kept as they are" >&2
       fi
       body="$(mktemp)"
       { cell_table "$record/factorial.csv"; echo; effects_table "$record/factorial.md"; } > "$body"

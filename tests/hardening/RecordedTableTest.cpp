@@ -1,7 +1,8 @@
 // `hopperlab factorial --recorded TABLE`: an earlier summary's factorial.csv
 // stands in for scans no longer at hand. A table that cannot be read or
 // does not parse stops the command with exit 2, one line naming the file
-// and the line, and nothing written; a scan given replaces its cell's row.
+// and the line, and nothing written; a scan given replaces its cell's row;
+// the table alone redraws the summary.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -68,6 +69,27 @@ TEST_F(RecordedTable, ABadTableStopsTheSummaryAndAScanReplacesItsRow) {
     EXPECT_NE(runHopperlab({"factorial", scan, "--recorded", badTable, "--out", (dir / "bad").string()})
                   .err.find(badTable + ": line 2: refill: 'kept' is not a value of it"),
               std::string::npos);
+}
+
+// With no scan, the recorded table alone gives the same table again; with
+// neither a scan nor a table there is nothing to summarise: exit 2.
+TEST_F(RecordedTable, TheTableAloneRedrawsTheSummaryAndNothingIsRefused) {
+    const std::string yaml = write("scan.yaml", kScan);
+    const std::string scan = (dir / "scan" / "results.h5").string();
+    ASSERT_EQ(runHopperlab({"run", yaml, "--out", (dir / "scan").string(), "--quiet"}).exitCode, 0);
+    ASSERT_EQ(runHopperlab({"factorial", scan, "--out", (dir / "first").string()}).exitCode, 0);
+    const std::string table = readFile((dir / "first" / "factorial.csv").string());
+
+    const Outcome alone = runHopperlab(
+        {"factorial", "--recorded", (dir / "first" / "factorial.csv").string(), "--out", (dir / "alone").string()});
+    ASSERT_EQ(alone.exitCode, 0) << alone.err;
+    EXPECT_NE(alone.out.find("1 cell(s) from 1 recorded table(s), 0 replaced"), std::string::npos) << alone.out;
+    EXPECT_EQ(readFile((dir / "alone" / "factorial.csv").string()), table);
+
+    const Outcome nothing = runHopperlab({"factorial", "--out", (dir / "nothing").string()});
+    EXPECT_EQ(nothing.exitCode, 2) << nothing.err;
+    EXPECT_NE(nothing.err.find("--recorded"), std::string::npos) << nothing.err;
+    EXPECT_FALSE(fs::exists(dir / "nothing"));
 }
 
 }  // namespace

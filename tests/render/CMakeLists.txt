@@ -12,6 +12,7 @@ target_link_libraries(hopperlab_render_testdata PUBLIC hopperlab_render_loader)
 target_include_directories(hopperlab_render_testdata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(render_tests
+  AxisTickTest.cpp
   GoldenImage.cpp
   GoldenSensitivityTest.cpp
   ImageCompare.cpp

@@ -31,7 +31,8 @@
 # summary (but one of --as) takes from it, as `hopperlab factorial
 # --recorded`, the cells whose scans are not in DIR (results files stay out
 # of git), and a scan in DIR replaces its cell's row; --recorded CSV reads
-# another table instead.
+# another table instead. With no scan in DIR the summary is redrawn from
+# the recorded table alone (its figures as the code draws them now).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -53,7 +54,7 @@ while (($#)); do
        [[ -f "$recorded" ]] || { echo "run.sh: no table $recorded" >&2; exit 2; } ;;
     --half-fraction) fraction="$2"; shift 2
        [[ "$fraction" == minus || "$fraction" == plus ]] || { echo "run.sh: --half-fraction minus or plus" >&2; exit 2; } ;;
-    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,36p' "$0"; exit 0 ;;
     *) [[ -f "$here/$1.yaml" ]] || { echo "run.sh: no part '$1' in $here" >&2; exit 2; }
        parts+=("$1"); shift ;;
   esac
@@ -76,6 +77,7 @@ case "$mode" in
     done ;;
   summary)
     # Paths relative to DIR, so the record names parts, not this machine's folders.
+    mkdir -p "$out"
     cd "$out"
     shopt -s nullglob
     if ((${#parts[@]})); then
@@ -97,8 +99,11 @@ case "$mode" in
       result=factorial record="$here/record"
       if [[ -n "$fraction" ]]; then result="factorial_half_$fraction" record="$here/record/half_fraction_$fraction"; fi
     fi
-    ((${#scans[@]})) || { echo "run.sh: no finished part in $out" >&2; exit 2; }
-    args=("${scans[@]}")
+    # With no scan at hand, the recorded table alone redraws the summary.
+    ((${#scans[@]})) || [[ -z "$name" && -f "$recorded" ]] ||
+      { echo "run.sh: no finished part in $out, and no recorded table at $recorded" >&2; exit 2; }
+    args=()
+    ((${#scans[@]})) && args+=("${scans[@]}")
     ((${#confirmed[@]})) && args+=(--confirmed "${confirmed[@]}")
     # The cells measured before, whose scans are not here (not for --as:
     # those parts alone), through a link named as the table's folder, so
