@@ -120,9 +120,10 @@ void writeOptima(std::ostream& md, const std::vector<OptimumSummary>& optima) {
                 continue;
             }
             if (std::isfinite(it->noObstacle)) none = withError(it->noObstacle, it->noObstacleError);
-            cells += " " + withError(it->best, it->bestError) + " | " + withError(it->location, it->locationError, "%.3f") +
-                     (it->interior || !std::isfinite(it->best) ? "" : " (edge)") + " | " +
-                     withError(it->apertureOverD, it->apertureOverDError) + " |";
+            ((cells += ' ') += withError(it->best, it->bestError)) += " | ";
+            cells += withError(it->location, it->locationError, "%.3f");
+            if (!it->interior && std::isfinite(it->best)) cells += " (edge)";
+            ((cells += " | ") += withError(it->apertureOverD, it->apertureOverDError)) += " |";
         }
         md << "| " << g << " | " << none << " |" << cells << "\n";
     }

@@ -34,7 +34,7 @@ std::string field(const std::string& text) {
 // The columns every row starts with: where the row lies in the sweep.
 std::string sweepHeader(const StoredResults& r) {
     std::string h;
-    for (const std::string& parameter : r.experiment.sweptParameters()) h += "," + field(parameter);
+    for (const std::string& parameter : r.experiment.sweptParameters()) (h += ',') += field(parameter);
     return h;
 }
 
@@ -45,14 +45,16 @@ std::string sweepValues(const StoredResults& r, int point) {
         // A named choice (refill, contact.damping_mass) by its YAML word.
         const SceneParameter* p = findSceneParameter(parameter);
         const std::string word = v && p ? p->word(*v) : std::string();
-        row += "," + (!word.empty() ? field(word) : v ? number(*v) : std::string());
+        (row += ',') += !word.empty() ? field(word) : v ? number(*v) : std::string();
     }
     return row;
 }
 
 std::string apertures(const StoredResults& r, int point) {
-    return "," + number(r.aperture[std::size_t(point)]) + "," + number(r.clearAperture[std::size_t(point)]) + "," +
-           number(r.apertureOverD[std::size_t(point)]);
+    std::string row;
+    for (const std::vector<double>* column : {&r.aperture, &r.clearAperture, &r.apertureOverD})
+        (row += ',') += number((*column)[std::size_t(point)]);
+    return row;
 }
 
 }  // namespace
