@@ -3,9 +3,12 @@
 namespace hopperlab {
 
 void addReferenceFlowrates(render::PlotSpec& spec, const std::vector<ReferenceFlowrate>& references) {
-    constexpr int kDiamond = 3;  // render::kMarkerCount's order: circle, square, triangle, diamond, ...
-    // Every published line is black: the k-th gets the k-th dash pattern.
-    int lines = 0;
+    // render::kMarkerCount's order: circle, square, triangle (the curves'
+    // first shapes), then diamond, inverted, right- and left-pointing triangle.
+    constexpr int kDiamond = 3;
+    // Every published value is black: the k-th line gets the k-th dash
+    // pattern, the k-th marker the k-th shape from the diamond on.
+    int lines = 0, markers = 0;
     for (const ReferenceFlowrate& r : references) {
         if (!r.x) {
             spec.referenceLines.push_back({r.flowrate, r.label, render::kBlackColor, lines++});
@@ -15,7 +18,7 @@ void addReferenceFlowrates(render::PlotSpec& spec, const std::vector<ReferenceFl
         s.kind = render::SeriesKind::Markers;
         s.fill = render::MarkerFill::Open;
         s.colorIndex = render::kBlackColor;
-        s.markerIndex = kDiamond;
+        s.markerIndex = kDiamond + markers++ % (render::kMarkerCount - kDiamond);
         s.label = r.label;
         s.x = {*r.x};
         s.y = {r.flowrate};

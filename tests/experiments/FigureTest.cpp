@@ -213,7 +213,8 @@ TEST(Figures, ReferenceFlowratesAreAMarkerAtTheirXOrALineAcross) {
     EXPECT_DOUBLE_EQ(s.yerr[0], 0.3);
 }
 
-// Several published lines, all black, stay apart by their dash patterns.
+// Several published lines, all black, stay apart by their dash patterns,
+// and several published markers by their shapes, none a curve's first three.
 TEST(Figures, ReferenceLinesTakeOneDashPatternEach) {
     render::PlotSpec spec;
     addReferenceFlowrates(spec, {{"published: no obstacle", 74.2, 0.1, std::nullopt},
@@ -222,6 +223,17 @@ TEST(Figures, ReferenceLinesTakeOneDashPatternEach) {
     ASSERT_EQ(spec.referenceLines.size(), 2u);
     EXPECT_EQ(spec.referenceLines[0].dashIndex, 0);
     EXPECT_EQ(spec.referenceLines[1].dashIndex, 1);
+}
+
+TEST(Figures, ReferenceMarkersTakeOneShapeEach) {
+    render::PlotSpec spec;
+    std::vector<ReferenceFlowrate> published;
+    for (int k = 0; k < 5; ++k) published.push_back({"published " + std::to_string(k), 70.0 + k, 0.1, 26.0});
+    addReferenceFlowrates(spec, published);
+    ASSERT_EQ(spec.series.size(), 5u);
+    // Diamond, inverted, right- and left-pointing triangle, then round again.
+    const int expected[] = {3, 4, 5, 6, 3};
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(spec.series[std::size_t(k)].markerIndex, expected[k]) << k;
 }
 
 // The plot entry's references reach the figure: the same plot drawn with
