@@ -192,6 +192,51 @@ void drawAperture(const Reading& r, const ReferenceSet& refs, const fs::path& pa
     save(spec, path);
 }
 
+// The published values at `angle` (the `optimum` references whose x is the
+// angle), as lines across a scan's figure.
+std::vector<ReferenceFlowrate> publishedAt(const ReferenceSet& refs, double angle) {
+    std::vector<ReferenceFlowrate> lines;
+    for (ReferenceFlowrate r : refs.optimum)
+        if (r.x && *r.x == angle) r.x.reset(), lines.push_back(r);
+    return lines;
+}
+
+// One scan of every reading at one angle: Q against D (overDiameter) or
+// against H, a colour per reading, its open hopper dashed in that colour,
+// the published values at the angle as black lines. Without a reading at
+// the angle nothing is drawn; returns whether it was.
+bool drawScansAt(const std::vector<Reading>& readings, double angle, bool overDiameter, const ReferenceSet& refs,
+                 const fs::path& path) {
+    const std::string axis = overDiameter ? "obstacle diameter D" : "obstacle height H";
+    const AnglePart& any = *readings.front().parts.front();  // the scans hold H (or D) at one value
+    PlotSpec spec = figure("Flowrate against " + axis + " at θ = " + shortest(angle) + "° (dashed: no obstacle)",
+                           axis + " (m), at " +
+                               (overDiameter ? "H = " + shortest(any.heldH) : "D = " + shortest(any.heldD)) + " m",
+                           "flowrate Q (s⁻¹)");
+    int index = 0;
+    for (const Reading& r : readings) {
+        const auto at = std::find_if(r.parts.begin(), r.parts.end(), [&](const AnglePart* p) { return p->angle == angle; });
+        if (at == r.parts.end()) {
+            ++index;  // a reading keeps its colour from figure to figure
+            continue;
+        }
+        const AnglePart& p = **at;
+        Series s = curve(SeriesKind::MarkersWithLine, index++, r.name.empty() ? "flowrate Q" : r.name);
+        // A reading whose scan holds H (or D) elsewhere than the axis says names it.
+        const double held = overDiameter ? p.heldH : p.heldD;
+        if (held != (overDiameter ? any.heldH : any.heldD))
+            s.label += std::string(overDiameter ? ", H = " : ", D = ") + shortest(held) + " m";
+        for (const ScanPoint& point : overDiameter ? p.diameterScan : p.heightScan)
+            add(s, point.value, {point.flowrate, point.error, 0});
+        spec.referenceLines.push_back({p.cell.openFresh.mean, "", s.colorIndex});
+        spec.series.push_back(s);
+    }
+    if (spec.series.empty()) return false;
+    addReferenceFlowrates(spec, publishedAt(refs, angle));
+    save(spec, path);
+    return true;
+}
+
 std::string csvOf(const std::vector<AnglePart>& parts) {
     std::ostringstream csv;
     csv.precision(10);
@@ -247,6 +292,18 @@ void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& r
         drawAperture(r, references, out / name);
         md << "\n![flowrate against A/d, " << r.parts.front()->reading << "](" << name << ")\n";
     }
+    std::vector<double> angles;
+    for (const AnglePart& p : parts) angles.push_back(p.angle);
+    std::sort(angles.begin(), angles.end());
+    angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+    for (double angle : angles)
+        for (const bool overDiameter : {true, false}) {
+            const std::string name = std::string(overDiameter ? "flowrate_vs_obstacle_diameter" : "flowrate_vs_obstacle_height") +
+                                     "_theta" + shortest(angle) + ".png";
+            if (drawScansAt(readings, angle, overDiameter, references, out / name))
+                md << "\n![flowrate against " << (overDiameter ? "D" : "H") << " at θ = " << shortest(angle) << "°]("
+                   << name << ")\n";
+        }
     writeFileReplacing((out / "angles.md").string(), md.str());
     writeFileReplacing((out / "angles.csv").string(), csvOf(parts));
 }

@@ -20,7 +20,12 @@ namespace hopperlab {
 // - gain_vs_angle.png: G_D and G_H against the angle, with `gain`;
 // - flowrate_vs_aperture_<reading slug>.png, one per reading: every scan's
 //   flowrate against A/d, a colour per angle (filled markers: the D scan;
-//   open: the H scan), with `aperture`.
+//   open: the H scan), with `aperture`;
+// - flowrate_vs_obstacle_diameter_theta<angle>.png and
+//   flowrate_vs_obstacle_height_theta<angle>.png, one pair per angle: the
+//   scan of every reading at that angle (a colour per reading, its open
+//   hopper dashed in that colour), with the `optimum` values whose x is the
+//   angle as lines.
 // angles.md names each part's record (AnglePart::record). Throws
 // std::runtime_error when a file cannot be drawn or written.
 void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& references,

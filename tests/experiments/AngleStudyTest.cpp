@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -234,6 +235,24 @@ TEST(AngleStudy, TheReportTablesEveryPartAndDrawsTheFigures) {
                              "flowrate_vs_aperture_rw0.1585_wallsame_rest_mu0.3_particle.png",
                              "flowrate_vs_aperture_rw0.1585_wallsame_rest_mu0.2_particle.png"})
         EXPECT_GT(fs::file_size(out / name), 1000u) << name;
+    // Every angle's scans, every reading on one figure, linked from angles.md.
+    for (const char* name : {"flowrate_vs_obstacle_diameter_theta26.png", "flowrate_vs_obstacle_height_theta26.png",
+                             "flowrate_vs_obstacle_diameter_theta40.png", "flowrate_vs_obstacle_height_theta40.png"}) {
+        EXPECT_GT(fs::file_size(out / name), 1000u) << name;
+        EXPECT_NE(text.str().find(std::string("](") + name + ")"), std::string::npos) << name;
+    }
+    // The published values at 26 deg are drawn on the 26 deg scans only.
+    const fs::path bare = out / "without_references";
+    fs::create_directories(bare);
+    writeAngleReport(parts, ReferenceSet{}, bare.string());
+    const auto bytes = [](const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_NE(bytes(out / "flowrate_vs_obstacle_diameter_theta26.png"),
+              bytes(bare / "flowrate_vs_obstacle_diameter_theta26.png"));
+    EXPECT_EQ(bytes(out / "flowrate_vs_obstacle_diameter_theta40.png"),
+              bytes(bare / "flowrate_vs_obstacle_diameter_theta40.png"));
     if (!std::getenv("HOPPERLAB_KEEP_TEST_FIGURES")) fs::remove_all(out);
 }
 
