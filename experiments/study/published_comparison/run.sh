@@ -9,8 +9,8 @@
 #
 # A PART is a file name of this folder without .yaml: thin_theta26,
 # thick_theta26, thin_theta30, thick_theta30 (walls r_w = 0 or d/2, the
-# other details at their defaults), about 1.8 core-hours each (55 min on 2
-# cores): the scan's 26 points of 8 samples of 60 s, then the open hopper,
+# other details at their defaults), 36-48 min each on 2 cores (thin and
+# thick walls at 26 deg): the scan's 26 points of 8 samples of 60 s, then the open hopper,
 # the best D and the best H measured again with 32 fresh samples each, the
 # published study's count, since the verdict hangs on those three points.
 # The steps are those of ../parts.sh; results files stay in DIR (default:
