@@ -37,7 +37,7 @@
 #             "refresh:published_comparison" and ":samples"), and the
 #             published table beside each recorded reading (markers
 #             "refresh:published_comparison:published"). Measuring a
-#             part takes about an hour on 2 cores: see run.sh.
+#             part takes 36-48 min on 2 cores: see run.sh.
 #
 # Every other measured table of the docs names, beside its numbers, the
 # command that measured it and how long that took: experiments/compare/
