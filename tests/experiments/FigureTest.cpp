@@ -228,12 +228,38 @@ TEST(Figures, ReferenceLinesTakeOneDashPatternEach) {
 TEST(Figures, ReferenceMarkersTakeOneShapeEach) {
     render::PlotSpec spec;
     std::vector<ReferenceFlowrate> published;
-    for (int k = 0; k < 5; ++k) published.push_back({"published " + std::to_string(k), 70.0 + k, 0.1, 26.0});
+    for (int k = 0; k < 8; ++k) published.push_back({"published " + std::to_string(k), 70.0 + k, 0.1, 26.0});
     addReferenceFlowrates(spec, published);
-    ASSERT_EQ(spec.series.size(), 5u);
-    // Diamond, inverted, right- and left-pointing triangle, then round again.
-    const int expected[] = {3, 4, 5, 6, 3};
-    for (int k = 0; k < 5; ++k) EXPECT_EQ(spec.series[std::size_t(k)].markerIndex, expected[k]) << k;
+    ASSERT_EQ(spec.series.size(), 8u);
+    // Diamond, inverted, right- and left-pointing triangle, circle, square,
+    // triangle: seven apart before the first shape comes round again.
+    const int expected[] = {3, 4, 5, 6, 0, 1, 2, 3};
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(spec.series[std::size_t(k)].markerIndex, expected[k]) << k;
+}
+
+// Published markers (open, black) take the shapes no curve has chosen
+// first, then those only filled curves use, last those of open curves.
+TEST(Figures, ReferenceMarkersAvoidTheCurvesShapes) {
+    render::PlotSpec spec;
+    for (int k = 0; k < 6; ++k) {
+        render::Series curve;
+        curve.markerIndex = k;
+        curve.fill = k == 5 ? render::MarkerFill::Open : render::MarkerFill::Filled;
+        spec.series.push_back(curve);
+    }
+    render::Series unmarked;
+    unmarked.kind = render::SeriesKind::Line;
+    unmarked.markerIndex = 6;
+    spec.series.push_back(unmarked);
+    std::vector<ReferenceFlowrate> published;
+    for (int k = 0; k < 3; ++k) published.push_back({"published " + std::to_string(k), 70.0 + k, 0.1, 26.0});
+    addReferenceFlowrates(spec, published);
+    ASSERT_EQ(spec.series.size(), 10u);
+    // Left-pointing (unused: the line has no markers), then diamond and
+    // inverted (filled curves'); the open right-pointing curve's shape last.
+    EXPECT_EQ(spec.series[7].markerIndex, 6);
+    EXPECT_EQ(spec.series[8].markerIndex, 3);
+    EXPECT_EQ(spec.series[9].markerIndex, 4);
 }
 
 // The plot entry's references reach the figure: the same plot drawn with
