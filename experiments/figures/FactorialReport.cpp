@@ -110,13 +110,13 @@ void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const 
     spec.xLabel = std::string(pa->label) + ", low and high level";
     spec.yLabel = "mean G_D over the other cells (s⁻¹)";
     // The value of factor k at level (-1 or +1), as the scene file writes it.
-    const auto levelWord = [&](int k, const SceneParameter* p, int level) {
+    const auto levelWord = [&](int k, int level) {
         for (const GainCell& c : cells)
-            if (c.levels[k] == level) return p->word(c.values[k]).empty() ? num(c.values[k]) : p->word(c.values[k]);
+            if (c.levels[k] == level) return factorValue(k, c.values[k]);
         return std::string();
     };
     // A two-level factor's axis is ticked at its two levels only.
-    spec.xTicks = {{-1.0, "low: " + levelWord(a, pa, -1)}, {1.0, "high: " + levelWord(a, pa, 1)}};
+    spec.xTicks = {{-1.0, "low: " + levelWord(a, -1)}, {1.0, "high: " + levelWord(a, 1)}};
     for (int lb : {-1, 1}) {
         Series s;
         s.kind = SeriesKind::MarkersWithLine;
@@ -128,7 +128,7 @@ void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const 
             s.x.push_back(la);
             s.y.push_back(sum / n);
             s.yerr.push_back(std::sqrt(var) / n);
-            s.label = std::string(pb->symbol) + " = " + levelWord(b, pb, lb);
+            s.label = std::string(pb->symbol) + " = " + levelWord(b, lb);
         }
         spec.series.push_back(s);
     }

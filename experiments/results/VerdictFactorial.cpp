@@ -23,15 +23,17 @@ std::vector<double> factorValues(const SceneDef& scene) {
     return v;
 }
 
-std::string factorSetting(int factor, double value) {
+std::string factorValue(int factor, double value) {
     const SceneParameter* p = findSceneParameter(verdictFactors()[std::size_t(factor)]);
+    if (!p->word(value).empty()) return p->word(value);
     std::ostringstream s;
-    s << p->symbol << " = ";
-    if (!p->word(value).empty())
-        s << p->word(value);
-    else
-        s << value << (*p->unit ? " " : "") << p->unit;
+    s << value << (*p->unit ? " " : "") << p->unit;
     return s.str();
+}
+
+std::string factorSetting(int factor, double value) {
+    return std::string(findSceneParameter(verdictFactors()[std::size_t(factor)])->symbol) + " = " +
+           factorValue(factor, value);
 }
 
 namespace {

@@ -110,6 +110,8 @@ std::vector<GainCell> halfFraction(const std::vector<GainCell>& cells, int sign,
                                    std::vector<GainCell>* outside = nullptr);
 // "I = -ABCDE (A wall thickness, B wall friction, ...)", as reports name it.
 std::string halfFractionName(int sign);
+// "0.1585 m", "same": one factor's value, as cell labels write it.
+std::string factorValue(int factor, double value);
 // "r_w = 0.1585 m", "μ_w = same": one factor at one value, as cell labels write it.
 std::string factorSetting(int factor, double value);
 // The factors (indices in verdictFactors()) with one value over the cells.

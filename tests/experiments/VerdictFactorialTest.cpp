@@ -208,6 +208,7 @@ TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
     // those of the other four factors there, named by their own indices.
     EXPECT_EQ(heldFactors(cells), std::vector<int>{0});
     EXPECT_EQ(factorSetting(0, cells[0].values[0]), "r_w = 0 m");
+    EXPECT_EQ(factorValue(0, 0.1585), "0.1585 m");
     const FactorialEffects open = gainEffects(cells, GainResponse::OpenFlowrate);
     ASSERT_EQ(open.main.size(), 4u);
     for (int f = 0; f < 4; ++f) EXPECT_EQ(open.main[std::size_t(f)].factors, std::vector<int>{f + 1});
