@@ -167,7 +167,6 @@ std::pair<double, double> logAxisLimits(Range range, std::optional<double> lo, s
     return {lo ? *lo : std::pow(10.0, a - pad), hi ? *hi : std::pow(10.0, b + pad)};
 }
 
-
 struct Axes {
     Rect area;                 // the framed plotting rectangle, whole pixels
     double x0, x1, y0, y1;     // data limits
@@ -245,25 +244,26 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
                 axes.xTicks.values.push_back(tick.value);
                 axes.xTicks.labels.push_back(tick.label);
             }
-        }
-        for (; spec.xTicks.empty(); --maxXTicks) {  // skipped for ticks given by hand
-            if (spec.xLog) {
-                axes.xTicks = logTicks(axes.x0, axes.x1, maxXTicks);
-                const auto fraction = [&](double v) { return axes.fractionX(v); };
-                const auto width = [&](const std::string& label) {
-                    return static_cast<double>(canvas.measure(label, t.tick).width);
-                };
-                if (labelsKeepApart(axes.xTicks, plotWidth, t.tick, fraction, width) || maxXTicks <= 2) break;
-                continue;
+        } else {
+            for (;; --maxXTicks) {
+                if (spec.xLog) {
+                    axes.xTicks = logTicks(axes.x0, axes.x1, maxXTicks);
+                    const auto fraction = [&](double v) { return axes.fractionX(v); };
+                    const auto width = [&](const std::string& label) {
+                        return static_cast<double>(canvas.measure(label, t.tick).width);
+                    };
+                    if (labelsKeepApart(axes.xTicks, plotWidth, t.tick, fraction, width) || maxXTicks <= 2) break;
+                    continue;
+                }
+                const TickSet ticks = niceTicks(axes.x0, axes.x1, maxXTicks);
+                axes.xTicks = linearTicks(ticks);
+                double widest = 0.0;
+                for (const std::string& label : axes.xTicks.labels) {
+                    widest = std::max<double>(widest, canvas.measure(label, t.tick).width);
+                }
+                const double stepPixels = ticks.step / (axes.x1 - axes.x0) * plotWidth;
+                if (widest + t.tick <= stepPixels || maxXTicks <= 2) break;
             }
-            const TickSet ticks = niceTicks(axes.x0, axes.x1, maxXTicks);
-            axes.xTicks = linearTicks(ticks);
-            double widest = 0.0;
-            for (const std::string& label : axes.xTicks.labels) {
-                widest = std::max<double>(widest, canvas.measure(label, t.tick).width);
-            }
-            const double stepPixels = ticks.step / (axes.x1 - axes.x0) * plotWidth;
-            if (widest + t.tick <= stepPixels || maxXTicks <= 2) break;
         }
         // The last label is centred on its tick and may overhang the frame.
         if (axes.xTicks.values.empty() || reserveRight > 0.0) break;
