@@ -2,12 +2,38 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
+#include <cmath>
 #include <vector>
 
 #include "experiment/EnumNames.h"
 #include "experiment/SceneParameters.h"
 
 namespace hopperlab {
+
+namespace {
+
+// The shortest decimal that reads back as the same double: 1.6, not
+// yaml-cpp's 1.6000000000000001, and exact where a fixed precision would
+// round (0.1 + 0.2 stays 0.30000000000000004). yaml-cpp still writes the
+// infinities and NaN in YAML's own words (.inf, .nan).
+struct Number {
+    double v;
+};
+YAML::Emitter& operator<<(YAML::Emitter& out, Number n) {
+    if (!std::isfinite(n.v)) return out << n.v;
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, n.v).ptr;
+    return out << std::string(text, end);
+}
+
+YAML::Emitter& numbers(YAML::Emitter& out, const std::vector<double>& values) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (double v : values) out << Number{v};
+    return out << YAML::EndSeq;
+}
+
+}  // namespace
 
 std::string resolvedYaml(const Experiment& e) {
     YAML::Emitter out;
@@ -35,24 +61,24 @@ std::string resolvedYaml(const Experiment& e) {
         if (!p.word(v).empty())
             out << p.word(v);
         else
-            out << YAML::Precision(12) << v;
+            out << Number{v};
     }
     if (open) out << YAML::EndMap;
     if (!e.scene.hopper.obstacle) out << YAML::Key << "obstacle" << YAML::Value << "none";
     out << YAML::EndMap;
     out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "duration" << YAML::Value << e.run.duration;
-    out << YAML::Key << "warmup" << YAML::Value << e.run.warmup;
+    out << YAML::Key << "duration" << YAML::Value << Number{e.run.duration};
+    out << YAML::Key << "warmup" << YAML::Value << Number{e.run.warmup};
     if (e.dtAuto)
         out << YAML::Key << "dt" << YAML::Value << "auto";
     else
-        out << YAML::Key << "dt" << YAML::Value << e.run.dt;
-    out << YAML::Key << "dt_fraction" << YAML::Value << e.run.dtFraction;
+        out << YAML::Key << "dt" << YAML::Value << Number{e.run.dt};
+    out << YAML::Key << "dt_fraction" << YAML::Value << Number{e.run.dtFraction};
     out << YAML::Key << "samples" << YAML::Value << e.run.samples;
     out << YAML::Key << "seed" << YAML::Value << e.run.seed;
     out << YAML::Key << "integrator" << YAML::Value << integratorName(e.run.integrator);
     out << YAML::Key << "band" << YAML::Value << YAML::BeginMap << YAML::Key << "half_height"
-        << YAML::Value << e.run.band.halfHeight << YAML::Key << "snapshots" << YAML::Value
+        << YAML::Value << Number{e.run.band.halfHeight} << YAML::Key << "snapshots" << YAML::Value
         << e.run.band.snapshots << YAML::EndMap;
     out << YAML::EndMap;
     if (!e.sweep.empty()) {
@@ -66,7 +92,7 @@ std::string resolvedYaml(const Experiment& e) {
                 else if (p && !p->word(*v).empty())
                     out << p->word(*v);
                 else
-                    out << *v;
+                    out << Number{*v};
             }
             out << YAML::EndSeq << YAML::EndMap;
         };
@@ -96,22 +122,22 @@ std::string resolvedYaml(const Experiment& e) {
     if (const auto& s = e.outputs.snapshots) {
         out << YAML::Key << "snapshots" << YAML::Value << YAML::BeginMap;
         if (s->every) {
-            out << YAML::Key << "every" << YAML::Value << *s->every;
+            out << YAML::Key << "every" << YAML::Value << Number{*s->every};
         } else {
             out << YAML::Key << "times" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-            for (double t : s->times) out << t;
+            for (double t : s->times) out << Number{t};
             out << YAML::EndSeq;
         }
         indices("samples", s->samples);
         indices("points", s->points);
         out << YAML::Key << "size" << YAML::Value;
         size(s->size);
-        if (s->speedMax) out << YAML::Key << "speed_max" << YAML::Value << *s->speedMax;
+        if (s->speedMax) out << YAML::Key << "speed_max" << YAML::Value << Number{*s->speedMax};
         out << YAML::EndMap;
     }
     if (const auto& t = e.outputs.trajectory) {
         out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "every" << YAML::Value << t->every;
+        out << YAML::Key << "every" << YAML::Value << Number{t->every};
         indices("samples", t->samples);
         indices("points", t->points);
         out << YAML::Key << "format" << YAML::Value << trajectoryFormatName(t->format);
@@ -120,12 +146,12 @@ std::string resolvedYaml(const Experiment& e) {
     if (!e.outputs.panels.empty()) {
         out << YAML::Key << "panels" << YAML::Value << YAML::BeginSeq;
         for (const PanelOutputs& p : e.outputs.panels) {
-            out << YAML::BeginMap << YAML::Key << "time" << YAML::Value << p.time;
+            out << YAML::BeginMap << YAML::Key << "time" << YAML::Value << Number{p.time};
             out << YAML::Key << "sample" << YAML::Value << p.sample;
             indices("points", p.points);
             out << YAML::Key << "size" << YAML::Value;
             size(p.size);
-            if (p.speedMax) out << YAML::Key << "speed_max" << YAML::Value << *p.speedMax;
+            if (p.speedMax) out << YAML::Key << "speed_max" << YAML::Value << Number{*p.speedMax};
             out << YAML::EndMap;
         }
         out << YAML::EndSeq;
@@ -143,9 +169,9 @@ std::string resolvedYaml(const Experiment& e) {
                 out << YAML::Key << "references" << YAML::Value << YAML::BeginSeq;
                 for (const ReferenceFlowrate& r : p.references) {
                     out << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value << r.label
-                        << YAML::Key << "flowrate" << YAML::Value << YAML::Precision(15) << r.flowrate;
-                    if (r.error > 0.0) out << YAML::Key << "error" << YAML::Value << YAML::Precision(15) << r.error;
-                    if (r.x) out << YAML::Key << "x" << YAML::Value << YAML::Precision(15) << *r.x;
+                        << YAML::Key << "flowrate" << YAML::Value << Number{r.flowrate};
+                    if (r.error > 0.0) out << YAML::Key << "error" << YAML::Value << Number{r.error};
+                    if (r.x) out << YAML::Key << "x" << YAML::Value << Number{*r.x};
                     out << YAML::EndMap;
                 }
                 out << YAML::EndSeq;
@@ -157,12 +183,14 @@ std::string resolvedYaml(const Experiment& e) {
     out << YAML::EndMap;
     if (const auto& a = e.accuracy) {
         out << YAML::Key << "accuracy" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "dt_fractions" << YAML::Value << YAML::Flow << a->dtFractions;
+        out << YAML::Key << "dt_fractions" << YAML::Value;
+        numbers(out, a->dtFractions);
         out << YAML::Key << "integrators" << YAML::Value << YAML::Flow << YAML::BeginSeq;
         for (Integrator i : a->integrators) out << integratorName(i);
         out << YAML::EndSeq;
         out << YAML::Key << "sample_counts" << YAML::Value << YAML::Flow << a->sampleCounts;
-        out << YAML::Key << "durations" << YAML::Value << YAML::Flow << a->durations;
+        out << YAML::Key << "durations" << YAML::Value;
+        numbers(out, a->durations);
         out << YAML::EndMap;
     }
     out << YAML::EndMap;

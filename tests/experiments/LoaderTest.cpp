@@ -164,6 +164,27 @@ TEST(Loader, ResolvedYamlLoadsBackToTheSameExperiment) {
     EXPECT_DOUBLE_EQ(b.scene.hopper.obstacle->diameter, 1.5);
 }
 
+// Numbers are written as the shortest decimal that reads back as the same
+// double: a grid built by adding 0.1 reads 1.6, not 1.6000000000000001,
+// and a value no short decimal gives keeps every digit it needs.
+TEST(Loader, ResolvedYamlWritesTheShortestExactNumbers) {
+    const Experiment a = parseExperiment(
+        "scene: {obstacle: {diameter: 2, height: 3}, hopper: {angle: 30.000000000000004}}\n"
+        "run: {band: {half_height: 0.05}}\n"
+        "sweep: {parameter: obstacle.diameter, values: [none, 1.6, 2.3, 0.30000000000000004]}\n",
+        "a.yaml");
+    const std::string yaml = resolvedYaml(a);
+    EXPECT_NE(yaml.find("values: [none, 1.6, 2.3, 0.30000000000000004]"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("angle: 30.000000000000004\n"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("half_height: 0.05\n"), std::string::npos) << yaml;
+    const Experiment b = parseExperiment(yaml, "b.yaml");
+    EXPECT_EQ(b.scene.hopper.angleDeg, a.scene.hopper.angleDeg);
+    EXPECT_EQ(b.run.band.halfHeight, 0.05);
+    ASSERT_EQ(b.pointCount(), 4);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(b.pointLabel(k), a.pointLabel(k));
+    EXPECT_EQ(resolvedYaml(b), yaml);
+}
+
 TEST(Loader, ResolvedYamlKeepsAUnion) {
     const Experiment a = parseExperiment(R"(
 scene: {obstacle: {diameter: 2, height: 3}}
