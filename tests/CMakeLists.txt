@@ -56,6 +56,7 @@ add_executable(experiment_tests
   experiments/ResultsLayoutTest.cpp
   experiments/MovieTest.cpp
   experiments/TrajectoryTest.cpp
+  experiments/NumberTextTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp
   hardening/Launch.cpp)

@@ -20,6 +20,7 @@
 #include "sim/Hopper.h"
 #include "studies/Optimize.h"
 #include "studies/OptimizeRounds.h"
+#include "results/NumberText.h"
 
 // `hopperlab optimize FILE.yaml`: the obstacle diameter (or height) with the
 // highest flowrate for the file's hopper, within a budget of samples, and
@@ -33,13 +34,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-std::string num(double v) { return shortNumber(v); }
-std::string exact(double v) { return fmt("%.10g", v); }  // for a command that repeats the search
+std::string exact(double v) { return numberText(v, "%.10g"); }  // for a command that repeats the search
 
 // Does an obstacle with `parameter` at v fit this hopper? The loader's
 // geometric checks (validatePoints): no overlap with a wall, not past the top.
@@ -167,8 +162,8 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
         std::string why;
         obstacleFits(e.scene, *st.parameter, 0.5 * (asked.first + asked.second), &why);
         throw InputError("command line", {}, "--range",
-                         "no obstacle with " + st.symbol() + " in [" + num(asked.first) + ", " +
-                             num(asked.second) + "] m fits this hopper (" + st.fixedCaption() + ": the obstacle " +
+                         "no obstacle with " + st.symbol() + " in [" + shortNumber(asked.first) + ", " +
+                             shortNumber(asked.second) + "] m fits this hopper (" + st.fixedCaption() + ": the obstacle " +
                              why + ")");
     }
     st.settings.lo = fits->first;
@@ -178,11 +173,11 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
         for (const double out : {asked.first, asked.second}) {
             std::string why;
             if (obstacleFits(e.scene, *st.parameter, out, &why)) continue;
-            reasons += (reasons.empty() ? "at " : "; at ") + st.symbol() + " = " + num(out) + " m the obstacle " + why;
+            reasons += (reasons.empty() ? "at " : "; at ") + st.symbol() + " = " + shortNumber(out) + " m the obstacle " + why;
         }
         if (speak)
-            std::fprintf(stderr, "note: range %s:%s narrowed to %s:%s m (%s)\n", num(asked.first).c_str(),
-                         num(asked.second).c_str(), num(st.settings.lo).c_str(), num(st.settings.hi).c_str(),
+            std::fprintf(stderr, "note: range %s:%s narrowed to %s:%s m (%s)\n", shortNumber(asked.first).c_str(),
+                         shortNumber(asked.second).c_str(), shortNumber(st.settings.lo).c_str(), shortNumber(st.settings.hi).c_str(),
                          reasons.c_str());
     }
     // Every other check of the loader at both ends and without obstacle.
@@ -193,7 +188,7 @@ void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool spea
             validatePoints(one);
         } catch (const InputError& err) {
             throw InputError("command line", {}, "--range",
-                             (v ? "at " + st.symbol() + " = " + num(*v) + " m: " : std::string("without obstacle: ")) +
+                             (v ? "at " + st.symbol() + " = " + shortNumber(*v) + " m: " : std::string("without obstacle: ")) +
                                  err.what());
         }
     }
@@ -311,9 +306,9 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
             std::fprintf(stderr,
                          "%s: optimizing %s over [%s, %s] m at θ = %s°, %s: a budget of %d samples of %g s, %d per "
                          "new point, a grid of %d points, then zooming to %s m, on %s\n",
-                         e.name.c_str(), st.parameter->path, num(st.settings.lo).c_str(), num(st.settings.hi).c_str(),
-                         num(e.scene.hopper.angleDeg).c_str(), st.fixedCaption().c_str(), st.settings.budget,
-                         e.run.duration, st.settings.samplesPerPoint, plan.gridPoints, num(plan.resolution).c_str(),
+                         e.name.c_str(), st.parameter->path, shortNumber(st.settings.lo).c_str(), shortNumber(st.settings.hi).c_str(),
+                         shortNumber(e.scene.hopper.angleDeg).c_str(), st.fixedCaption().c_str(), st.settings.budget,
+                         e.run.duration, st.settings.samplesPerPoint, plan.gridPoints, shortNumber(plan.resolution).c_str(),
                          where.c_str());
         const auto start = std::chrono::steady_clock::now();
         RoundRunner evaluate(st, *journal, jobs, !args.quiet);
@@ -340,7 +335,7 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
                 for (const EvaluationRequest& q : requests) {
                     std::string why;
                     if (q.value && !obstacleFits(e.scene, *st.parameter, *q.value, &why))
-                        throw std::runtime_error("internal: the obstacle at " + num(*q.value) + " m " + why);
+                        throw std::runtime_error("internal: the obstacle at " + shortNumber(*q.value) + " m " + why);
                 }
                 return evaluate(requests);
             };

@@ -12,6 +12,7 @@
 #include "experiment/SceneParameters.h"
 #include "figures/Figures.h"
 #include "figures/ReferenceFlowrates.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -21,21 +22,6 @@ using render::Series;
 using render::SeriesKind;
 
 namespace {
-
-std::string fixed(double v, const char* pattern = "%.2f") {
-    if (!std::isfinite(v)) return "-";
-    char text[64];
-    std::snprintf(text, sizeof text, pattern, v);
-    return text;
-}
-
-std::string pm(double v, double e) { return std::isfinite(v) ? fixed(v) + " +- " + fixed(e) : "-"; }
-
-std::string shortest(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 
 // The readings, in the parts' order, each named by the details in which it
 // differs from the others ("μ = 0.3"); one reading alone is named by none.
@@ -129,9 +115,9 @@ void drawOptimum(const std::vector<Reading>& readings, const ReferenceSet& refs,
     for (const Reading& r : readings) {
         const AnglePart& first = *r.parts.front();
         Series d = curve(SeriesKind::MarkersWithLine, index++,
-                         "best Q over D (H = " + shortest(first.heldH) + " m)" + suffix(r));
+                         "best Q over D (H = " + plainNumber(first.heldH) + " m)" + suffix(r));
         Series h = curve(SeriesKind::MarkersWithLine, index++,
-                         "best Q over H (D = " + shortest(first.heldD) + " m)" + suffix(r));
+                         "best Q over H (D = " + plainNumber(first.heldD) + " m)" + suffix(r));
         Series open = curve(SeriesKind::MarkersWithLine, index++, "no obstacle" + suffix(r));
         open.lineStyle = render::LineStyle::Dashed;
         open.fill = render::MarkerFill::Open;
@@ -172,12 +158,12 @@ void drawGain(const std::vector<Reading>& readings, const ReferenceSet& refs, co
 void drawAperture(const Reading& r, const ReferenceSet& refs, const fs::path& path) {
     PlotSpec spec = figure(
         "Flowrate against the normalised aperture" + (r.name.empty() ? std::string() : " (" + r.name + ")"),
-        "nominal aperture A/d (filled: D scan at H = " + shortest(r.parts.front()->heldH) + " m; open: H scan at D = " +
-            shortest(r.parts.front()->heldD) + " m; dashed: no obstacle)",
+        "nominal aperture A/d (filled: D scan at H = " + plainNumber(r.parts.front()->heldH) + " m; open: H scan at D = " +
+            plainNumber(r.parts.front()->heldD) + " m; dashed: no obstacle)",
         "flowrate Q (s⁻¹)");
     int index = 0;
     for (const AnglePart* p : r.parts) {
-        Series d = curve(SeriesKind::MarkersWithLine, index, "θ = " + shortest(p->angle) + "°");
+        Series d = curve(SeriesKind::MarkersWithLine, index, "θ = " + plainNumber(p->angle) + "°");
         Series h = curve(SeriesKind::MarkersWithLine, index, "");
         h.fill = render::MarkerFill::Open;
         ++index;
@@ -209,9 +195,9 @@ bool drawScansAt(const std::vector<Reading>& readings, double angle, bool overDi
                  const fs::path& path) {
     const std::string axis = overDiameter ? "obstacle diameter D" : "obstacle height H";
     const AnglePart& any = *readings.front().parts.front();  // the scans hold H (or D) at one value
-    PlotSpec spec = figure("Flowrate against " + axis + " at θ = " + shortest(angle) + "° (dashed: no obstacle)",
+    PlotSpec spec = figure("Flowrate against " + axis + " at θ = " + plainNumber(angle) + "° (dashed: no obstacle)",
                            axis + " (m), at " +
-                               (overDiameter ? "H = " + shortest(any.heldH) : "D = " + shortest(any.heldD)) + " m",
+                               (overDiameter ? "H = " + plainNumber(any.heldH) : "D = " + plainNumber(any.heldD)) + " m",
                            "flowrate Q (s⁻¹)");
     int index = 0;
     for (const Reading& r : readings) {
@@ -225,7 +211,7 @@ bool drawScansAt(const std::vector<Reading>& readings, double angle, bool overDi
         // A reading whose scan holds H (or D) elsewhere than the axis says names it.
         const double held = overDiameter ? p.heldH : p.heldD;
         if (held != (overDiameter ? any.heldH : any.heldD))
-            s.label += std::string(overDiameter ? ", H = " : ", D = ") + shortest(held) + " m";
+            s.label += std::string(overDiameter ? ", H = " : ", D = ") + plainNumber(held) + " m";
         for (const ScanPoint& point : overDiameter ? p.diameterScan : p.heightScan)
             add(s, point.value, {point.flowrate, point.error, 0});
         spec.referenceLines.push_back({p.cell.openFresh.mean, "", s.colorIndex});
@@ -266,19 +252,19 @@ void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& r
           "flowrate when it is more than two combined standard errors above 0.\n";
     for (const Reading& r : readings) {
         const AnglePart& first = *r.parts.front();
-        md << "\n## " << first.reading << "\n\nD scan at " << "H = " << shortest(first.heldH)
-           << " m, H scan at D = " << shortest(first.heldD) << " m.\n\n"
+        md << "\n## " << first.reading << "\n\nD scan at " << "H = " << plainNumber(first.heldH)
+           << " m, H scan at D = " << plainNumber(first.heldD) << " m.\n\n"
            << "| θ (°) | Q open (1/s) | best D (m) | A/d there | Q there (1/s) | G_D | over D | best H (m) | "
               "A/d there "
               "| Q there (1/s) | G_H | over H |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const AnglePart* p : r.parts) {
             const GainCell& c = p->cell;
-            md << "| " << shortest(p->angle) << " | " << pm(c.openFresh.mean, c.openFresh.stderror) << " | "
-               << shortest(c.bestD) << " | " << fixed(p->apertureBestD) << " | "
-               << pm(c.bestDFresh.mean, c.bestDFresh.stderror) << " | " << pm(c.gainD, c.gainDError) << " | "
-               << gainVerdict(c.gainD, c.gainDError) << " | " << shortest(c.bestH) << " | "
-               << fixed(p->apertureBestH) << " | " << pm(c.bestHFresh.mean, c.bestHFresh.stderror) << " | "
-               << pm(c.gainH, c.gainHError) << " | " << gainVerdict(c.gainH, c.gainHError) << " |\n";
+            md << "| " << plainNumber(p->angle) << " | " << withError(c.openFresh.mean, c.openFresh.stderror) << " | "
+               << plainNumber(c.bestD) << " | " << numberText(p->apertureBestD, "%.2f") << " | "
+               << withError(c.bestDFresh.mean, c.bestDFresh.stderror) << " | " << withError(c.gainD, c.gainDError) << " | "
+               << gainVerdict(c.gainD, c.gainDError) << " | " << plainNumber(c.bestH) << " | "
+               << numberText(p->apertureBestH, "%.2f") << " | " << withError(c.bestHFresh.mean, c.bestHFresh.stderror) << " | "
+               << withError(c.gainH, c.gainHError) << " | " << gainVerdict(c.gainH, c.gainHError) << " |\n";
         }
     }
     md << "\nRecords:";
@@ -299,9 +285,9 @@ void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& r
     for (double angle : angles)
         for (const bool overDiameter : {true, false}) {
             const std::string name = std::string(overDiameter ? "flowrate_vs_obstacle_diameter" : "flowrate_vs_obstacle_height") +
-                                     "_theta" + shortest(angle) + ".png";
+                                     "_theta" + plainNumber(angle) + ".png";
             if (drawScansAt(readings, angle, overDiameter, references, out / name))
-                md << "\n![flowrate against " << (overDiameter ? "D" : "H") << " at θ = " << shortest(angle) << "°]("
+                md << "\n![flowrate against " << (overDiameter ? "D" : "H") << " at θ = " << plainNumber(angle) << "°]("
                    << name << ")\n";
         }
     writeFileReplacing((out / "angles.md").string(), md.str());

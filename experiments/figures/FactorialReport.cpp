@@ -11,26 +11,13 @@
 #include "experiment/SceneParameters.h"
 #include "figures/Figures.h"
 #include "results/FactorialRecord.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string pm(double v, double e, const char* pattern = "%.2f") {
-    if (!std::isfinite(v)) return "-";
-    char a[64], b[64];
-    std::snprintf(a, sizeof a, pattern, v);
-    std::snprintf(b, sizeof b, pattern, e);
-    return std::string(a) + " +- " + b;
-}
-
-std::string num(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 
 std::string effectName(const Effect& e) {
     std::string s;
@@ -43,11 +30,11 @@ std::string cellTable(const std::vector<GainCell>& cells) {
     md << "| cell | Q open (1/s) | best D (m) | Q there, scan | best H (m) | Q there, scan | confirmed: Q open | "
           "G_D = Q(best D) - Q open | G_H = Q(best H) - Q open |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const GainCell& c : cells)
-        md << "| " << c.label << " | " << pm(c.open.mean, c.open.stderror) << " | " << num(c.bestD) << " | "
-           << pm(c.scanBestD.mean, c.scanBestD.stderror) << " | " << num(c.bestH) << " | "
-           << pm(c.scanBestH.mean, c.scanBestH.stderror) << " | "
-           << (c.confirmed ? pm(c.openFresh.mean, c.openFresh.stderror) : "not yet") << " | "
-           << pm(c.gainD, c.gainDError) << " | " << pm(c.gainH, c.gainHError) << " |\n";
+        md << "| " << c.label << " | " << withError(c.open.mean, c.open.stderror) << " | " << plainNumber(c.bestD) << " | "
+           << withError(c.scanBestD.mean, c.scanBestD.stderror) << " | " << plainNumber(c.bestH) << " | "
+           << withError(c.scanBestH.mean, c.scanBestH.stderror) << " | "
+           << (c.confirmed ? withError(c.openFresh.mean, c.openFresh.stderror) : "not yet") << " | "
+           << withError(c.gainD, c.gainDError) << " | " << withError(c.gainH, c.gainHError) << " |\n";
     return md.str();
 }
 
@@ -56,8 +43,8 @@ std::string effectsTable(const char* title, const FactorialEffects& e) {
     md << "\n### " << title << "\n\n| effect | estimate (1/s) | in standard errors |\n|---|---|---|\n";
     for (const std::vector<Effect>* list : {&e.main, &e.interactions})
         for (const Effect& x : *list)
-            md << "| " << effectName(x) << " | " << pm(x.estimate, x.stderror) << " | "
-               << num(std::round(10.0 * x.estimate / x.stderror) / 10.0) << " |\n";
+            md << "| " << effectName(x) << " | " << withError(x.estimate, x.stderror) << " | "
+               << plainNumber(std::round(10.0 * x.estimate / x.stderror) / 10.0) << " |\n";
     return md.str();
 }
 

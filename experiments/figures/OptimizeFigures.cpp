@@ -12,6 +12,7 @@
 #include "execution/Runner.h"
 #include "figures/Figures.h"
 #include "render/RenderApi.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 

@@ -16,6 +16,7 @@
 #include "experiment/SceneParameters.h"
 #include "results/Trajectory.h"
 #include "experiment/ExperimentLoader.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -30,14 +31,6 @@ std::string format(const char* pattern, ...) {
     std::vsnprintf(buf, sizeof buf, pattern, args);
     va_end(args);
     return buf;
-}
-
-// "1.234 +- 0.056"; "nan" parts as "-".
-std::string withError(double value, double error, const char* pattern = "%.2f") {
-    if (!std::isfinite(value)) return "-";
-    std::string s = format(pattern, value);
-    if (std::isfinite(error)) s += " +- " + format(pattern, error);
-    return s;
 }
 
 std::string unitOf(const std::string& parameter) {

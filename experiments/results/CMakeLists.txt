@@ -13,6 +13,7 @@ add_library(hopperlab_results STATIC
   Fits.cpp
   H5mdTrajectory.cpp
   LocalPeaks.cpp
+  NumberText.cpp
   OptimizeFile.cpp
   OptimizeStudy.cpp
   PointsRecord.cpp

@@ -7,6 +7,7 @@
 #include "execution/DurableFile.h"
 #include "experiment/SceneParameters.h"
 #include "results/CsvFields.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -40,12 +41,6 @@ std::vector<double*> cellNumbers(GainCell& c) {
             &c.gainD,           &c.gainDError,          &c.gainH, &c.gainHError};
 }
 
-std::string shortest(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
 std::vector<std::string> splitCommas(const std::string& line, std::size_t fields) {
     // The last field (the source path) keeps any comma of its own.
     std::vector<std::string> out;
@@ -71,7 +66,7 @@ std::string factorialCsv(const std::vector<GainCell>& cells) {
     for (GainCell c : cells) {
         for (std::size_t f = 0; f < c.values.size(); ++f) {
             const std::string word = findSceneParameter(verdictFactors()[f])->word(c.values[f]);
-            csv << (word.empty() ? shortest(c.values[f]) : word) << ",";
+            csv << (word.empty() ? plainNumber(c.values[f]) : word) << ",";
         }
         for (double* v : cellNumbers(c)) {
             if (v)

@@ -5,32 +5,25 @@
 #include <cstdio>
 
 #include "sim/Hopper.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
 namespace {
-
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
 
 // "D = 2.14 +- 0.08 m" (the fitted optimum), with where it was confirmed
 // when that differs; "D = 1 m, at the end of the searched range".
 std::string locationText(const OptimizeStudy& st, const OptimizeResult& r) {
     const double x = *r.points[r.best].value;
     if (!r.interior) return st.symbol() + " = " + shortNumber(x) + " m, at the end of the searched range";
-    std::string s = st.symbol() + " = " + fmt("%.3g", r.peak.location);
-    if (std::isfinite(r.peak.locationError)) s += " +- " + fmt("%.2g", r.peak.locationError);
+    std::string s = st.symbol() + " = " + numberText(r.peak.location, "%.3g");
+    if (std::isfinite(r.peak.locationError)) s += " +- " + numberText(r.peak.locationError, "%.2g");
     s += " m";
     if (std::fabs(r.peak.location - x) >= 0.5 * r.plan.resolution) s += ", confirmed at " + shortNumber(x) + " m";
     return s;
 }
 
 }  // namespace
-
-std::string shortNumber(double v) { return fmt("%.4g", v); }
 
 SceneDef OptimizeStudy::sceneAt(const SweepValue& v) const {
     SceneDef s = experiment.scene;

@@ -9,6 +9,7 @@
 #include "experiment/SceneParameters.h"
 #include "results/OptimizeResult.h"
 #include "sim/Sample.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -35,9 +36,6 @@ struct OptimizeStudy {
     // The other obstacle dimension, fixed: "H = 3 m".
     std::string fixedCaption() const;
 };
-
-// "%.4g": how optimize's texts show a length or a flowrate.
-std::string shortNumber(double v);
 
 // "the best obstacle (D = 2.14 +- 0.08 m) beats no obstacle by ...": the
 // verdict as optimize.h5, optimize.md and the summary say it.
