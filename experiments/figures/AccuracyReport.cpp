@@ -8,7 +8,7 @@
 
 #include "execution/DurableFile.h"
 #include "experiment/ExperimentLoader.h"
-#include "figures/Figures.h"
+#include "figures/PlotWriter.h"
 
 namespace hopperlab {
 
@@ -57,12 +57,9 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
         writeFileReplacing((fs::path(outDir) / "accuracy.csv").string(), csv.str());
         written.push_back("accuracy.csv");
     }
-    const render::Api& api = renderer();
+    PlotWriter plots(outDir, "");
     auto save = [&](const render::PlotSpec& spec, const std::string& name) {
-        render::Image image;
-        std::string error;
-        if (!api.plot(spec, &image, &error) || !api.writePng((fs::path(outDir) / name).string(), image, &error))
-            throw std::runtime_error(name + ": " + error);
+        plots.save(spec, name);
         written.push_back(name);
     };
     std::vector<Integrator> integrators;

@@ -3,6 +3,7 @@
 # summary table, animated PNGs and the drawing-cost probe.
 add_library(hopperlab_figures STATIC
   AccuracyReport.cpp
+  AngleFigures.cpp
   AngleReport.cpp
   AnimatedPng.cpp
   DrawCost.cpp

@@ -9,7 +9,7 @@
 
 #include "execution/DurableFile.h"
 #include "experiment/SceneParameters.h"
-#include "figures/Figures.h"
+#include "figures/PlotWriter.h"
 #include "results/FactorialRecord.h"
 #include "results/NumberText.h"
 
@@ -50,7 +50,7 @@ std::string effectsTable(const char* title, const FactorialEffects& e) {
 
 // The main effects and interactions on G_D as bars: one marker per effect
 // at x = its index, +- its standard error.
-void drawEffects(const FactorialEffects& e, const std::string& held, const fs::path& path) {
+void drawEffects(PlotWriter& plots, const FactorialEffects& e, const std::string& held, const std::string& name) {
     using namespace render;
     PlotSpec spec;
     spec.width = 1200;
@@ -77,15 +77,12 @@ void drawEffects(const FactorialEffects& e, const std::string& held, const fs::p
     spec.xMin = 0.0;
     spec.xMax = k + 1.0;
     for (int i = 1; i <= k; ++i) spec.xTicks.push_back({double(i), std::to_string(i)});
-    const Api& api = renderer();
-    Image image;
-    std::string error;
-    if (!api.plot(spec, &image, &error) || !api.writePng(path.string(), image, &error)) throw std::runtime_error(error);
+    plots.save(spec, name);
 }
 
 // The largest interaction on G_D: mean gain against one factor's levels,
 // one line per level of the other.
-void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const fs::path& path) {
+void drawInteraction(PlotWriter& plots, const std::vector<GainCell>& cells, const Effect& x, const std::string& name) {
     using namespace render;
     const int a = x.factors[0], b = x.factors[1];
     const SceneParameter* pa = findSceneParameter(verdictFactors()[a]);
@@ -122,10 +119,7 @@ void drawInteraction(const std::vector<GainCell>& cells, const Effect& x, const 
     spec.referenceLines.push_back({0.0, "no gain", -1});
     spec.xMin = -1.5;
     spec.xMax = 1.5;
-    const Api& api = renderer();
-    Image image;
-    std::string error;
-    if (!api.plot(spec, &image, &error) || !api.writePng(path.string(), image, &error)) throw std::runtime_error(error);
+    plots.save(spec, name);
 }
 
 }  // namespace
@@ -134,6 +128,7 @@ std::string factorialCellTable(const std::vector<GainCell>& cells) { return cell
 
 std::string writeFactorialReport(const FactorialReportInput& in, const std::string& outDir) {
     const fs::path out(outDir);
+    PlotWriter plots(outDir, "");
     const std::vector<GainCell>& cells = in.cells;
     std::ostringstream md;
     const long recorded = std::count_if(cells.begin(), cells.end(), [](const GainCell& c) { return c.recorded; });
@@ -164,11 +159,11 @@ std::string writeFactorialReport(const FactorialReportInput& in, const std::stri
                << ". The effects below are those of the other factors at these values, not averages over them.\n";
         md << effectsTable("Effects on the flowrate without obstacle", open);
         md << effectsTable("Effects on the gain over D", gd) << effectsTable("Effects on the gain over H", gh);
-        drawEffects(gd, values, out / "gain_effects.png");
+        drawEffects(plots, gd, values, "gain_effects.png");
         const Effect* largest = &gd.interactions.front();
         for (const Effect& x : gd.interactions)
             if (std::fabs(x.estimate) > std::fabs(largest->estimate)) largest = &x;
-        drawInteraction(cells, *largest, out / "gain_interaction.png");
+        drawInteraction(plots, cells, *largest, "gain_interaction.png");
         md << "\n![effects](gain_effects.png)\n\n![largest interaction](gain_interaction.png)\n";
     } catch (const std::invalid_argument& e) {
         md << "\nEffects not estimated yet: " << e.what() << ".\n";

@@ -10,7 +10,7 @@
 
 #include "execution/DurableFile.h"
 #include "execution/Runner.h"
-#include "figures/Figures.h"
+#include "figures/PlotWriter.h"
 #include "render/RenderApi.h"
 #include "results/NumberText.h"
 
@@ -137,12 +137,7 @@ void writeOptimizePlot(const std::string& outDir, const OptimizeStudy& st, const
                       r.peak.location, r.peak.locationError);
         spec.verticalMarkers.push_back({r.peak.location, label, 1});
     }
-    const render::Api& api = renderer();
-    Image image;
-    std::string error;
-    const std::string name = optimizePlotName(st);
-    if (!api.plot(spec, &image, &error)) throw std::runtime_error(name + ": " + error);
-    if (!api.writePng((fs::path(outDir) / name).string(), image, &error)) throw std::runtime_error(error);
+    PlotWriter(outDir, "").save(spec, optimizePlotName(st));
 }
 
 void writeOptimizeReport(const std::string& path, const OptimizeStudy& st, const OptimizeResult& r, bool withPlot) {
