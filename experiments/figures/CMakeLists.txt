@@ -7,6 +7,7 @@ add_library(hopperlab_figures STATIC
   AngleReport.cpp
   AnimatedPng.cpp
   DrawCost.cpp
+  FactorialFigures.cpp
   FactorialReport.cpp
   FrameCapture.cpp
   OptimizeFigures.cpp

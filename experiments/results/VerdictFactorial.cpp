@@ -36,6 +36,12 @@ std::string factorSetting(int factor, double value) {
            factorValue(factor, value);
 }
 
+std::string effectName(const Effect& e) {
+    std::string s;
+    for (int f : e.factors) s += (s.empty() ? "" : " x ") + std::string(findSceneParameter(verdictFactors()[f])->label);
+    return s;
+}
+
 namespace {
 
 // NaN (wall friction "same") is one value, below every number.

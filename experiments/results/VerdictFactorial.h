@@ -114,6 +114,8 @@ std::string halfFractionName(int sign);
 std::string factorValue(int factor, double value);
 // "r_w = 0.1585 m", "μ_w = same": one factor at one value, as cell labels write it.
 std::string factorSetting(int factor, double value);
+// "wall thickness r_w x refill": an effect named by its factors' labels.
+std::string effectName(const Effect& e);
 // The factors (indices in verdictFactors()) with one value over the cells.
 std::vector<int> heldFactors(const std::vector<GainCell>& cells);
 
