@@ -17,5 +17,6 @@ add_library(hopperlab_figures STATIC
   ReferenceFlowrates.cpp
   Report.cpp
   RunReport.cpp
-  SnapshotFigures.cpp)
+  SnapshotFigures.cpp
+  VelocityDensityPlot.cpp)
 target_link_libraries(hopperlab_figures PUBLIC hopperlab_results hopperlab_render_loader)
