@@ -13,19 +13,16 @@
 
 namespace hopperlab {
 
-int checkCommand(const CheckCommandArgs& args) {
-    Experiment e;
-    double budget = 0.0;
-    try {
-        e = loadExperiment(args.experimentFile);
-        applyOverrides(e, {args.samples, args.duration});
-        validateOutputNames(e);
-        budget = budgetHours(args.budgetHours);
-    } catch (const InputError& err) {
-        std::fprintf(stderr, "error: %s\n", err.what());
-        return kExitBadInput;
-    }
-    std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
+namespace {
+
+// What one part of the run costs: seconds of wall time, bytes of disk.
+struct PartCost {
+    double seconds = 0.0, bytes = 0.0;
+};
+
+// Each point's aperture, contact time, time step, steps and how many discs
+// fit; returns the width of the point column, for the tables after it.
+int printPoints(const Experiment& e) {
     int labelWidth = 40;
     for (int k = 0; k < e.pointCount(); ++k) labelWidth = std::max(labelWidth, int(e.pointLabel(k).size()));
     // A is the nominal aperture (to the walls' core lines), A_clear the gap
@@ -41,11 +38,15 @@ int checkCommand(const CheckCommandArgs& args) {
                     sceneCollisionTime(s),
                     dt, stepsFor(e.run.duration, dt), placementCapacity(hopper, s.particles));
     }
+    return labelWidth;
+}
+
+// The simulation's wall time on `workers` threads: the calibration's floor,
+// or with --probes what sample 0 of a few points measured.
+double estimateSimulation(const Experiment& e, const CheckCommandArgs& args, int labelWidth, int jobs, int workers) {
     const double particleSteps = totalParticleSteps(e);
     double calibrationWall = 0.0;
     const double rate = calibrateRate(e, 2.0, calibrationWall);
-    const int jobs = defaultJobs(args.jobs);
-    const int workers = concurrentTasks(e, jobs);
     const double seconds = particleSteps / rate / workers;
     std::printf("\npoints: %d, samples per point: %d, particle-steps in all: %.3g\n", e.pointCount(),
                 e.run.samples, particleSteps);
@@ -82,64 +83,96 @@ int checkCommand(const CheckCommandArgs& args) {
         }
     }
 
-    // Figures are drawn one at a time after the simulation: their time adds
-    // to the wall time, their PNGs to the disk. The cost is measured with
-    // the real renderer on a frame like the run's (about a second).
+    return measured;
+}
+
+// Figures are drawn one at a time after the simulation: their time adds
+// to the wall time, their PNGs to the disk. The cost is measured with
+// the real renderer on a frame like the run's (about a second).
+PartCost estimateFigures(const Experiment& e) {
     const FigureCount figures = countFigures(e);
-    double drawSeconds = 0.0, figureBytes = 0.0;
+    PartCost cost;
     if (figures.files() > 0) {
         try {
             const DrawCost draw = measureDrawCost(e);
-            drawSeconds = draw.seconds(figures);
-            figureBytes = draw.bytes(figures);
+            cost.seconds = draw.seconds(figures);
+            cost.bytes = draw.bytes(figures);
             std::printf("figures: %.0f frame(s) and panel(s), %.0f plot file(s), up to %d x %d px, %.3g megapixels in "
                         "all: drawing and writing them takes about %s, one at a time after the simulation, and about "
                         "%s of PNG (measured on %d x %d and %d x %d px test frames: %.3g ms per file + %.3g ns per pixel, "
                         "%.0f B per file + %.3g B per pixel)\n",
                         figures.frames, figures.plots, figures.largest.width, figures.largest.height,
-                        figures.pixels / 1e6, formatDuration(drawSeconds).c_str(), formatBytes(figureBytes).c_str(),
+                        figures.pixels / 1e6, formatDuration(cost.seconds).c_str(), formatBytes(cost.bytes).c_str(),
                         draw.small.width, draw.small.height, draw.large.width, draw.large.height,
                         1e3 * draw.secondsPerFile, 1e9 * draw.secondsPerPixel, draw.bytesPerFile, draw.bytesPerPixel);
         } catch (const std::exception& err) {
             // The renderer's own error comes again, and stops, when a run starts.
-            drawSeconds = kSlowestDraw.seconds(figures);
-            figureBytes = kSlowestDraw.bytes(figures);
+            cost.seconds = kSlowestDraw.seconds(figures);
+            cost.bytes = kSlowestDraw.bytes(figures);
             std::printf("figures: %.0f file(s), %.3g megapixels; not measured (%s): at most %s and %s\n",
-                        figures.files(), figures.pixels / 1e6, err.what(), formatDuration(drawSeconds).c_str(),
-                        formatBytes(figureBytes).c_str());
+                        figures.files(), figures.pixels / 1e6, err.what(), formatDuration(cost.seconds).c_str(),
+                        formatBytes(cost.bytes).c_str());
         }
     }
-    // Trajectories are written by the sample threads while they run; their
-    // writing is measured with the real writer (milliseconds).
+    return cost;
+}
+
+// Trajectories are written by the sample threads while they run; their
+// writing is measured with the real writer (milliseconds).
+PartCost estimateTrajectories(const Experiment& e) {
     const TrajectoryCount trajectories = countTrajectories(e);
-    double trajectorySeconds = 0.0, trajectoryBytes = 0.0;
+    PartCost cost;
     if (trajectories.files > 0) {
         const std::string format = trajectoryFormatName(e.outputs.trajectory->format);
         try {
-            const TrajectoryCost cost = measureTrajectoryCost(e);
-            trajectorySeconds = cost.seconds(trajectories);
-            trajectoryBytes = cost.bytes(trajectories);
+            const TrajectoryCost measured = measureTrajectoryCost(e);
+            cost.seconds = measured.seconds(trajectories);
+            cost.bytes = measured.bytes(trajectories);
             std::printf("trajectories: %.0f %s file(s), %.0f frame(s), %.3g disc-frames: writing them takes about %s "
                         "during the simulation and about %s of disk (measured with the writer: %.3g ns and %.1f B per "
                         "disc-frame, %.3g ms and %.0f B per file)\n",
                         trajectories.files, format.c_str(), trajectories.frames, trajectories.discFrames,
-                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str(),
-                        1e9 * cost.secondsPerDiscFrame, cost.bytesPerDiscFrame, 1e3 * cost.secondsPerFile,
-                        cost.bytesPerFile);
+                        formatDuration(cost.seconds).c_str(), formatBytes(cost.bytes).c_str(),
+                        1e9 * measured.secondsPerDiscFrame, measured.bytesPerDiscFrame, 1e3 * measured.secondsPerFile,
+                        measured.bytesPerFile);
         } catch (const std::exception& err) {
-            trajectorySeconds = kSlowestTrajectory.seconds(trajectories);
-            trajectoryBytes = kSlowestTrajectory.bytes(trajectories);
+            cost.seconds = kSlowestTrajectory.seconds(trajectories);
+            cost.bytes = kSlowestTrajectory.bytes(trajectories);
             std::printf("trajectories: %.0f %s file(s), %.3g disc-frames; not measured (%s): at most %s and %s\n",
                         trajectories.files, format.c_str(), trajectories.discFrames, err.what(),
-                        formatDuration(trajectorySeconds).c_str(), formatBytes(trajectoryBytes).c_str());
+                        formatDuration(cost.seconds).c_str(), formatBytes(cost.bytes).c_str());
         }
     }
+    return cost;
+}
+
+}  // namespace
+
+int checkCommand(const CheckCommandArgs& args) {
+    Experiment e;
+    double budget = 0.0;
+    try {
+        e = loadExperiment(args.experimentFile);
+        applyOverrides(e, {args.samples, args.duration});
+        validateOutputNames(e);
+        budget = budgetHours(args.budgetHours);
+    } catch (const InputError& err) {
+        std::fprintf(stderr, "error: %s\n", err.what());
+        return kExitBadInput;
+    }
+    std::printf("# %s: valid\n# resolved experiment:\n%s\n", e.sourcePath.c_str(), resolvedYaml(e).c_str());
+    const int labelWidth = printPoints(e);
+    const int jobs = defaultJobs(args.jobs);
+    const int workers = concurrentTasks(e, jobs);
+    const double measured = estimateSimulation(e, args, labelWidth, jobs, workers);
+    const PartCost figures = estimateFigures(e);
+    const PartCost trajectories = estimateTrajectories(e);
     const std::string outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;
-    const double diskNeeded = resultsBytes(e) + figureBytes + trajectoryBytes;
+    const double diskNeeded = resultsBytes(e) + figures.bytes + trajectories.bytes;
     const double diskFree = freeDiskBytes(outDir);
     std::printf("estimated disk: about %s (results and journal %s, figures %s, trajectories %s); free at %s: %s\n",
-                formatBytes(diskNeeded).c_str(), formatBytes(resultsBytes(e)).c_str(), formatBytes(figureBytes).c_str(),
-                formatBytes(trajectoryBytes).c_str(), outDir.c_str(),
+                formatBytes(diskNeeded).c_str(), formatBytes(resultsBytes(e)).c_str(), formatBytes(figures.bytes).c_str(),
+                formatBytes(trajectories.bytes).c_str(), outDir.c_str(),
                 diskFree > 0.0 ? formatBytes(diskFree).c_str() : "unknown");
 
     const MemoryEstimate m = estimateMemory(e, jobs);
@@ -151,7 +184,7 @@ int checkCommand(const CheckCommandArgs& args) {
                 formatBytes(m.bandBytes).c_str(), e.pointCount(), e.run.samples, e.run.band.snapshots,
                 m.frameCount, formatBytes(m.frameBytes).c_str(), formatBytes(m.imageBytes).c_str(),
                 available > 0.0 ? formatBytes(available).c_str() : "unknown");
-    const bool overTime = measured + drawSeconds + trajectorySeconds > budget * 3600.0;
+    const bool overTime = measured + figures.seconds + trajectories.seconds > budget * 3600.0;
     const bool overMemory = available > 0.0 && m.total() > available;
     const bool overDisk = diskFree > 0.0 && diskNeeded > diskFree;
     std::string exceeded;
@@ -159,7 +192,7 @@ int checkCommand(const CheckCommandArgs& args) {
                                      std::pair{overDisk, "disk"}})
         if (over) exceeded += std::string(exceeded.empty() ? "" : ", ") + what;
     std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS), simulation and figures %s: %s\n", budget,
-                formatDuration(measured + drawSeconds + trajectorySeconds).c_str(),
+                formatDuration(measured + figures.seconds + trajectories.seconds).c_str(),
                 exceeded.empty() ? "within; 'hopperlab run' will start it"
                                  : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
     return kExitDone;
