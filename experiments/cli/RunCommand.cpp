@@ -96,6 +96,54 @@ static void refuseOutputsInTheWay(const std::string& outDir, const Experiment& e
     }
 }
 
+// Everything a finished run writes, from one summary and one analysis:
+// the results file (complete under a temporary name, `partial`, before
+// any figure is drawn, and moved into place after them), the summary
+// table, the trajectories and figures (drawn into `staging`, then moved
+// into `outDir`), report.md and the lines naming each file. The journal
+// goes once the results file holds every sample. Throws on a failure, with
+// `partial` naming the complete results if they were written.
+static void writeRunOutputs(const Experiment& experiment, const ExperimentResult& result, const FrameCapture& capture,
+                            TrajectoryCapture& trajectories, SampleJournal* journal, const fs::path& staging,
+                            const std::string& outDir, const std::string& resultsPath, std::string& partial) {
+    const StoredResults stored = storedResultsOf(experiment, result);
+    const ResultsAnalysis analysis = analyzeResults(stored);
+    partial = writeResultsPartial(resultsPath, experiment, result, stored, analysis);
+    printSummaryTable(stdout, experiment, result);
+    const std::vector<std::string> trajectoryFiles = trajectories.finish();
+    std::vector<std::string> figures;
+    if (experiment.outputs.wantsFigures()) {
+        fs::create_directories(staging);
+        figures = writeSnapshotFigures(experiment, capture, staging.string());
+        if (!experiment.outputs.plots.empty())
+            for (const std::string& name : writePlots(stored, analysis, staging.string()))
+                figures.push_back(name);
+    }
+    if (fs::exists(staging)) {
+        moveFigures(staging, outDir);
+        fs::remove_all(staging);
+    }
+    commitResults(partial, resultsPath);
+    journal->remove();  // the results file now holds every sample
+    std::vector<std::string> outputs = figures;
+    outputs.insert(outputs.end(), trajectoryFiles.begin(), trajectoryFiles.end());
+    removeStaleFrames(outDir, outputs);
+    std::printf("results: %s\n", resultsPath.c_str());
+    // The headline numbers beside the results.
+    std::printf("report: %s\n",
+                (fs::path(outDir) / writeRunReport(stored, analysis, figures, outDir)).string().c_str());
+    for (const SteadinessCheck& c : analysis.steadiness)
+        if (c.drifts())
+            std::fprintf(stderr,
+                         "warning: %s: not steady: the flowrate of the window's second half differs from the "
+                         "first by %+.2f +- %.2f 1/s (%.2f against %.2f); a longer run.warmup may help\n",
+                         experiment.pointLabel(c.point).c_str(), c.difference, c.stderror, c.secondHalf,
+                         c.firstHalf);
+    for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
+    for (const std::string& name : trajectoryFiles)
+        std::printf("trajectory: %s\n", (fs::path(outDir) / name).string().c_str());
+}
+
 // The run itself. With `session` (MPI, several ranks) every rank loads the
 // experiment; rank 0 runs it as a single process would, with the other
 // ranks as remote workers (MpiRunner.h), and alone prints and writes.
@@ -145,11 +193,6 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     std::unique_ptr<OutputLock> lock;
     try {
         lock = prepareOutputFolder(outDir, "run");
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return stop(kExitBadInput);
-    }
-    try {
         refuseOutputsInTheWay(outDir, experiment);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
@@ -228,43 +271,8 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 #endif
             return kExitFailure;
         }
-        // One summary and one analysis serve the results file, the figures and the report.
-        const StoredResults stored = storedResultsOf(experiment, result);
-        const ResultsAnalysis analysis = analyzeResults(stored);
-        partial = writeResultsPartial(resultsPath, experiment, result, stored, analysis);
-        printSummaryTable(stdout, experiment, result);
-        const std::vector<std::string> trajectoryFiles = trajectories.finish();
-        std::vector<std::string> figures;
-        if (experiment.outputs.wantsFigures()) {
-            fs::create_directories(staging);
-            figures = writeSnapshotFigures(experiment, capture, staging.string());
-            if (!experiment.outputs.plots.empty())
-                for (const std::string& name : writePlots(stored, analysis, staging.string()))
-                    figures.push_back(name);
-        }
-        if (fs::exists(staging)) {
-            moveFigures(staging, outDir);
-            fs::remove_all(staging);
-        }
-        commitResults(partial, resultsPath);
-        journal->remove();  // the results file now holds every sample
-        std::vector<std::string> outputs = figures;
-        outputs.insert(outputs.end(), trajectoryFiles.begin(), trajectoryFiles.end());
-        removeStaleFrames(outDir, outputs);
-        std::printf("results: %s\n", resultsPath.c_str());
-        // The headline numbers beside the results.
-        std::printf("report: %s\n",
-                    (fs::path(outDir) / writeRunReport(stored, analysis, figures, outDir)).string().c_str());
-        for (const SteadinessCheck& c : analysis.steadiness)
-            if (c.drifts())
-                std::fprintf(stderr,
-                             "warning: %s: not steady: the flowrate of the window's second half differs from the "
-                             "first by %+.2f +- %.2f 1/s (%.2f against %.2f); a longer run.warmup may help\n",
-                             experiment.pointLabel(c.point).c_str(), c.difference, c.stderror, c.secondHalf,
-                             c.firstHalf);
-        for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
-        for (const std::string& name : trajectoryFiles)
-            std::printf("trajectory: %s\n", (fs::path(outDir) / name).string().c_str());
+        writeRunOutputs(experiment, result, capture, trajectories, journal.get(), staging, outDir, resultsPath,
+                        partial);
     } catch (const std::exception& e) {
         std::error_code ignored;
         fs::remove_all(staging, ignored);
