@@ -36,7 +36,8 @@
 #             experiments/study/published_comparison/ (markers
 #             "refresh:published_comparison" and ":samples"), and the
 #             published table beside each recorded reading (markers
-#             "refresh:published_comparison:published"). Measuring a
+#             "refresh:published_comparison:published", in README.md
+#             too, "Against the published study"). Measuring a
 #             part takes 36-48 min on 2 cores: see run.sh.
 #
 # Every other measured table of the docs names, beside its numbers, the
@@ -272,8 +273,9 @@ for part in "${parts[@]}"; do
       published_table "$root/experiments/study/published_comparison/record/angles/angles.csv" \
         "$root/experiments/study/published.yaml" > "$body"
       replace_block "$root/experiments/study/README.md" published_comparison:published "$body"
+      replace_block "$root/README.md" published_comparison:published "$body"
       rm -f "$body"
-      echo "refresh.sh: the side-by-side tables in experiments/study/README.md regenerated from published_comparison/record/" ;;
+      echo "refresh.sh: the side-by-side tables in experiments/study/README.md and the published table in README.md regenerated from published_comparison/record/" ;;
     default)
       need_bin
       run="$root/out/readme/default"
