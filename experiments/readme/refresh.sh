@@ -21,15 +21,16 @@
 #             smaller full factorials listed below whose parts are all
 #             finished in --out; this rewrites verdict_factorial/record/
 #             (tables and figures); then the tables between the
-#             "refresh:verdict..." markers from record/. Running the
-#             parts themselves takes hours: see run.sh.
+#             "refresh:verdict..." markers from record/, in README.md
+#             too ("What decides the verdict": the effects and the
+#             cells). Running the parts themselves takes hours: see run.sh.
 #   best      experiments/study/README.md, "The best reading at study
 #             fidelity". Seconds: experiments/study/best_reading/run.sh
 #             --summary over every recorded part (record/<part>/), which
 #             rewrites record/angles/, then the tables between the
-#             "refresh:best_reading" markers (from record/angles/angles.csv)
-#             and the "refresh:best_reading:samples" markers (from each
-#             part's confirmation_samples.csv). Measuring a part takes
+#             "refresh:best_reading" markers (from record/angles/angles.csv,
+#             in README.md too) and the "refresh:best_reading:samples"
+#             markers (from each part's confirmation_samples.csv). Measuring a part takes
 #             about 1 h 20 min on 2 cores: see run.sh.
 #   published experiments/study/README.md, "Side by side with the
 #             published table, at study fidelity". Seconds: the same for
@@ -265,7 +266,11 @@ for part in "${parts[@]}"; do
     best)
       need_bin
       study_folder_tables best_reading mu best_reading
-      echo "refresh.sh: the best reading's tables in experiments/study/README.md regenerated from best_reading/record/" ;;
+      body="$(mktemp)"
+      angles_table "$root/experiments/study/best_reading/record/angles/angles.csv" mu > "$body"
+      replace_block "$root/README.md" best_reading "$body"
+      rm -f "$body"
+      echo "refresh.sh: the best reading's tables in experiments/study/README.md and README.md regenerated from best_reading/record/" ;;
     published)
       need_bin
       study_folder_tables published_comparison walls published_comparison
@@ -328,6 +333,11 @@ for part in "${parts[@]}"; do
       body="$(mktemp)"
       { cell_table "$record/factorial.csv"; echo; effects_table "$record/factorial.md"; } > "$body"
       replace_block "$doc" verdict "$body"
+      # README, "What decides the verdict": the same effects, and the cells folded.
+      effects_table "$record/factorial.md" > "$body"
+      replace_block "$root/README.md" verdict:effects "$body"
+      cell_table "$record/factorial.csv" > "$body"
+      replace_block "$root/README.md" verdict:cells "$body"
       for md in "$record"/*/factorial.md; do
         name="$(basename "$(dirname "$md")")"
         if grep -qxF "<!-- refresh:verdict:$name -->" "$doc"; then
@@ -338,6 +348,6 @@ for part in "${parts[@]}"; do
         fi
       done
       rm -f "$body"
-      echo "refresh.sh: the verdict factorial's tables in experiments/study/README.md regenerated from record/" ;;
+      echo "refresh.sh: the verdict factorial's tables in experiments/study/README.md and README.md regenerated from record/" ;;
   esac
 done
