@@ -106,6 +106,11 @@ target_compile_definitions(hardening_tests PRIVATE
 add_dependencies(hardening_tests hopperlab)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The tables README.md and experiments/study/README.md quote from the study
+# records are those experiments/readme/refresh.sh writes from them.
+add_test(NAME Docs.QuotedTablesMatchTheRecords
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/QuotedTables.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hopperlab>)
+
 # The layers of experiments/ link only downward (tests/layering/CheckLayers.cmake),
 # and the check refuses a tree whose runner includes a figure header, a bare
 # name and HDF5, and whose command includes a results header that carries HDF5.
