@@ -234,6 +234,21 @@ void writeTrajectories(std::ostream& md, const Experiment& e, const std::string&
     for (const auto& [file, label] : found) md << "- [" << label << "](" << file << ")\n";
 }
 
+// What the run cost, from results.h5 (nothing for files without timing):
+// the wall time of the command that completed it, and the samples' own time.
+void writeCost(std::ostringstream& md, const StoredResults& r) {
+    double sampleSeconds = 0.0;
+    std::size_t timed = 0;
+    for (double s : r.sampleWallSeconds)
+        if (std::isfinite(s)) sampleSeconds += s, ++timed;
+    if (!std::isfinite(r.wallSeconds) || timed == 0) return;
+    md << "\n## Cost\n\n"
+       << format("%.1f s of wall time on %d thread(s), the command that completed results.h5 (a resumed run counts "
+                 "only its own part); %.1f s of sample time on one thread in all, %.2f s per %g s sample (warm-up "
+                 "included).\n",
+                 r.wallSeconds, r.jobs, sampleSeconds, sampleSeconds / double(timed), r.experiment.run.duration);
+}
+
 }  // namespace
 
 std::string writeRunReport(const StoredResults& r, const std::vector<std::string>& figures, const std::string& outDir) {
@@ -265,6 +280,7 @@ std::string writeRunReport(const StoredResults& r, const ResultsAnalysis& a, con
     writeCriticalDensity(md, a.velocityDensity);
     writeFigures(md, e, figures, outDir);
     writeTrajectories(md, e, outDir);
+    writeCost(md, r);
     md << "\n## Flowrate per point\n\n| point | A/d | Q (1/s) | J = rho V W (1/s) | rho (1/m^2) | V (m/s) |\n"
           "|---|---|---|---|---|---|\n";
     for (int k = 0; k < r.points; ++k) {

@@ -71,6 +71,15 @@ std::vector<T> readOptionalIntegers(hid_t file, const std::string& path, const s
     return v;
 }
 
+// A number attribute, or `missing` when the file has none of that name.
+double readOptionalNumberAttribute(hid_t object, const char* name, double missing) {
+    if (H5Aexists(object, name) <= 0) return missing;
+    Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
+    double value = missing;
+    check(H5Aread(attr.id, H5T_NATIVE_DOUBLE, &value), name);
+    return value;
+}
+
 std::string readStringAttribute(hid_t object, const char* name, const std::string& fileName) {
     if (H5Aexists(object, name) <= 0) throw std::runtime_error(fileName + ": missing attribute " + name);
     Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, name);
@@ -134,6 +143,10 @@ StoredResults readResults(const std::string& path) {
     if (H5Lexists(file.id, "/snapshot", H5P_DEFAULT) > 0)
         r.snapshotTimes = readDoubles(file.id, "/snapshot", path, r.snapshots);
     r.refillsAtSnapshot = readOptionalIntegers<long long>(file.id, "/samples/refills", path, PSK, H5T_NATIVE_LLONG);
+    r.wallSeconds = readOptionalNumberAttribute(file.id, "wall_seconds", NAN);
+    r.jobs = int(readOptionalNumberAttribute(file.id, "jobs", 0.0));
+    if (H5Lexists(file.id, "/timing", H5P_DEFAULT) > 0 && H5Lexists(file.id, "/timing/wall_seconds", H5P_DEFAULT) > 0)
+        r.sampleWallSeconds = readDoubles(file.id, "/timing/wall_seconds", path, PS);
     return r;
 }
 

@@ -29,6 +29,9 @@ StoredResults storedResultsOf(const Experiment& e, const ExperimentResult& r) {
     stored.bandDensity.assign(P * S * K, NAN);
     stored.bandVelocity.assign(P * S * K, NAN);
     stored.refillsAtSnapshot.assign(P * S * K, -1);
+    stored.wallSeconds = r.wallSeconds;
+    stored.jobs = r.jobs;
+    stored.sampleWallSeconds.assign(P * S, NAN);
     for (std::size_t k = 0; k < P; ++k) {
         const PointResult& p = r.points[k];
         const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
@@ -46,6 +49,7 @@ StoredResults storedResultsOf(const Experiment& e, const ExperimentResult& r) {
             stored.failed[at] = sr.failed ? 1 : 0;
             stored.failure[at] = sr.failure;
             stored.seeds[at] = e.seedOf(int(k), int(j));
+            stored.sampleWallSeconds[at] = sr.wallSeconds;
             if (sr.failed) continue;
             stored.flowrateSamples[at] = sr.flowrate;
             for (std::size_t b = 0; b < K && b < sr.bandDensity.size(); ++b) {

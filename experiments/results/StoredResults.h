@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ struct StoredResults {
     // [P * S * K]: the discharge curve N(t) at the band snapshots, -1 where
     // missing; empty in files older than /samples/refills.
     std::vector<long long> refillsAtSnapshot;
+    // What the run cost: the wall time of the command that completed the
+    // file (a resumed run counts only its own part) on `jobs` threads, and
+    // each sample's own wall time on one thread ([P * S], s). NaN, 0 and
+    // empty in files that do not hold them.
+    double wallSeconds = NAN;
+    int jobs = 0;
+    std::vector<double> sampleWallSeconds;
     double neckWidth(int point) const { return experiment.sceneAt(point).hopper.neckWidth; }
 };
 

@@ -19,8 +19,9 @@
 #   3. the confirmation run, OUT/<part>/confirm/results.h5;
 #   4. `hopperlab factorial` again, with the confirmation: the gains G_D and
 #      G_H from the fresh seeds, each +- its combined standard error;
-#   5. the record DIR/record/<part>/: the scan's report.md and figures (as
-#      the part's file draws them now), points.csv (`hopperlab export
+#   5. the record DIR/record/<part>/: the scan's report.md (with its cost)
+#      and figures (as the part's file draws them now), the confirmation's
+#      report as confirmation_report.md, points.csv (`hopperlab export
 #      --per-point`: every point's A, A/d, Q +- its standard error),
 #      samples.csv and confirmation_samples.csv (`hopperlab export`: every
 #      sample's flowrate, of the scan and of the confirmation),
@@ -110,6 +111,9 @@ for part in "${parts[@]}"; do
   "$bin" export results.h5 --per-point --out points.csv
   "$bin" export results.h5 --out samples.csv
   "$bin" export confirm/results.h5 --out confirmation_samples.csv
+  # The confirmation's report (its flowrates and cost), as this build writes it.
+  "$bin" plot confirm/results.h5 >/dev/null
+  cp confirm/report.md "$record/confirmation_report.md"
   cp report.md points.csv samples.csv confirmation_samples.csv ./*.png factorial/factorial.md factorial/factorial.csv "$record/"
   cd - >/dev/null
 done

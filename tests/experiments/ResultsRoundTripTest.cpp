@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim/Hopper.h"
 #include "sim/Random.h"
 #include "experiment/ExperimentLoader.h"
+#include "figures/RunReport.h"
 #include "results/ResultsFile.h"
 #include "results/Statistics.h"
 #include "sim/TimeStep.h"
@@ -143,8 +147,40 @@ TEST(ResultsRoundTrip, TheFileReadBackIsTheRunsInMemoryResultsBitForBit) {
     EXPECT_EQ(file.failure, memory.failure);
     EXPECT_EQ(file.seeds, memory.seeds);
     EXPECT_EQ(file.refillsAtSnapshot, memory.refillsAtSnapshot);
+    // The cost report.md shows: the made-up run's 12.5 s on 2 threads, and each sample's own time.
+    EXPECT_EQ(file.wallSeconds, 12.5);
+    EXPECT_EQ(memory.wallSeconds, 12.5);
+    EXPECT_EQ(file.jobs, 2);
+    EXPECT_EQ(memory.jobs, 2);
+    expectSameDoubles(file.sampleWallSeconds, memory.sampleWallSeconds, "sampleWallSeconds");
+    ASSERT_EQ(memory.sampleWallSeconds.size(), std::size_t(kP * kS));
+    EXPECT_EQ(memory.sampleWallSeconds[1], 2.0);
     // Failed samples and a NaN band velocity are in the made-up data, so the NaN paths are compared too.
     EXPECT_NE(std::count(memory.failed.begin(), memory.failed.end(), 1), 0);
+}
+
+// report.md shows what the run cost, as results.h5 holds it: the wall time
+// on its threads and the samples' own time (1 + j s for sample j here).
+TEST(ResultsRoundTrip, TheReportShowsWhatTheRunCost) {
+    const fs::path dir = fs::temp_directory_path() / ("hopperlab-cost-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const Experiment e = testing::tinyExperiment();
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, e, madeUpResult(e));
+    writeRunReport(readResults(path), {}, dir.string());
+    std::ifstream in(dir / "report.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    fs::remove_all(dir);
+    double sampleSeconds = 0.0;
+    for (int j = 0; j < kS; ++j) sampleSeconds += kP * (1.0 + j);
+    char expected[200];
+    std::snprintf(expected, sizeof expected, "12.5 s of wall time on 2 thread(s)");
+    EXPECT_NE(text.str().find("## Cost"), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find(expected), std::string::npos) << text.str();
+    std::snprintf(expected, sizeof expected, "%.1f s of sample time on one thread in all, %.2f s per %g s sample",
+                  sampleSeconds, sampleSeconds / (kP * kS), e.run.duration);
+    EXPECT_NE(text.str().find(expected), std::string::npos) << text.str();
 }
 
 // J = <rho> <V> W: the product of the time (and sample) averages, rho over
