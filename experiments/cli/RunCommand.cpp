@@ -104,7 +104,7 @@ static void refuseOutputsInTheWay(const std::string& outDir, const Experiment& e
 // goes once the results file holds every sample. Throws on a failure, with
 // `partial` naming the complete results if they were written.
 static void writeRunOutputs(const Experiment& experiment, const ExperimentResult& result, const FrameCapture& capture,
-                            TrajectoryCapture& trajectories, SampleJournal* journal, const fs::path& staging,
+                            TrajectoryCapture& trajectories, SampleJournal& journal, const fs::path& staging,
                             const std::string& outDir, const std::string& resultsPath, std::string& partial) {
     const StoredResults stored = storedResultsOf(experiment, result);
     const ResultsAnalysis analysis = analyzeResults(stored);
@@ -124,7 +124,7 @@ static void writeRunOutputs(const Experiment& experiment, const ExperimentResult
         fs::remove_all(staging);
     }
     commitResults(partial, resultsPath);
-    journal->remove();  // the results file now holds every sample
+    journal.remove();  // the results file now holds every sample
     std::vector<std::string> outputs = figures;
     outputs.insert(outputs.end(), trajectoryFiles.begin(), trajectoryFiles.end());
     removeStaleFrames(outDir, outputs);
@@ -271,7 +271,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 #endif
             return kExitFailure;
         }
-        writeRunOutputs(experiment, result, capture, trajectories, journal.get(), staging, outDir, resultsPath,
+        writeRunOutputs(experiment, result, capture, trajectories, *journal, staging, outDir, resultsPath,
                         partial);
     } catch (const std::exception& e) {
         std::error_code ignored;

@@ -15,16 +15,19 @@ namespace {
 
 // The shortest decimal that reads back as the same double: 1.6, not
 // yaml-cpp's 1.6000000000000001, and exact where a fixed precision would
-// round (0.1 + 0.2 stays 0.30000000000000004). yaml-cpp still writes the
-// infinities and NaN in YAML's own words (.inf, .nan).
+// round (0.1 + 0.2 stays 0.30000000000000004). An exponent gets a decimal
+// point before it (1.0e+08, not 1e+08), which YAML 1.1 readers such as
+// PyYAML need to read a float. yaml-cpp still writes the infinities and
+// NaN in YAML's own words (.inf, .nan).
 struct Number {
     double v;
 };
 YAML::Emitter& operator<<(YAML::Emitter& out, Number n) {
     if (!std::isfinite(n.v)) return out << n.v;
     char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, n.v).ptr;
-    return out << std::string(text, end);
+    std::string s(text, std::to_chars(text, text + sizeof text, n.v).ptr);
+    if (const auto e = s.find('e'); e != std::string::npos && s.find('.') == std::string::npos) s.insert(e, ".0");
+    return out << s;
 }
 
 YAML::Emitter& numbers(YAML::Emitter& out, const std::vector<double>& values) {

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "experiment/SceneParameters.h"
-#include "results/NumberText.h"
 
 namespace hopperlab {
 

@@ -9,7 +9,6 @@
 #include "experiment/SceneParameters.h"
 #include "results/OptimizeResult.h"
 #include "sim/Sample.h"
-#include "results/NumberText.h"
 
 namespace hopperlab {
 

@@ -177,9 +177,12 @@ TEST(Loader, ResolvedYamlWritesTheShortestExactNumbers) {
     EXPECT_NE(yaml.find("values: [none, 1.6, 2.3, 0.30000000000000004]"), std::string::npos) << yaml;
     EXPECT_NE(yaml.find("angle: 30.000000000000004\n"), std::string::npos) << yaml;
     EXPECT_NE(yaml.find("half_height: 0.05\n"), std::string::npos) << yaml;
+    // An exponent keeps a decimal point, as YAML 1.1 readers need.
+    EXPECT_NE(yaml.find("kn: 1.0e+08\n"), std::string::npos) << yaml;
     const Experiment b = parseExperiment(yaml, "b.yaml");
     EXPECT_EQ(b.scene.hopper.angleDeg, a.scene.hopper.angleDeg);
     EXPECT_EQ(b.run.band.halfHeight, 0.05);
+    EXPECT_EQ(b.scene.contact.kn, a.scene.contact.kn);
     ASSERT_EQ(b.pointCount(), 4);
     for (int k = 0; k < 4; ++k) EXPECT_EQ(b.pointLabel(k), a.pointLabel(k));
     EXPECT_EQ(resolvedYaml(b), yaml);
