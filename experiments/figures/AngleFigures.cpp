@@ -22,11 +22,9 @@ std::vector<AngleReading> angleReadings(const std::vector<AnglePart>& parts) {
     for (AngleReading& r : readings) {
         const std::vector<double>& values = r.parts.front()->cell.values;
         for (std::size_t f = 0; f < values.size(); ++f) {
-            bool differs = false;
-            for (const AngleReading& other : readings) {
-                const double v = other.parts.front()->cell.values[f];
-                differs = differs || !((std::isnan(v) && std::isnan(values[f])) || v == values[f]);
-            }
+            const bool differs = std::any_of(readings.begin(), readings.end(), [&](const AngleReading& other) {
+                return !sameFactorValue(other.parts.front()->cell.values[f], values[f]);
+            });
             if (differs) r.name += (r.name.empty() ? "" : ", ") + factorSetting(int(f), values[f]);
         }
     }

@@ -8,7 +8,8 @@
 namespace hopperlab {
 
 // What `hopperlab angles` writes into its folder from the parts (sorted by
-// reading, then angle), written whole or not at all:
+// reading, then angle), each file written whole or not at all (one at a
+// time: a failure leaves the files before it replaced, the rest as they were):
 // - angles.md: per reading and angle, the open hopper, the best D and the
 //   best H with A/d there and the fresh-seed flowrates, the gains G_D and
 //   G_H +- their combined standard errors and whether the obstacle raises

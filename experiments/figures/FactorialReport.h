@@ -23,7 +23,8 @@ std::string factorialCellTable(const std::vector<GainCell>& cells);
 // factorial.md (the cell table; once every cell is confirmed, the main
 // effects and two-factor interactions on the open flowrate and the gains,
 // with gain_effects.png and gain_interaction.png) and factorial.csv (every
-// cell measured, inside the fraction or not), written whole or not at all.
+// cell measured, inside the fraction or not), each file written whole or
+// not at all, one at a time.
 // Returns "" when the effects were estimated, else why not ("effects not
 // estimated yet: ..."). Throws std::runtime_error when a file cannot be written.
 std::string writeFactorialReport(const FactorialReportInput& input, const std::string& outDir);

@@ -31,12 +31,12 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
             if (p.samples[k].failed)
                 std::fprintf(out, "  sample %zu failed: %s\n", k, p.samples[k].failure.c_str());
     }
-    double cpu = 0.0;
+    std::vector<double> sampleSeconds;
     for (const PointResult& p : r.points)
-        for (const SampleResult& s : p.samples) cpu += s.wallSeconds;
+        for (const SampleResult& s : p.samples) sampleSeconds.push_back(s.wallSeconds);
+    const SampleTime t = sampleTime(sampleSeconds);
     std::fprintf(out, "cost: %.1f s wall on %d thread(s), %.1f s of sample time (%.2f s per %g s sample)\n",
-                 r.wallSeconds, r.jobs, cpu, cpu / std::max<std::size_t>(1, r.points.size() * e.run.samples),
-                 e.run.duration);
+                 r.wallSeconds, r.jobs, t.seconds, t.perSample(), e.run.duration);
     // How many samples a tighter error bar would take (error ~ 1/sqrt(samples)).
     if (worstError > 0.0) {
         for (double target : {1.0, 0.5}) {
@@ -45,8 +45,7 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
             for (const PointResult& p : r.points)
                 needed = std::max(needed, samplesForError(summarize(p.samples, p.scene.hopper.neckWidth).flowrate, target));
             std::fprintf(out, "for a standard error of %.1f/s at every point: ~%d samples per point (~%.0f s of sample time)\n",
-                         target, needed, needed * double(r.points.size()) * cpu /
-                                             std::max<std::size_t>(1, r.points.size() * e.run.samples));
+                         target, needed, needed * double(r.points.size()) * t.perSample());
         }
     }
 }

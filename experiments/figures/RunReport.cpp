@@ -237,16 +237,13 @@ void writeTrajectories(std::ostream& md, const Experiment& e, const std::string&
 // What the run cost, from results.h5 (nothing for files without timing):
 // the wall time of the command that completed it, and the samples' own time.
 void writeCost(std::ostringstream& md, const StoredResults& r) {
-    double sampleSeconds = 0.0;
-    std::size_t timed = 0;
-    for (double s : r.sampleWallSeconds)
-        if (std::isfinite(s)) sampleSeconds += s, ++timed;
-    if (!std::isfinite(r.wallSeconds) || timed == 0) return;
+    const SampleTime t = sampleTime(r.sampleWallSeconds);
+    if (!std::isfinite(r.wallSeconds) || t.timed == 0) return;
     md << "\n## Cost\n\n"
        << format("%.1f s of wall time on %d thread(s), the command that completed results.h5 (a resumed run counts "
                  "only its own part); %.1f s of sample time on one thread in all, %.2f s per %g s sample (warm-up "
                  "included).\n",
-                 r.wallSeconds, r.jobs, sampleSeconds, sampleSeconds / double(timed), r.experiment.run.duration);
+                 r.wallSeconds, r.jobs, t.seconds, t.perSample(), r.experiment.run.duration);
 }
 
 }  // namespace

@@ -9,13 +9,6 @@ namespace hopperlab {
 
 namespace {
 
-// NaN (wall friction "same") equals NaN.
-bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
-               return (std::isnan(x) && std::isnan(y)) || x == y;
-           });
-}
-
 std::string number(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", v);
@@ -53,7 +46,7 @@ AnglePart anglePart(const Experiment& e, const std::vector<PointRow>& points, co
             throw std::invalid_argument(file + ": varies the hopper angle; a part holds one angle");
         const std::vector<double> here = factorValues(scene);
         for (std::size_t f = 0; f < here.size(); ++f)
-            if (!sameValues({here[f]}, {values[f]}))
+            if (!sameFactorValue(here[f], values[f]))
                 throw std::invalid_argument(file + ": varies " + verdictFactors()[f] + "; a part holds one reading");
         const ScanPoint p{0.0, row.apertureOverD, row.flowrate, row.flowrateError};
         switch (scanRole(e, k)) {
@@ -83,7 +76,7 @@ AnglePart anglePart(const Experiment& e, const std::vector<PointRow>& points, co
         throw std::invalid_argument(cellsPath + ": holds " + std::to_string(cells.size()) +
                                     " cell(s); a part's table holds its one cell");
     part.cell = cells.front();
-    if (!sameValues(part.cell.values, values))
+    if (!sameFactorValues(part.cell.values, values))
         throw std::invalid_argument(cellsPath + ": its cell is " + part.cell.label + ", but " + file + " is " +
                                     part.reading + ": not its record");
     if (!part.cell.confirmed)

@@ -60,4 +60,11 @@ int samplesForError(const MeanError& m, double target) {
     return int(std::ceil(m.count * ratio * ratio));
 }
 
+SampleTime sampleTime(const std::vector<double>& wallSeconds) {
+    SampleTime t;
+    for (double s : wallSeconds)
+        if (std::isfinite(s)) t.seconds += s, ++t.timed;
+    return t;
+}
+
 }  // namespace hopperlab

@@ -24,6 +24,15 @@ struct PointSummary {
 };
 PointSummary summarize(const std::vector<SampleResult>& samples, double neckWidth);
 
+// What the samples cost on one thread each (warm-up included), over the
+// samples that were timed: a NaN is a sample read back without timing.
+struct SampleTime {
+    double seconds = 0.0;
+    int timed = 0;
+    double perSample() const { return timed ? seconds / timed : 0.0; }
+};
+SampleTime sampleTime(const std::vector<double>& wallSeconds);
+
 // Samples needed for a standard error `target`, from the scatter seen so far
 // (the error falls as 1/sqrt(samples)).
 int samplesForError(const MeanError& m, double target);

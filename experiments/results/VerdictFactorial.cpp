@@ -42,10 +42,15 @@ std::string effectName(const Effect& e) {
     return s;
 }
 
+bool sameFactorValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+bool sameFactorValues(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), sameFactorValue);
+}
+
 namespace {
 
 // NaN (wall friction "same") is one value, below every number.
-bool sameValue(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool lessValue(double a, double b) { return std::isnan(b) ? false : std::isnan(a) || a < b; }
 
 }  // namespace
@@ -76,9 +81,7 @@ std::string cellSlug(const std::vector<double>& values) {
 
 namespace {
 
-bool sameCell(const GainCell& a, const std::vector<double>& values) {
-    return std::equal(a.values.begin(), a.values.end(), values.begin(), sameValue);
-}
+bool sameCell(const GainCell& a, const std::vector<double>& values) { return sameFactorValues(a.values, values); }
 
 // Levels: each factor takes two values over the cells, the lower is -1; a
 // factor with one value (or more than two) gets 0 everywhere, and
@@ -88,14 +91,14 @@ void assignLevels(std::vector<GainCell>& cells) {
     for (std::size_t f = 0; f < verdictFactors().size(); ++f) {
         std::vector<double> distinct;
         for (const GainCell& c : cells)
-            if (std::none_of(distinct.begin(), distinct.end(), [&](double v) { return sameValue(v, c.values[f]); }))
+            if (std::none_of(distinct.begin(), distinct.end(), [&](double v) { return sameFactorValue(v, c.values[f]); }))
                 distinct.push_back(c.values[f]);
         if (distinct.size() != 2) {
             for (GainCell& c : cells) c.levels.push_back(0);
             continue;
         }
         const double low = lessValue(distinct[0], distinct[1]) ? distinct[0] : distinct[1];
-        for (GainCell& c : cells) c.levels.push_back(sameValue(c.values[f], low) ? -1 : 1);
+        for (GainCell& c : cells) c.levels.push_back(sameFactorValue(c.values[f], low) ? -1 : 1);
     }
 }
 
@@ -115,9 +118,7 @@ std::vector<std::pair<std::vector<double>, Scan>> scansOf(const StoredResults& r
     std::vector<std::pair<std::vector<double>, Scan>> out;
     for (int k = 0; k < r.points; ++k) {
         const std::vector<double> v = factorValues(r.experiment.sceneAt(k));
-        auto it = std::find_if(out.begin(), out.end(), [&](const auto& c) {
-            return std::equal(c.first.begin(), c.first.end(), v.begin(), sameValue);
-        });
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& c) { return sameFactorValues(c.first, v); });
         if (it == out.end()) it = out.insert(out.end(), {v, Scan{}});
         switch (scanRole(r.experiment, k)) {
             case ScanRole::Open: it->second.open = k; break;

@@ -53,6 +53,11 @@ struct GainCell {
 // wall friction "same").
 std::vector<double> factorValues(const SceneDef& scene);
 
+// Whether two factor values are the same setting: NaN (wall friction
+// "same") is one value and equals itself.
+bool sameFactorValue(double a, double b);
+bool sameFactorValues(const std::vector<double>& a, const std::vector<double>& b);
+
 // The role of a point in a scan or a confirmation: no obstacle, on the D
 // scan (a point of the obstacle.diameter axis or union member), on the H
 // scan, or neither.

@@ -52,5 +52,15 @@ TEST(Statistics, StandardErrorIsSigmaOverRootS) {
     EXPECT_EQ(samplesForError(m, m.stderror / 2.0), 16);
 }
 
+// A sample read back without timing (NaN) counts in neither the total nor
+// the per-sample time.
+TEST(Statistics, SampleTimeSkipsUntimedSamples) {
+    const SampleTime t = sampleTime({2.0, NAN, 4.0});
+    EXPECT_EQ(t.timed, 2);
+    EXPECT_DOUBLE_EQ(t.seconds, 6.0);
+    EXPECT_DOUBLE_EQ(t.perSample(), 3.0);
+    EXPECT_DOUBLE_EQ(sampleTime({NAN}).perSample(), 0.0);
+}
+
 }  // namespace
 }  // namespace hopperlab
