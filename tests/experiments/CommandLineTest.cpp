@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -30,17 +31,12 @@ Outcome hopperlab(const std::string& args) {
 
 class CommandLine : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-cli-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
     std::string write(const std::string& name, const std::string& text) {
         const fs::path p = dir / name;
         std::ofstream(p) << text;
         return p.string();
     }
-    fs::path dir;
+    testing::ScratchFolder dir{"cli"};
 };
 
 TEST_F(CommandLine, EveryCommandHasHelp) {

@@ -13,6 +13,7 @@
 #include "results/ResultsFile.h"
 #include "Launch.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 // `hopperlab export`: the CSV against values made up by hand
 // (MadeUpResults.h), through a real results file, and the command's errors.
@@ -72,13 +73,10 @@ bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)
 class Export : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-export-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         results = (dir / "results.h5").string();
         writeResults(results, tinyExperiment(), madeUpResult(tinyExperiment()));
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"export"};
     std::string results;
 };
 

@@ -10,6 +10,7 @@
 #include "figures/Figures.h"
 #include "figures/ReferenceFlowrates.h"
 #include "GoldenImage.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -70,8 +71,7 @@ outputs:
 }
 
 TEST(Figures, EveryPlotTypeMatchesItsGolden) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-figures-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("figures");
     const std::vector<std::string> written = writePlots(syntheticResults(), dir.string());
     const std::vector<std::string> expected = {
         "flowrate_vs_obstacle_diameter.png", "flowrate_vs_aperture.png",
@@ -85,7 +85,6 @@ TEST(Figures, EveryPlotTypeMatchesItsGolden) {
         ASSERT_TRUE(api.readPng((dir / name).string(), &image, &error)) << error;
         EXPECT_TRUE(render::testing::matchesGolden(api, "experiment_" + name.substr(0, name.size() - 4), image));
     }
-    fs::remove_all(dir);
 }
 
 // theta x (D at H = 3 m | H at D = 2 m) with made-up samples: a flowrate
@@ -139,8 +138,7 @@ outputs:
 }
 
 TEST(Figures, TheOptimumAgainstTheAngleMatchesItsGoldens) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-optimum-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("optimum");
     const StoredResults r = syntheticUnionResults();
     const ResultsAnalysis a = analyzeResults(r);
     // Over D and over H at each of the three angles.
@@ -170,7 +168,6 @@ TEST(Figures, TheOptimumAgainstTheAngleMatchesItsGoldens) {
         ASSERT_TRUE(api.readPng((dir / name).string(), &image, &error)) << error;
         EXPECT_TRUE(render::testing::matchesGolden(api, "experiment_" + name.substr(0, name.size() - 4), image));
     }
-    fs::remove_all(dir);
 }
 
 TEST(Figures, CurvesAlongAUnionMemberTakeOnlyItsPointsAndTheNoObstacleLine) {

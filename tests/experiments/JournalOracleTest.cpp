@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "execution/SampleJournal.h"
+#include "ScratchFolder.h"
 
 // The journal checked against literal values, field by field, and its
 // layout against the documented one (SampleJournal.h), so that a field the
@@ -32,8 +33,7 @@ SampleResult literalSample() {
 }
 
 TEST(JournalOracle, RestoredSampleHasEveryLiteralField) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-journal-oracle-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("journal-oracle");
     const std::string path = (dir / "j").string();
     {
         SampleJournal j(path, "experiment A", false);
@@ -101,7 +101,6 @@ TEST(JournalOracle, RestoredSampleHasEveryLiteralField) {
     EXPECT_TRUE(f.bandDensity.empty());
     EXPECT_TRUE(f.refillsAtSecond.empty());
     EXPECT_FALSE(j.restore(7, 3, s));
-    fs::remove_all(dir);
 }
 
 // A record of hopperlab 0.15 (no discharge curve after dt) still restores,

@@ -7,6 +7,7 @@
 #include "execution/Runner.h"
 #include "execution/SampleJournal.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -16,12 +17,9 @@ namespace fs = std::filesystem;
 class Journal : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-journal-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         path = (dir / "results.h5.journal").string();
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"journal"};
     std::string path;
 };
 

@@ -3,19 +3,12 @@
 #include <string>
 
 #include "experiment/ExperimentLoader.h"
+#include "LoadError.h"
 
 namespace hopperlab {
 namespace {
 
-// The error text for `yaml`, or "" when it loads.
-std::string errorOf(const std::string& yaml) {
-    try {
-        parseExperiment(yaml, "bad.yaml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
 
 TEST(Loader, MinimalFileGivesTheDefaultsWithoutObstacle) {
     const Experiment e = parseExperiment("name: x\n", "x.yaml");

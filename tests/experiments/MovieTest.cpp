@@ -10,6 +10,7 @@
 
 #include "figures/AnimatedPng.h"
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 // `hopperlab movie`: a real snapshot series as an animated PNG, checked
 // chunk by chunk against the PNG and APNG specifications (CRCs by zlib,
@@ -46,8 +47,6 @@ std::vector<Chunk> chunks(const std::string& png) {
 class Movie : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-movie-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         std::ofstream(dir / "film.yaml") << R"(
 name: film
 scene:
@@ -61,8 +60,7 @@ outputs:
         for (const auto& e : fs::directory_iterator(dir / "run" / "snapshots")) frames.push_back(e.path());
         std::sort(frames.begin(), frames.end());
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"movie"};
     std::vector<fs::path> frames;
 };
 

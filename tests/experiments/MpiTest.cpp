@@ -24,6 +24,7 @@
 #include "sim/Random.h"
 #include "execution/SampleJournal.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -259,13 +260,8 @@ protected:
         GTEST_SKIP() << "hopperlab was built without MPI (CMake found no MPI; install libopenmpi-dev)";
 #endif
         if (mpiexec().empty()) GTEST_SKIP() << "mpirun is missing (install openmpi-bin)";
-        dir = fs::temp_directory_path() / ("hopperlab-mpi-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         yaml = (dir / "tiny.yaml").string();
         std::ofstream(yaml) << testing::kTinyExperimentYaml;
-    }
-    void TearDown() override {
-        if (!dir.empty()) fs::remove_all(dir);
     }
     std::vector<std::string> runArgs(const std::string& out) const {
         return {"run", yaml, "--quiet", "--jobs", "1", "--out", (dir / out).string()};
@@ -286,7 +282,7 @@ protected:
         }
         for (const auto& [key, value] : y) EXPECT_TRUE(x.count(key)) << key << " only in " << b;
     }
-    fs::path dir;
+    testing::ScratchFolder dir{"mpi"};
     std::string yaml;
 };
 

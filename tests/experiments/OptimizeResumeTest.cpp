@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -98,19 +99,16 @@ void keepRecords(const fs::path& journal, int keep) {
 class OptimizeResume : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-optimize-resume-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         tiny = (dir / "tiny.yaml").string();
         std::ofstream(tiny) << testing::kTinyExperimentYaml;
     }
-    void TearDown() override { fs::remove_all(dir); }
     std::vector<std::string> search(const fs::path& out, std::vector<std::string> more = {}) const {
         std::vector<std::string> v = {"optimize", tiny, "--budget", "12", "--samples-per-point", "2", "--duration",
                                       "2",        "--jobs", "1",  "--quiet", "--out", out.string()};
         v.insert(v.end(), more.begin(), more.end());
         return v;
     }
-    fs::path dir;
+    testing::ScratchFolder dir{"optimize-resume"};
     std::string tiny;
 };
 

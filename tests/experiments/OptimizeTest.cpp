@@ -15,6 +15,7 @@
 #include "studies/Optimize.h"
 #include "sim/Random.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -253,13 +254,10 @@ std::vector<double> readDoubles(const fs::path& file, const char* dataset) {
 class OptimizeCommand : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-optimize-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         tiny = (dir / "tiny.yaml").string();
         std::ofstream(tiny) << testing::kTinyExperimentYaml;
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"optimize"};
     std::string tiny;
 };
 

@@ -12,6 +12,7 @@
 #include "sim/Random.h"
 #include "Launch.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 // Provenance in results.h5 and the one-sample rerun `run FILE --point P
 // --sample S` (experiments/README.md, "Results file").
@@ -63,14 +64,10 @@ std::string attribute(const fs::path& file, const char* name) {
 class Replay : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-provenance-" + std::to_string(::getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         yaml = (dir / "tiny.yaml").string();
         std::ofstream(yaml) << testing::kTinyExperimentYaml;
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"provenance"};
     std::string yaml;
 };
 

@@ -10,6 +10,7 @@
 #include "figures/RunReport.h"
 #include "results/Statistics.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -43,13 +44,10 @@ double readAttribute(hid_t file, const char* name) {
 class ResultsFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-results-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         experiment = testing::tinyExperiment();
         result = runExperiment(experiment, {.jobs = 2, .progress = false});
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"results"};
     Experiment experiment;
     ExperimentResult result;
 };
@@ -142,8 +140,6 @@ sweep:
 class AnalysisFileTest : public ResultsFileTest {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-analysis-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         experiment = parseExperiment(kTinyUnionYaml, "tiny-union.yaml");
         result = runExperiment(experiment, {.jobs = 2, .progress = false});
     }

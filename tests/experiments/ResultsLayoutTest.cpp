@@ -10,6 +10,7 @@
 #include "MadeUpResults.h"
 #include "results/ResultsFile.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 // results.h5 as netCDF-4 / xarray readers need it (experiments/README.md, "Results file"):
 // every dimension of every dataset attached to a dimension scale, counts
@@ -100,13 +101,10 @@ Found walk(const fs::path& file) {
 class ResultsLayout : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-layout-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
         writeResults((dir / "results.h5").string(), tinyExperiment(), madeUpResult(tinyExperiment()));
         found = walk(dir / "results.h5");
     }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    testing::ScratchFolder dir{"layout"};
     Found found;
 };
 

@@ -17,6 +17,7 @@
 #include "sim/TimeStep.h"
 #include "MadeUpResults.h"
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 // readResults(writeResults(x)) against x field by field, with every number
 // made up here (no simulation) and every derived number (means, standard
@@ -30,8 +31,7 @@ using namespace testing;
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-roundtrip-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("roundtrip");
     const Experiment e = testing::tinyExperiment();
     ASSERT_EQ(e.pointCount(), kP);
     ASSERT_EQ(e.run.samples, kS);
@@ -39,7 +39,6 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
     const std::string path = (dir / "results.h5").string();
     writeResults(path, e, madeUpResult(e));
     const StoredResults r = readResults(path);
-    fs::remove_all(dir);
 
     EXPECT_EQ(r.experiment.name, "tiny");
     EXPECT_EQ(r.points, kP);
@@ -112,14 +111,12 @@ TEST(ResultsRoundTrip, EveryStoredFieldIsWhatWasWrittenNaNsIncluded) {
 // in memory (storedResultsOf), `plot` from the file: the two must agree
 // in every field, bit for bit, or `plot` would redraw something else.
 TEST(ResultsRoundTrip, TheFileReadBackIsTheRunsInMemoryResultsBitForBit) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-inmemory-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("inmemory");
     const Experiment e = testing::tinyExperiment();
     const ExperimentResult result = madeUpResult(e);
     const std::string path = (dir / "results.h5").string();
     writeResults(path, e, result);
     const StoredResults file = readResults(path);
-    fs::remove_all(dir);
     const StoredResults memory = storedResultsOf(e, result);
 
     EXPECT_EQ(resolvedYaml(file.experiment), resolvedYaml(memory.experiment));
@@ -162,8 +159,7 @@ TEST(ResultsRoundTrip, TheFileReadBackIsTheRunsInMemoryResultsBitForBit) {
 // report.md shows what the run cost, as results.h5 holds it: the wall time
 // on its threads and the samples' own time (1 + j s for sample j here).
 TEST(ResultsRoundTrip, TheReportShowsWhatTheRunCost) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-cost-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("cost");
     const Experiment e = testing::tinyExperiment();
     const std::string path = (dir / "results.h5").string();
     writeResults(path, e, madeUpResult(e));
@@ -171,7 +167,6 @@ TEST(ResultsRoundTrip, TheReportShowsWhatTheRunCost) {
     std::ifstream in(dir / "report.md");
     std::stringstream text;
     text << in.rdbuf();
-    fs::remove_all(dir);
     double sampleSeconds = 0.0;
     for (int j = 0; j < kS; ++j) sampleSeconds += kP * (1.0 + j);
     char expected[200];

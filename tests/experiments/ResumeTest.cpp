@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "TinyExperiment.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab {
 namespace {
@@ -72,8 +73,7 @@ int wait(pid_t pid) {
 // SIGKILL part-way, then --resume: only unfinished samples are recomputed,
 // and the final file holds the same numbers as an uninterrupted run.
 TEST(Resume, AKilledRunResumesToTheSameNumbers) {
-    const fs::path dir = fs::temp_directory_path() / ("hopperlab-resume-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const testing::ScratchFolder dir("resume");
     const std::string yaml = (dir / "tiny.yaml").string();
     std::ofstream(yaml) << testing::kTinyExperimentYaml;
     const std::string exe = HOPPERLAB_EXE;
@@ -125,7 +125,6 @@ TEST(Resume, AKilledRunResumesToTheSameNumbers) {
         for (std::size_t k = 0; k < a.size(); ++k)
             EXPECT_TRUE(a[k] == b[k] || (std::isnan(a[k]) && std::isnan(b[k]))) << path << "[" << k << "]";
     }
-    fs::remove_all(dir);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "experiment/ExperimentLoader.h"
+#include "LoadError.h"
 #include "sim/Hopper.h"
 
 // The scene options of the fidelity study in YAML: wall thickness, wall
@@ -12,14 +13,7 @@
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) {
-    try {
-        parseExperiment(yaml, "bad.yaml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
 
 TEST(SceneOptions, DefaultsAreTodaysScene) {
     const Experiment e = parseExperiment("name: x\n", "x.yaml");

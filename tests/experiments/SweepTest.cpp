@@ -1,19 +1,13 @@
 #include <gtest/gtest.h>
 
 #include "experiment/ExperimentLoader.h"
+#include "LoadError.h"
 #include "sim/Random.h"
 
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) {
-    try {
-        parseExperiment(yaml, "bad.yaml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
 
 TEST(Sweep, RangeIncludesBothEndsWithRoundValues) {
     const Experiment e = parseExperiment(

@@ -12,6 +12,7 @@
 
 #include "Launch.h"
 #include "TinyScan.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -26,13 +27,10 @@ std::string partYaml(int theta) {
 
 class AnglesCommand : public ::testing::Test {
 protected:
-    fs::path dir;
+    ScratchFolder dir{"angles-cli"};
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab_angles_cli_" + std::to_string(getpid()));
-        fs::remove_all(dir);
         fs::create_directories(dir / "record");
     }
-    void TearDown() override { fs::remove_all(dir); }
     std::string write(const std::string& name, const std::string& text) {
         std::ofstream((dir / name).string()) << text;
         return (dir / name).string();

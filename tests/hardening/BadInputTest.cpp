@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -59,13 +60,6 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 
 class BadInputs : public ::testing::TestWithParam<BadInput> {
 protected:
-    void SetUp() override {
-        scratch = fs::temp_directory_path() /
-                  ("hopperlab-bad-" + std::to_string(getpid()) + "-" + fs::path(GetParam().file).filename().string());
-        fs::remove_all(scratch);
-        fs::create_directories(scratch);
-    }
-    void TearDown() override { fs::remove_all(scratch); }
 
     // Where the case's file lives, after making what `setup` asks for.
     fs::path prepare(const BadInput& c, fs::path& out) {
@@ -86,7 +80,7 @@ protected:
         }
         return kCasesDir;
     }
-    fs::path scratch;
+    ScratchFolder scratch{"bad"};
 };
 
 TEST_P(BadInputs, StopsWithTheExactMessageAndWritesNothing) {

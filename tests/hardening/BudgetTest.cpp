@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -30,19 +31,15 @@ sweep: {parameter: hopper.angle, from: 20, to: 40, step: 0.01}
 class Budget : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-budget-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         out = dir / "out";
     }
-    void TearDown() override { fs::remove_all(dir); }
     std::string write(const char* text) {
         const std::string path = (dir / "experiment.yaml").string();
         std::ofstream(path) << text;
         return path;
     }
-    fs::path dir, out;
+    ScratchFolder dir{"budget"};
+    fs::path out;
 };
 
 TEST_F(Budget, CheckStatesMemoryAndTimeAndTheBudget) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -34,15 +35,10 @@ const char* kFigure = "snapshots/point001_sample000_t0002.000.png";
 class CrashSafe : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-crash-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         file = (dir / "experiment.yaml").string();
         std::ofstream(file) << kExperiment;
         out = dir / "out";
     }
-    void TearDown() override { fs::remove_all(dir); }
 
     Outcome run(const std::vector<std::string>& extra = {}, const Launch& launch = {}) {
         std::vector<std::string> args = {"run", file, "--out", out.string(), "--quiet", "--jobs", "2"};
@@ -62,7 +58,8 @@ protected:
         }
         return found;
     }
-    fs::path dir, out;
+    ScratchFolder dir{"crash"};
+    fs::path out;
     std::string file;
 };
 

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -44,19 +45,15 @@ outputs:
 class FailedSamples : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-failed-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         out = dir / "out";
     }
-    void TearDown() override { fs::remove_all(dir); }
     std::string write(const char* text) {
         const std::string path = (dir / "experiment.yaml").string();
         std::ofstream(path) << text;
         return path;
     }
-    fs::path dir, out;
+    ScratchFolder dir{"failed"};
+    fs::path out;
 };
 
 // Overwrites a [n] or [n*m...] dataset of doubles with NaN.

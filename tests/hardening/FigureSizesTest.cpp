@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -27,14 +28,9 @@ sweep: {parameter: hopper.angle, values: [20, 25, 30, 35, 40, 45]}
 class FigureSizes : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-sizes-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         out = dir / "out";
         file = (dir / "experiment.yaml").string();
     }
-    void TearDown() override { fs::remove_all(dir); }
     // The one line `check` and `run` refuse `outputs` with (exit 2, nothing written).
     std::string refusal(const std::string& outputs) {
         std::ofstream(file) << kBase << "outputs:\n  " << outputs << "\n";
@@ -47,7 +43,8 @@ protected:
         EXPECT_EQ(std::count(checked.err.begin(), checked.err.end(), '\n'), 1) << checked.err;
         return checked.err;
     }
-    fs::path dir, out;
+    ScratchFolder dir{"sizes"};
+    fs::path out;
     std::string file;
 };
 

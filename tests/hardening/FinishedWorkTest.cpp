@@ -14,6 +14,7 @@
 #include "Launch.h"
 #include "execution/Runner.h"
 #include "execution/SampleJournal.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -31,15 +32,10 @@ sweep: {parameter: hopper.angle, values: [20, 30]}
 class FinishedWork : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-finished-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         out = dir / "out";
         file = (dir / "experiment.yaml").string();
         std::ofstream(file) << kTiny;
     }
-    void TearDown() override { fs::remove_all(dir); }
     Outcome run(std::vector<std::string> extra = {}, const char* yaml = nullptr) {
         if (yaml) std::ofstream(file) << yaml;
         std::vector<std::string> args = {"run", file, "--out", out.string(), "--quiet", "--jobs", "2"};
@@ -58,7 +54,8 @@ protected:
         runExperiment(e, options);
         return path;
     }
-    fs::path dir, out;
+    ScratchFolder dir{"finished"};
+    fs::path out;
     std::string file;
 };
 

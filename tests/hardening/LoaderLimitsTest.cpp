@@ -5,18 +5,12 @@
 #include <chrono>
 
 #include "experiment/ExperimentLoader.h"
+#include "LoadError.h"
 
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) {
-    try {
-        parseExperiment(yaml, "f.yaml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml, "f.yaml"); }
 
 TEST(LoaderLimits, OrdinaryYamlPassesThePreScan) {
     for (const char* ok : {

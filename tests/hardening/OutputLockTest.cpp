@@ -16,6 +16,7 @@
 
 #include "Launch.h"
 #include "TinyScan.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -46,14 +47,9 @@ std::string hostName() {
 class OutputLock : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-lock-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
         out = dir / "out";
         lockFile = out / ".hopperlab.lock";
     }
-    void TearDown() override { fs::remove_all(dir); }
     std::string write(const char* name, const char* yaml) {
         const std::string path = (dir / name).string();
         std::ofstream(path) << yaml;
@@ -69,7 +65,8 @@ protected:
         return fd;
     }
     static ssize_t write_(int fd, const std::string& text) { return pwrite(fd, text.data(), text.size(), 0); }
-    fs::path dir, out, lockFile;
+    ScratchFolder dir{"lock"};
+    fs::path out, lockFile;
 };
 
 TEST_F(OutputLock, ASecondRunIntoTheSameFolderExitsTwoNamingTheFirstAndTheFirstFinishes) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -62,13 +63,7 @@ const std::vector<BadName> kBadNames = {
 
 class OutputNames : public ::testing::TestWithParam<BadName> {
 protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-names-" + std::to_string(getpid()) + "-" + GetParam().label);
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
+    ScratchFolder dir{"names"};
 };
 
 TEST_P(OutputNames, AreRefusedBeforeAnySimulationOnOneLine) {

@@ -11,6 +11,7 @@
 
 #include "Launch.h"
 #include "TinyScan.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -21,13 +22,7 @@ const std::string kScan = tinyScanYaml("scan");
 
 class RecordedTable : public ::testing::Test {
 protected:
-    fs::path dir;
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab_recorded_" + std::to_string(getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
+    ScratchFolder dir{"recorded"};
     std::string write(const std::string& name, const std::string& text) {
         std::ofstream((dir / name).string()) << text;
         return (dir / name).string();

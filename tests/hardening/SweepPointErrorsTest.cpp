@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "Launch.h"
+#include "ScratchFolder.h"
 
 namespace hopperlab::testing {
 namespace {
@@ -17,13 +18,6 @@ namespace fs = std::filesystem;
 
 class SweepPointErrors : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("hopperlab-sweep-point-" + std::to_string(getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
     // The one-line error `check` and `run` both give (exit 2, nothing written).
     std::string refusal(const std::string& yaml) {
         const std::string file = (dir / "experiment.yaml").string();
@@ -37,7 +31,7 @@ protected:
         EXPECT_EQ(std::count(checked.err.begin(), checked.err.end(), '\n'), 1) << checked.err;
         return checked.err;
     }
-    fs::path dir;
+    ScratchFolder dir{"sweep-point"};
 };
 
 TEST_F(SweepPointErrors, ACountThatFitsOnlySomeSweptDiametersNamesThePointAndTheCount) {
