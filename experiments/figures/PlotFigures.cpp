@@ -252,20 +252,22 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 const std::vector<PointGroup> groups = groupPoints(e, {p.x}, p.x);
                 const ZoneAnalysis* zones = analysis.zonesAgainst(p.x);
                 const std::string xLabel = axisLabelFor(p.x);
-                PlotSpec v = plotSpecOf(p);
-                v.title = "Mean velocity in the neck band";
-                v.xLabel = xLabel;
-                v.yLabel = "band velocity V (m/s, downward)";
-                addCurves(v, r, groups, sweptX, velocity, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                if (zones) addZoneFits(v, zones->velocity, parameterUnit(p.x));
-                out.save(v, plotFileWithSuffix(file, "_velocity"));
-                PlotSpec rho = plotSpecOf(p);
-                rho.title = "Density in the neck band";
-                rho.xLabel = xLabel;
-                rho.yLabel = "band density ρ (m⁻²)";
-                addCurves(rho, r, groups, sweptX, density, SeriesKind::Markers, render::MarkerFill::Filled, 0, "");
-                if (zones) addZoneFits(rho, zones->density, parameterUnit(p.x));
-                out.save(rho, plotFileWithSuffix(file, "_density"));
+                // One band quantity against x, with its three-zone fits.
+                auto bandPlot = [&](const char* title, const char* yLabel, const Quantity& quantity,
+                                    const std::vector<ZoneFit>* fits, const char* suffix) {
+                    PlotSpec spec = plotSpecOf(p);
+                    spec.title = title;
+                    spec.xLabel = xLabel;
+                    spec.yLabel = yLabel;
+                    addCurves(spec, r, groups, sweptX, quantity, SeriesKind::Markers, render::MarkerFill::Filled, 0,
+                              "");
+                    if (fits) addZoneFits(spec, *fits, parameterUnit(p.x));
+                    out.save(spec, plotFileWithSuffix(file, suffix));
+                };
+                bandPlot("Mean velocity in the neck band", "band velocity V (m/s, downward)", velocity,
+                         zones ? &zones->velocity : nullptr, "_velocity");
+                bandPlot("Density in the neck band", "band density ρ (m⁻²)", density,
+                         zones ? &zones->density : nullptr, "_density");
                 PlotSpec q = plotSpecOf(p);
                 q.title = "Counted flowrate Q and hydrodynamic J = ρVW";
                 q.xLabel = xLabel;

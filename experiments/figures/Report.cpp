@@ -13,6 +13,7 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
     std::fprintf(out, "%-*s  %6s  %16s  %8s  %7s  %9s\n", int(width), "point", "A/d", "Q (1/s)",
                  "J (1/s)", "samples", "wall (s)");
     double worstError = 0.0;
+    SampleTime t;
     for (const PointResult& p : r.points) {
         const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
         char q[64];
@@ -25,16 +26,13 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
                       s.failed ? (" (" + std::to_string(s.failed) + " failed)").c_str() : "");
         std::fprintf(out, "%-*s  %6.2f  %16s  %8.2f  %7s  %9.1f\n", int(width), p.label.c_str(),
                      p.aperture / p.scene.particles.diameter, q, s.hydrodynamicFlowrate, used,
-                     s.wallSeconds);
+                     s.time.seconds);
+        t += s.time;
         if (std::isfinite(s.flowrate.stderror)) worstError = std::max(worstError, s.flowrate.stderror);
         for (std::size_t k = 0; k < p.samples.size(); ++k)
             if (p.samples[k].failed)
                 std::fprintf(out, "  sample %zu failed: %s\n", k, p.samples[k].failure.c_str());
     }
-    std::vector<double> sampleSeconds;
-    for (const PointResult& p : r.points)
-        for (const SampleResult& s : p.samples) sampleSeconds.push_back(s.wallSeconds);
-    const SampleTime t = sampleTime(sampleSeconds);
     std::fprintf(out, "cost: %.1f s wall on %d thread(s), %.1f s of sample time (%.2f s per %g s sample)\n",
                  r.wallSeconds, r.jobs, t.seconds, t.perSample(), e.run.duration);
     // How many samples a tighter error bar would take (error ~ 1/sqrt(samples)).

@@ -31,7 +31,7 @@ PointSummary summarize(const std::vector<SampleResult>& samples, double neckWidt
     double densitySum = 0.0, velocitySum = 0.0;
     int densityCount = 0, velocityCount = 0;
     for (const SampleResult& r : samples) {
-        s.wallSeconds += r.wallSeconds;
+        s.time.add(r.wallSeconds);
         if (r.failed) {
             ++s.failed;
             continue;
@@ -60,10 +60,21 @@ int samplesForError(const MeanError& m, double target) {
     return int(std::ceil(m.count * ratio * ratio));
 }
 
+void SampleTime::add(double wallSeconds) {
+    if (!std::isfinite(wallSeconds)) return;
+    seconds += wallSeconds;
+    ++timed;
+}
+
+SampleTime& SampleTime::operator+=(const SampleTime& other) {
+    seconds += other.seconds;
+    timed += other.timed;
+    return *this;
+}
+
 SampleTime sampleTime(const std::vector<double>& wallSeconds) {
     SampleTime t;
-    for (double s : wallSeconds)
-        if (std::isfinite(s)) t.seconds += s, ++t.timed;
+    for (double s : wallSeconds) t.add(s);
     return t;
 }
 

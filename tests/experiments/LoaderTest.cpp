@@ -8,7 +8,7 @@
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
+using testing::loadErrorOf;
 
 TEST(Loader, MinimalFileGivesTheDefaultsWithoutObstacle) {
     const Experiment e = parseExperiment("name: x\n", "x.yaml");
@@ -53,74 +53,74 @@ run: {duration: 20, warmup: 2, dt: 1e-5, samples: 4, seed: 7, band: {half_height
 }
 
 TEST(Loader, UnknownKeyNamesFileLineColumnAndPath) {
-    EXPECT_EQ(errorOf("scene:\n  hopper:\n    angel: 30\n"),
+    EXPECT_EQ(loadErrorOf("scene:\n  hopper:\n    angel: 30\n"),
               "bad.yaml:3:5: scene.hopper.angel: unknown key; expected one of neck_width, angle, wall_thickness");
 }
 
 TEST(Loader, WrongTypeIsRejected) {
-    EXPECT_EQ(errorOf("scene:\n  hopper: {angle: steep}\n"),
+    EXPECT_EQ(loadErrorOf("scene:\n  hopper: {angle: steep}\n"),
               "bad.yaml:2:19: scene.hopper.angle: expected a number, got 'steep'");
-    EXPECT_EQ(errorOf("run:\n  samples: 2.5\n"),
+    EXPECT_EQ(loadErrorOf("run:\n  samples: 2.5\n"),
               "bad.yaml:2:12: run.samples: expected a whole number from 1 to 100000, got 2.5");
 }
 
 TEST(Loader, NonPositivePhysicalQuantitiesAreRejected) {
-    EXPECT_EQ(errorOf("scene:\n  particles: {diameter: -0.3}\n"),
+    EXPECT_EQ(loadErrorOf("scene:\n  particles: {diameter: -0.3}\n"),
               "bad.yaml:2:25: scene.particles.diameter: expected a positive number, got -0.3");
-    EXPECT_EQ(errorOf("scene:\n  contact: {kn: 0}\n"),
+    EXPECT_EQ(loadErrorOf("scene:\n  contact: {kn: 0}\n"),
               "bad.yaml:2:17: scene.contact.kn: expected a positive number, got 0");
-    EXPECT_EQ(errorOf("run: {duration: 0}\n"), "bad.yaml:1:17: run.duration: expected a positive number, got 0");
+    EXPECT_EQ(loadErrorOf("run: {duration: 0}\n"), "bad.yaml:1:17: run.duration: expected a positive number, got 0");
 }
 
 TEST(Loader, NanAndInfinityAreRejected) {
-    EXPECT_NE(errorOf("scene:\n  gravity: .nan\n").find("scene.gravity: expected a finite number"), std::string::npos);
-    EXPECT_NE(errorOf("scene:\n  contact: {kn: .inf}\n").find("scene.contact.kn: expected a finite number"),
+    EXPECT_NE(loadErrorOf("scene:\n  gravity: .nan\n").find("scene.gravity: expected a finite number"), std::string::npos);
+    EXPECT_NE(loadErrorOf("scene:\n  contact: {kn: .inf}\n").find("scene.contact.kn: expected a finite number"),
               std::string::npos);
 }
 
 TEST(Loader, AngleOutsideZeroToNinetyIsRejected) {
-    EXPECT_EQ(errorOf("scene:\n  hopper: {angle: 90}\n"),
+    EXPECT_EQ(loadErrorOf("scene:\n  hopper: {angle: 90}\n"),
               "bad.yaml:2:19: scene.hopper.angle: expected an angle in degrees strictly between 0 and 90, got 90");
-    EXPECT_NE(errorOf("scene:\n  hopper: {angle: 0}\n"), "");
+    EXPECT_NE(loadErrorOf("scene:\n  hopper: {angle: 0}\n"), "");
 }
 
 TEST(Loader, ObstacleOverlappingAWallIsRejected) {
-    const std::string e = errorOf("scene:\n  obstacle: {diameter: 6, height: 3}\n");
+    const std::string e = loadErrorOf("scene:\n  obstacle: {diameter: 6, height: 3}\n");
     EXPECT_NE(e.find("bad.yaml:2:24: scene.obstacle.diameter: the obstacle (D = 6 m, H = 3 m) overlaps a hopper wall"),
               std::string::npos)
         << e;
 }
 
 TEST(Loader, TooManyParticlesSaysHowManyFit) {
-    const std::string e = errorOf("scene:\n  particles: {count: 50000}\n");
+    const std::string e = loadErrorOf("scene:\n  particles: {count: 50000}\n");
     EXPECT_NE(e.find("bad.yaml:2:22: scene.particles.count: 50000 discs of diameter 0.317 m cannot be placed in this hopper; at most "),
               std::string::npos)
         << e;
 }
 
 TEST(Loader, DiscWiderThanTheNeckIsRejected) {
-    EXPECT_NE(errorOf("scene:\n  particles: {diameter: 2.5, mass: 100}\n").find("cannot pass a neck"), std::string::npos);
+    EXPECT_NE(loadErrorOf("scene:\n  particles: {diameter: 2.5, mass: 100}\n").find("cannot pass a neck"), std::string::npos);
 }
 
 TEST(Loader, ExplicitDtAboveTheStabilityLimitIsRefusedWithTheLimit) {
-    const std::string e = errorOf("run: {dt: 1e-3}\n");
+    const std::string e = loadErrorOf("run: {dt: 1e-3}\n");
     EXPECT_NE(e.find("bad.yaml:1:11: run.dt: dt = 0.001 s is above the stability limit t_c / 5 = 0.000125"),
               std::string::npos)
         << e;
 }
 
 TEST(Loader, DuplicateKeysAreRejected) {
-    EXPECT_EQ(errorOf("run:\n  samples: 2\n  samples: 3\n"), "bad.yaml:3:3: run.samples: duplicate key");
+    EXPECT_EQ(loadErrorOf("run:\n  samples: 2\n  samples: 3\n"), "bad.yaml:3:3: run.samples: duplicate key");
 }
 
 TEST(Loader, SyntaxErrorsGiveTheirPlace) {
-    const std::string e = errorOf("scene:\n  hopper: {angle: 30\n");
+    const std::string e = loadErrorOf("scene:\n  hopper: {angle: 30\n");
     EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
     EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
 
 TEST(Loader, WarmupMustBeShorterThanDuration) {
-    EXPECT_NE(errorOf("run: {duration: 5, warmup: 5}\n").find("run.warmup: must be shorter than run.duration"),
+    EXPECT_NE(loadErrorOf("run: {duration: 5, warmup: 5}\n").find("run.warmup: must be shorter than run.duration"),
               std::string::npos);
 }
 
@@ -235,20 +235,20 @@ outputs:
 
 TEST(Loader, AReferenceFlowrateNeedsALabelAndAValueAndAFlowratePlot) {
     const std::string sweep = "sweep: [{parameter: obstacle.diameter, values: [none, 1.5, 2]}]\n";
-    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+    EXPECT_EQ(loadErrorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
                               "references: [{label: published}]}]}\n"),
               "bad.yaml:2:84: outputs.plots[0].references[0]: missing 'flowrate': the value in 1/s");
-    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+    EXPECT_EQ(loadErrorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
                               "references: [{flowrate: 70}]}]}\n"),
               "bad.yaml:2:84: outputs.plots[0].references[0]: missing 'label': the legend's words for this value");
-    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+    EXPECT_EQ(loadErrorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
                               "references: [{label: a, flowrate: 70, error: -1}]}]}\n"),
               "bad.yaml:2:116: outputs.plots[0].references[0].error: expected a number >= 0, got -1");
-    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
+    EXPECT_EQ(loadErrorOf(sweep + "outputs: {plots: [{type: flowrate_vs_parameter, x: obstacle.diameter, "
                               "references: []}]}\n"),
               "bad.yaml:2:83: outputs.plots[0].references: expected a non-empty list of {label, flowrate, error, x} "
               "entries");
-    EXPECT_EQ(errorOf(sweep + "outputs: {plots: [{type: band_vs_parameter, x: obstacle.diameter, "
+    EXPECT_EQ(loadErrorOf(sweep + "outputs: {plots: [{type: band_vs_parameter, x: obstacle.diameter, "
                               "references: [{label: a, flowrate: 70}]}]}\n"),
               "bad.yaml:2:79: outputs.plots[0].references: reference flowrates are drawn on flowrate_vs_parameter, "
               "flowrate_vs_aperture and optimum_vs_parameter plots only");
@@ -256,20 +256,20 @@ TEST(Loader, AReferenceFlowrateNeedsALabelAndAValueAndAFlowratePlot) {
 
 TEST(Loader, TheOptimumPlotNeedsAWholeAxisAndSomethingToOptimise) {
     const std::string angles = "sweep: [{parameter: hopper.angle, values: [30, 40]}, ";
-    EXPECT_EQ(errorOf(angles + "{parameter: particles.count, values: [100, 200]}]\n"
+    EXPECT_EQ(loadErrorOf(angles + "{parameter: particles.count, values: [100, 200]}]\n"
                                "outputs: {plots: [{type: optimum_vs_parameter, x: hopper.angle}]}\n"),
               "bad.yaml:2:19: outputs.plots[0].type: optimum_vs_parameter needs an obstacle.diameter or "
               "obstacle.height axis (or union member) besides x to take the best flowrate over");
-    EXPECT_EQ(errorOf(angles + "{union: [{parameter: obstacle.diameter, values: [1.5, 2]}, "
+    EXPECT_EQ(loadErrorOf(angles + "{union: [{parameter: obstacle.diameter, values: [1.5, 2]}, "
                                "{parameter: obstacle.height, values: [2, 3]}]}]\n"
                                "outputs: {plots: [{type: optimum_vs_parameter, x: obstacle.height}]}\n"),
               "bad.yaml:2:19: outputs.plots[0].x: 'obstacle.height' is swept by a union member; plot the optimum "
               "against a whole axis such as hopper.angle");
-    EXPECT_EQ(errorOf(angles + "{parameter: obstacle.diameter, values: [1.5, 2]}]\n"
+    EXPECT_EQ(loadErrorOf(angles + "{parameter: obstacle.diameter, values: [1.5, 2]}]\n"
                                "outputs: {plots: [{type: optimum_vs_parameter}]}\n"),
               "bad.yaml:2:19: outputs.plots[0].x: missing: the swept parameter to plot against");
     // Optimising D against H (both plain axes) is allowed.
-    EXPECT_EQ(errorOf("sweep: [{parameter: obstacle.height, values: [2, 3]}, {parameter: obstacle.diameter, values: [1.5, 2]}]\n"
+    EXPECT_EQ(loadErrorOf("sweep: [{parameter: obstacle.height, values: [2, 3]}, {parameter: obstacle.diameter, values: [1.5, 2]}]\n"
                       "outputs: {plots: [{type: optimum_vs_parameter, x: obstacle.height}]}\n"),
               "");
 }

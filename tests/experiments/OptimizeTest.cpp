@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>

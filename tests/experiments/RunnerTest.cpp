@@ -62,5 +62,22 @@ TEST(Statistics, SampleTimeSkipsUntimedSamples) {
     EXPECT_DOUBLE_EQ(sampleTime({NAN}).perSample(), 0.0);
 }
 
+// A point's summary times its samples the same way, failed ones included
+// (they cost time too), and points add up to the run's sample time.
+TEST(Statistics, PointSummaryTimesItsSamples) {
+    SampleResult timed, untimed, failed;
+    timed.wallSeconds = 2.0;
+    untimed.wallSeconds = NAN;
+    failed.failed = true;
+    failed.wallSeconds = 1.0;
+    const PointSummary s = summarize({timed, untimed, failed}, 2.0);
+    EXPECT_EQ(s.time.timed, 2);
+    EXPECT_DOUBLE_EQ(s.time.seconds, 3.0);
+    SampleTime run = sampleTime({4.0});
+    run += s.time;
+    EXPECT_EQ(run.timed, 3);
+    EXPECT_DOUBLE_EQ(run.perSample(), 7.0 / 3.0);
+}
+
 }  // namespace
 }  // namespace hopperlab

@@ -13,7 +13,7 @@
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
+using testing::loadErrorOf;
 
 TEST(SceneOptions, DefaultsAreTodaysScene) {
     const Experiment e = parseExperiment("name: x\n", "x.yaml");
@@ -82,16 +82,16 @@ sweep:
 }
 
 TEST(SceneOptions, BadValuesNameTheField) {
-    EXPECT_EQ(errorOf("name: x\nscene:\n  contact: {damping_mass: heavy}\n"),
+    EXPECT_EQ(loadErrorOf("name: x\nscene:\n  contact: {damping_mass: heavy}\n"),
               "bad.yaml:3:27: scene.contact.damping_mass: expected 'effective' or 'particle', got 'heavy'");
-    EXPECT_EQ(errorOf("name: x\nscene:\n  refill: sometimes\n"),
+    EXPECT_EQ(loadErrorOf("name: x\nscene:\n  refill: sometimes\n"),
               "bad.yaml:3:11: scene.refill: expected 'keep' or 'rest', got 'sometimes'");
-    EXPECT_EQ(errorOf("name: x\nscene:\n  hopper: {wall_thickness: -0.1}\n"),
+    EXPECT_EQ(loadErrorOf("name: x\nscene:\n  hopper: {wall_thickness: -0.1}\n"),
               "bad.yaml:3:28: scene.hopper.wall_thickness: expected a number >= 0, got -0.1");
-    EXPECT_NE(errorOf("name: x\nsweep:\n  - {parameter: refill, from: 0, to: 1, step: 1}\n")
+    EXPECT_NE(loadErrorOf("name: x\nsweep:\n  - {parameter: refill, from: 0, to: 1, step: 1}\n")
                   .find("sweep[0]: 'refill' is a choice: give 'values: [...]' with its words"),
               std::string::npos);
-    EXPECT_NE(errorOf("name: x\nsweep:\n  - {parameter: contact.wall_friction, values: [same, 0.5]}\n")
+    EXPECT_NE(loadErrorOf("name: x\nsweep:\n  - {parameter: contact.wall_friction, values: [same, 0.5]}\n")
                   .find("a sweep takes values, not 'same'"),
               std::string::npos);
 }
@@ -99,18 +99,18 @@ TEST(SceneOptions, BadValuesNameTheField) {
 // Walls so thick that the clear neck or aperture is narrower than a disc
 // are refused before anything runs, naming the thickness.
 TEST(SceneOptions, ThicknessThatClosesAGapIsRefused) {
-    const std::string neck = errorOf("name: x\nscene:\n  hopper: {wall_thickness: 0.85}\n");
+    const std::string neck = loadErrorOf("name: x\nscene:\n  hopper: {wall_thickness: 0.85}\n");
     EXPECT_NE(neck.find("scene.hopper.wall_thickness: walls of thickness r_w = 0.85 m leave a clear neck of 0.3 m, "
                         "narrower than a disc (0.317 m)"),
               std::string::npos)
         << neck;
-    const std::string aperture = errorOf(
+    const std::string aperture = loadErrorOf(
         "name: x\nscene:\n  obstacle: {diameter: 2, height: 3}\nsweep:\n"
         "  - {parameter: hopper.wall_thickness, values: [0.1, 1.2]}\n");
     EXPECT_NE(aperture.find("sweep[0] (hopper.wall_thickness = 1.2): walls of thickness r_w = 1.2 m leave a clear aperture"),
               std::string::npos)
         << aperture;
-    EXPECT_EQ(errorOf("name: x\nscene:\n  hopper: {wall_thickness: 0.1585}\n  obstacle: {diameter: 2, height: 3}\n"), "");
+    EXPECT_EQ(loadErrorOf("name: x\nscene:\n  hopper: {wall_thickness: 0.1585}\n  obstacle: {diameter: 2, height: 3}\n"), "");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 namespace hopperlab {
 namespace {
 
-std::string errorOf(const std::string& yaml) { return testing::loadErrorOf(yaml); }
+using testing::loadErrorOf;
 
 TEST(Sweep, RangeIncludesBothEndsWithRoundValues) {
     const Experiment e = parseExperiment(
@@ -43,26 +43,26 @@ TEST(Sweep, SweepingAnObstacleFieldCreatesTheObstacle) {
 }
 
 TEST(Sweep, BadAxesAreRejectedWithTheirPlace) {
-    EXPECT_EQ(errorOf("sweep: {parameter: obstacle.diameter, from: 1, to: 3, step: 0}\n"),
+    EXPECT_EQ(loadErrorOf("sweep: {parameter: obstacle.diameter, from: 1, to: 3, step: 0}\n"),
               "bad.yaml:1:61: sweep.step: must not be zero");
-    EXPECT_EQ(errorOf("sweep: {parameter: obstacle.diameter, from: 1, to: 3, step: -0.1}\n"),
+    EXPECT_EQ(loadErrorOf("sweep: {parameter: obstacle.diameter, from: 1, to: 3, step: -0.1}\n"),
               "bad.yaml:1:61: sweep.step: has the wrong sign to go from 1 to 3");
-    EXPECT_NE(errorOf("sweep: {parameter: hopper.colour, values: [1]}\n")
+    EXPECT_NE(loadErrorOf("sweep: {parameter: hopper.colour, values: [1]}\n")
                   .find("bad.yaml:1:20: sweep.parameter: unknown scene parameter 'hopper.colour'"),
               std::string::npos);
-    EXPECT_EQ(errorOf("sweep: {parameter: hopper.angle, values: []}\n"),
+    EXPECT_EQ(loadErrorOf("sweep: {parameter: hopper.angle, values: []}\n"),
               "bad.yaml:1:42: sweep.values: expected at least one value");
-    EXPECT_NE(errorOf("sweep: {parameter: hopper.angle, values: [30, 95]}\n")
+    EXPECT_NE(loadErrorOf("sweep: {parameter: hopper.angle, values: [30, 95]}\n")
                   .find("sweep.values[1]: expected an angle"),
               std::string::npos);
-    EXPECT_NE(errorOf("sweep: {parameter: particles.count, from: 1, to: 1e7, step: 1}\n").find("at most 100000"),
+    EXPECT_NE(loadErrorOf("sweep: {parameter: particles.count, from: 1, to: 1e7, step: 1}\n").find("at most 100000"),
               std::string::npos);
-    EXPECT_NE(errorOf("sweep: {parameter: hopper.angle, values: [none]}\n").find("expected a number"),
+    EXPECT_NE(loadErrorOf("sweep: {parameter: hopper.angle, values: [none]}\n").find("expected a number"),
               std::string::npos);
 }
 
 TEST(Sweep, AnInvalidPointBlamesItsAxis) {
-    const std::string e = errorOf("sweep:\n  - {parameter: obstacle.diameter, values: [2, 7]}\n");
+    const std::string e = loadErrorOf("sweep:\n  - {parameter: obstacle.diameter, values: [2, 7]}\n");
     EXPECT_NE(e.find("bad.yaml:2:5: sweep[0] (obstacle.diameter = 7): the obstacle"), std::string::npos) << e;
 }
 
@@ -128,28 +128,28 @@ TEST(Sweep, AUnionAloneIsTheWholeSweep) {
 }
 
 TEST(Sweep, BadUnionsAreRejectedWithTheirPlace) {
-    EXPECT_EQ(errorOf("sweep:\n  - union: {parameter: obstacle.diameter, values: [1]}\n"),
+    EXPECT_EQ(loadErrorOf("sweep:\n  - union: {parameter: obstacle.diameter, values: [1]}\n"),
               "bad.yaml:2:12: sweep[0].union: expected a list of axes {parameter, values | from, to, step}");
-    EXPECT_EQ(errorOf("sweep:\n  - union: []\n"), "bad.yaml:2:12: sweep[0].union: expected at least one axis");
-    EXPECT_EQ(errorOf("sweep:\n  - union: [{union: [{parameter: hopper.angle, values: [30]}]}]\n"),
+    EXPECT_EQ(loadErrorOf("sweep:\n  - union: []\n"), "bad.yaml:2:12: sweep[0].union: expected at least one axis");
+    EXPECT_EQ(loadErrorOf("sweep:\n  - union: [{union: [{parameter: hopper.angle, values: [30]}]}]\n"),
               "bad.yaml:2:13: sweep[0].union[0]: a union cannot hold another union; list its axes in the outer one");
-    EXPECT_EQ(errorOf("sweep:\n  - {union: [{parameter: hopper.angle, values: [30]}], parameter: hopper.angle}\n"),
+    EXPECT_EQ(loadErrorOf("sweep:\n  - {union: [{parameter: hopper.angle, values: [30]}], parameter: hopper.angle}\n"),
               "bad.yaml:2:56: sweep[0].parameter: a union holds only 'union: [axis, ...]'; give this key in one of its axes");
-    EXPECT_EQ(errorOf("sweep:\n  - {parameter: hopper.angle, values: [30]}\n  - union:\n"
+    EXPECT_EQ(loadErrorOf("sweep:\n  - {parameter: hopper.angle, values: [30]}\n  - union:\n"
                       "      - {parameter: obstacle.height, values: [2]}\n      - {parameter: hopper.angle, values: [40]}\n"),
               "bad.yaml:5:9: sweep[1].union[1].parameter: 'hopper.angle' is swept twice");
-    EXPECT_EQ(errorOf("sweep:\n  - union:\n      - {parameter: hopper.angle, values: [30, 95]}\n"),
+    EXPECT_EQ(loadErrorOf("sweep:\n  - union:\n      - {parameter: hopper.angle, values: [30, 95]}\n"),
               "bad.yaml:3:48: sweep[0].union[0].values[1]: expected an angle in degrees strictly between 0 and 90, got 95");
-    EXPECT_EQ(errorOf("sweep:\n  - union:\n      - {parameter: hopper.colour, values: [30]}\n")
+    EXPECT_EQ(loadErrorOf("sweep:\n  - union:\n      - {parameter: hopper.colour, values: [30]}\n")
                   .rfind("bad.yaml:3:21: sweep[0].union[0].parameter: unknown scene parameter 'hopper.colour'", 0),
               0u);
-    EXPECT_EQ(errorOf("sweep: {union: [{parameter: box.width, from: 13, to: 1e6, step: 10},"
+    EXPECT_EQ(loadErrorOf("sweep: {union: [{parameter: box.width, from: 13, to: 1e6, step: 10},"
                       " {parameter: box.height, from: 33, to: 1e6, step: 10}]}\n"),
               "bad.yaml:1:8: sweep: the union has 199996 points; at most 100000 are allowed");
 }
 
 TEST(Sweep, AnInvalidUnionPointBlamesItsMember) {
-    const std::string e = errorOf(R"(
+    const std::string e = loadErrorOf(R"(
 scene: {obstacle: {diameter: 2, height: 3}}
 sweep:
   - {parameter: hopper.angle, values: [30]}

@@ -8,7 +8,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "Launch.h"
 #include "TinyScan.h"

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
 
 #include "Launch.h"
 #include "ScratchFolder.h"
@@ -90,15 +89,19 @@ TEST_P(BadInputs, StopsWithTheExactMessageAndWritesNothing) {
     const bool outCase = c.setup.rfind("out-", 0) == 0;
     const std::string expected = replaceAll(c.expected, "{out}", out.string());
 
-    const Outcome run = runHopperlab({"run", c.file, "--out", out.string(), "--quiet"}, {where.string()});
+    Launch inCases;
+    inCases.workingDir = where.string();
+    const Outcome run = runHopperlab({"run", c.file, "--out", out.string(), "--quiet"}, inCases);
     EXPECT_EQ(run.exitCode, c.exitCode) << run.err;
     EXPECT_EQ(firstLine(run.err), expected);
     EXPECT_EQ(run.out, "");
     EXPECT_FALSE(fs::exists(out / "results.h5"));
-    if (!outCase) EXPECT_FALSE(fs::exists(out)) << "the output folder was created for bad input";
+    if (!outCase) {
+        EXPECT_FALSE(fs::exists(out)) << "the output folder was created for bad input";
+    }
 
     if (outCase) return;  // check writes nothing, so its folder cannot fail
-    const Outcome check = runHopperlab({"check", c.file}, {where.string()});
+    const Outcome check = runHopperlab({"check", c.file}, inCases);
     EXPECT_EQ(check.exitCode, c.exitCode) << check.err;
     EXPECT_EQ(firstLine(check.err), expected);
 }
@@ -123,9 +126,10 @@ TEST(BadInputTable, ListsEveryFileAndAtLeastForty) {
         const bool absentOnPurpose = r.setup.rfind("generate-", 0) == 0 || r.file.find("missing") != std::string::npos;
         EXPECT_NE(present, absentOnPurpose) << r.file;
     }
-    for (const auto& entry : fs::directory_iterator(kCasesDir))
-        if (entry.path().extension() == ".yaml")
-            EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " has no row in expected.txt";
+    for (const auto& entry : fs::directory_iterator(kCasesDir)) {
+        if (entry.path().extension() != ".yaml") continue;
+        EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " has no row in expected.txt";
+    }
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "Launch.h"
 #include "ScratchFolder.h"
