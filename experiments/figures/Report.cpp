@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "results/Statistics.h"
 
@@ -14,8 +15,10 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
                  "J (1/s)", "samples", "wall (s)");
     double worstError = 0.0;
     SampleTime t;
+    std::vector<MeanError> flowrates;  // per point, for the samples a tighter error would take
     for (const PointResult& p : r.points) {
         const PointSummary s = summarize(p.samples, p.scene.hopper.neckWidth);
+        flowrates.push_back(s.flowrate);
         char q[64];
         if (std::isfinite(s.flowrate.stderror))
             std::snprintf(q, sizeof q, "%.2f +- %.2f", s.flowrate.mean, s.flowrate.stderror);
@@ -40,8 +43,7 @@ void printSummaryTable(std::FILE* out, const Experiment& e, const ExperimentResu
         for (double target : {1.0, 0.5}) {
             if (target >= worstError) continue;
             int needed = 0;
-            for (const PointResult& p : r.points)
-                needed = std::max(needed, samplesForError(summarize(p.samples, p.scene.hopper.neckWidth).flowrate, target));
+            for (const MeanError& q : flowrates) needed = std::max(needed, samplesForError(q, target));
             std::fprintf(out, "for a standard error of %.1f/s at every point: ~%d samples per point (~%.0f s of sample time)\n",
                          target, needed, needed * double(r.points.size()) * t.perSample());
         }

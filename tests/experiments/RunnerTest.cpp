@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "execution/Runner.h"
+#include "figures/Report.h"
 #include "results/Statistics.h"
 #include "TinyExperiment.h"
 
@@ -77,6 +81,45 @@ TEST(Statistics, PointSummaryTimesItsSamples) {
     run += s.time;
     EXPECT_EQ(run.timed, 3);
     EXPECT_DOUBLE_EQ(run.perSample(), 7.0 / 3.0);
+}
+
+// The terminal's table ends with the samples' cost and, from the worst
+// point's scatter, how many samples a standard error of 1 and 0.5 would take.
+TEST(Report, TheSummaryTableCountsTheSamplesATighterErrorTakes) {
+    const Experiment e = testing::tinyExperiment();
+    ExperimentResult r;
+    r.wallSeconds = 3.0;
+    r.jobs = 2;
+    for (const std::vector<double>& flowrates : {std::vector<double>{10, 12, 15}, std::vector<double>{10, 10.5, 11}}) {
+        PointResult p;
+        p.label = "point";
+        p.aperture = 2.0;
+        for (double q : flowrates) {
+            SampleResult s;
+            s.flowrate = q;
+            s.wallSeconds = 1.0;
+            p.samples.push_back(s);
+        }
+        r.points.push_back(p);
+    }
+    char* text = nullptr;
+    std::size_t size = 0;
+    std::FILE* out = open_memstream(&text, &size);
+    ASSERT_NE(out, nullptr);
+    printSummaryTable(out, e, r);
+    std::fclose(out);
+    const std::string printed(text, size);
+    std::free(text);
+    // Worst standard error 1.453 (10, 12, 15): 3 * (1.453 / 1)^2 = 6.33 -> 7 samples, 3 * (1.453 / 0.5)^2 = 25.3
+    // -> 26; each takes 1 s on each of the 2 points.
+    EXPECT_NE(printed.find("cost: 3.0 s wall on 2 thread(s), 6.0 s of sample time (1.00 s per"), std::string::npos)
+        << printed;
+    EXPECT_NE(printed.find("for a standard error of 1.0/s at every point: ~7 samples per point (~14 s of sample time)"),
+              std::string::npos)
+        << printed;
+    EXPECT_NE(printed.find("for a standard error of 0.5/s at every point: ~26 samples per point (~52 s of sample time)"),
+              std::string::npos)
+        << printed;
 }
 
 }  // namespace
