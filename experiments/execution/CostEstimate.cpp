@@ -126,7 +126,11 @@ std::vector<int> probePoints(int points, int probes) {
 
 ProbeEstimate probeCost(const Experiment& e, int probes, int jobs) {
     ProbeEstimate est;
-    for (int point : probePoints(e.pointCount(), probes)) est.probes.push_back({point});
+    for (int point : probePoints(e.pointCount(), probes)) {
+        ProbeSample probe;
+        probe.point = point;
+        est.probes.push_back(probe);
+    }
     const auto start = std::chrono::steady_clock::now();
     parallelFor(int(est.probes.size()), jobs, [&](int k) {
         ProbeSample& probe = est.probes[k];

@@ -54,9 +54,10 @@ TEST(NeighborCompleteness, BuildHoldsExactlyThePairsWithinTheSkin) {
         // Sorted by (first, second) with first < second.
         for (int k = 0; k < list.pairs.size(); ++k) {
             EXPECT_LT(list.pairs.first[k], list.pairs.second[k]);
-            if (k > 0)
+            if (k > 0) {
                 EXPECT_LT(std::make_pair(list.pairs.first[k - 1], list.pairs.second[k - 1]),
                           std::make_pair(list.pairs.first[k], list.pairs.second[k]));
+            }
         }
     }
 }

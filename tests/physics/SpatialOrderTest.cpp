@@ -57,7 +57,10 @@ TEST(SpatialOrder, CellOrderIsAPermutationSortedByCell) {
     auto cellOf = [&](int i) { return int(p.y[i] / cell) * nx + int(p.x[i] / cell); };
     for (std::size_t k = 1; k < order.size(); ++k) {
         ASSERT_LE(cellOf(order[k - 1]), cellOf(order[k])) << k;
-        if (cellOf(order[k - 1]) == cellOf(order[k])) EXPECT_LT(order[k - 1], order[k]);  // stable
+        // stable: discs of one cell keep their order
+        if (cellOf(order[k - 1]) == cellOf(order[k])) {
+            EXPECT_LT(order[k - 1], order[k]);
+        }
     }
     const std::vector<int> inverse = inverseOrder(order);
     for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(inverse[order[k]], int(k));
