@@ -57,7 +57,11 @@ PointSummary summarize(const std::vector<SampleResult>& samples, double neckWidt
 int samplesForError(const MeanError& m, double target) {
     if (!(m.count >= 2) || !std::isfinite(m.stderror) || target <= 0.0) return -1;
     const double ratio = m.stderror / target;
-    return int(std::ceil(m.count * ratio * ratio));
+    // The product lands a few ulps above an integer when the target is
+    // reachable exactly (a residue of the square root in the error); ceil
+    // would then ask one sample more than needed.
+    const double samples = m.count * ratio * ratio;
+    return int(std::ceil(samples * (1.0 - 1e-12)));
 }
 
 void SampleTime::add(double wallSeconds) {

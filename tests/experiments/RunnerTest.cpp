@@ -56,6 +56,15 @@ TEST(Statistics, StandardErrorIsSigmaOverRootS) {
     EXPECT_EQ(samplesForError(m, m.stderror / 2.0), 16);
 }
 
+// Flowrates 10, 12, 14 have a standard error of 2/sqrt(3): an error of 1 takes
+// exactly 3 * 4/3 = 4 samples, not the 5 a rounding residue above 4 would ask.
+TEST(Statistics, SamplesForAnExactlyReachableErrorAreNotRoundedUp) {
+    const MeanError m = meanAndError({10.0, 12.0, 14.0});
+    EXPECT_EQ(samplesForError(m, 1.0), 4);
+    EXPECT_EQ(samplesForError(m, 1.01), 4);
+    EXPECT_EQ(samplesForError(m, 0.99), 5);
+}
+
 // A sample read back without timing (NaN) counts in neither the total nor
 // the per-sample time.
 TEST(Statistics, SampleTimeSkipsUntimedSamples) {
