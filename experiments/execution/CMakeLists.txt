@@ -8,7 +8,8 @@ add_library(hopperlab_execution STATIC
   Provenance.cpp
   Runner.cpp
   SampleJournal.cpp
-  StagingFolder.cpp)
+  StagingFolder.cpp
+  ThisHost.cpp)
 target_link_libraries(hopperlab_execution PUBLIC hopperlab_experiment Threads::Threads)
 
 # `hopperlab --version`: BuildInfo.h is rewritten at every build (the git

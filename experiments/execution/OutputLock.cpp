@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <ctime>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -16,6 +15,7 @@
 #include "experiment/OutputNames.h"
 
 #include "execution/DurableFile.h"
+#include "execution/ThisHost.h"
 
 namespace hopperlab {
 
@@ -42,21 +42,6 @@ std::map<std::string, std::string> fieldsOf(const std::string& text) {
         if (space != std::string::npos) fields[line.substr(0, space)] = line.substr(space + 1);
     }
     return fields;
-}
-
-std::string hostName() {
-    char host[256] = {};
-    if (::gethostname(host, sizeof host - 1) != 0) return "unknown host";
-    return host;
-}
-
-std::string nowUtc() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &utc);
-    return text;
 }
 
 }  // namespace
@@ -97,7 +82,7 @@ OutputLock::OutputLock(const std::string& dir, const std::string& command) {
         throw OutputInUse(dir + " is in use by " + who + "; wait for it to finish, or choose another --out");
     }
     const std::string text = "pid " + std::to_string(::getpid()) + "\nhost " + hostName() + "\ncommand " + command +
-                             "\nstarted " + nowUtc() + "\n";
+                             "\nstarted " + utcNow() + "\n";
     // What an earlier holder wrote goes first; a failure to say who holds
     // the lock does not stop the command (the lock itself is what counts).
     if (::ftruncate(fd_, 0) == 0) {

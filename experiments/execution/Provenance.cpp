@@ -1,31 +1,9 @@
 #include "execution/Provenance.h"
 
-#include <unistd.h>
-
-#include <ctime>
-
 #include "BuildInfo.h"
+#include "execution/ThisHost.h"
 
 namespace hopperlab {
-
-namespace {
-
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text;
-}
-
-std::string hostName() {
-    char name[256] = {};
-    if (gethostname(name, sizeof name - 1) != 0) return "unknown";
-    return name;
-}
-
-}  // namespace
 
 Provenance provenanceOfThisRun(const std::vector<std::string>& arguments, bool mpi) {
     Provenance p;
