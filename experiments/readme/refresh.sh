@@ -31,7 +31,7 @@
 #             "refresh:best_reading" markers (from record/angles/angles.csv,
 #             in README.md too) and the "refresh:best_reading:samples"
 #             markers (from each part's confirmation_samples.csv). Measuring a part takes
-#             about 1 h 20 min on 2 cores: see run.sh.
+#             about 1 h 10 min on 2 cores: see run.sh.
 #   published experiments/study/README.md, "Side by side with the
 #             published table, at study fidelity". Seconds: the same for
 #             experiments/study/published_comparison/ (markers

@@ -4,7 +4,7 @@
 # disc friction 0.2, particle damping mass), at theta = 40 deg. No obstacle,
 # the D scan 1.5-2.5 m (step 0.1) at H = 3 m and the H scan 2.0-3.2 m (step
 # 0.1) at D = 2 m, 16 samples of 60 s (5 s warm-up): 25 points x 16
-# samples, about 2.4 core-hours (1 h 20 min on 2 cores with the
+# samples, about 2.2 core-hours (1 h 10 min on 2 cores with the
 # confirmation). The H scan is centred where the nominal aperture is
 # A/d = 4.1 at D = 2 m, the aperture of both peaks of the verdict
 # factorial's best cell at theta = 26 deg; the flowrate plots say

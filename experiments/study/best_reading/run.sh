@@ -9,8 +9,8 @@
 #
 # A PART is a file name of this folder without .yaml: mu0.3_theta26 (the
 # verdict factorial's best reading, disc friction 0.3) ... mu0.2_theta55
-# (the same with the published friction 0.2), about 2.6 core-hours each
-# (1 h 20 min on 2 cores: the scan's 400 samples of 60 s and the
+# (the same with the published friction 0.2), about 2.2 core-hours each
+# (1 h 10 min on 2 cores: the scan's 400 samples of 60 s and the
 # confirmation's 48). The steps (scan, `hopperlab factorial`, the
 # confirmation of the best D and best H with 16 fresh samples each, the
 # record in record/<part>/) are those of ../parts.sh; results files stay in
