@@ -30,7 +30,12 @@ if(HOPPERLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "HOPPERLAB_FUZZ needs clang's libFuzzer: configure with CC=clang CXX=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link ${HOPPERLAB_SANITIZER_FLAGS})
+  # clang, which builds only the fuzzer, warns that it cannot vectorize the
+  # engine's "omp simd" loops: the drift's min/max reduction at any
+  # optimisation, the half kick too under UndefinedBehaviorSanitizer. GCC,
+  # which builds the product, vectorizes both (-fopt-info-vec-optimized on
+  # sim/World.cpp); the fuzzer needs the loader, not the loops' speed.
+  add_compile_options(-fsanitize=fuzzer-no-link ${HOPPERLAB_SANITIZER_FLAGS} -Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 

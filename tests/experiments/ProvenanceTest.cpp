@@ -1,13 +1,15 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "execution/Provenance.h"
+#include "execution/ThisHost.h"
 #include "sim/Random.h"
 #include "Launch.h"
 #include "TinyExperiment.h"
@@ -34,6 +36,17 @@ std::vector<T> dataset(const fs::path& file, const char* path, hid_t type) {
     H5Dclose(d);
     H5Fclose(f);
     return v;
+}
+
+// True when text has the shape of pattern, '#' standing for any digit.
+bool hasShape(const std::string& text, const std::string& pattern) {
+    if (text.size() != pattern.size()) return false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const bool fits = pattern[i] == '#' ? std::isdigit(static_cast<unsigned char>(text[i])) != 0
+                                            : text[i] == pattern[i];
+        if (!fits) return false;
+    }
+    return true;
 }
 
 // A root attribute as text (strings) or its number printed.
@@ -120,8 +133,7 @@ TEST_F(Replay, ResultsNameTheBuildAndTheRun) {
         << version.out;
     EXPECT_NE(version.out.find("compiler: " + attribute(file, "compiler")), std::string::npos);
     EXPECT_NE(version.out.find("flags: " + attribute(file, "build_flags")), std::string::npos);
-    EXPECT_TRUE(std::regex_match(attribute(file, "created"), std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
-        << attribute(file, "created");
+    EXPECT_TRUE(hasShape(attribute(file, "created"), "####-##-##T##:##:##Z")) << attribute(file, "created");
     char host[256] = {};
     gethostname(host, sizeof host - 1);
     EXPECT_EQ(attribute(file, "host"), host);
@@ -148,6 +160,24 @@ TEST_F(Replay, APointOrSampleOutsideTheExperimentIsRefused) {
 TEST(Provenance, CommandLinesAreQuotedAsAShellTakesThemBack) {
     EXPECT_EQ(shellQuoted({"hopperlab", "run", "a b.yaml", "it's", "--out=x/y", ""}),
               "hopperlab run 'a b.yaml' 'it'\\''s' --out=x/y ''");
+}
+
+// What the output lock and the provenance stamp: this machine's name and
+// the time now, in UTC to the second.
+TEST(ThisHost, GivesTheSystemsHostNameAndTheTimeNowInIso8601) {
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    EXPECT_EQ(hostName(), host);
+
+    const std::time_t before = std::time(nullptr);
+    const std::string now = utcNow();
+    const std::time_t after = std::time(nullptr);
+    ASSERT_TRUE(hasShape(now, "####-##-##T##:##:##Z")) << now;
+    std::tm utc{};
+    ASSERT_NE(strptime(now.c_str(), "%Y-%m-%dT%H:%M:%SZ", &utc), nullptr) << now;
+    const std::time_t stamped = timegm(&utc);
+    EXPECT_GE(stamped, before) << now;
+    EXPECT_LE(stamped, after) << now;
 }
 
 }  // namespace
