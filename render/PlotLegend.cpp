@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <string>
 
 namespace hopperlab::render {
 
@@ -11,12 +12,74 @@ PlotLegend::PlotLegend(Canvas& canvas, std::vector<LegendEntry> entries, int fon
       rowHeight_(std::round(1.35 * fontSize)), swatchWidth_(std::round(2.4 * fontSize)),
       gap_(std::round(0.5 * fontSize)) {
     if (entries_.empty()) return;
-    double labelWidth = 0.0;
-    for (const LegendEntry& entry : entries_) {
-        labelWidth = std::max<double>(labelWidth, canvas.measure(entry.label, fontSize_).width);
+    for (const LegendEntry& entry : entries_) labelWidths_.push_back(canvas.measure(entry.label, fontSize_).width);
+    rows_ = entries_.size();
+    width_ = layOut(labelWidths_, rows_, &columnLeft_);
+    height_ = 2 * padding_ + rowHeight_ * rows_;
+}
+
+double PlotLegend::layOut(const std::vector<double>& labelWidths, std::size_t rows,
+                          std::vector<double>* columnLeft) const {
+    columnLeft->clear();
+    double x = padding_;
+    for (std::size_t first = 0; first < labelWidths.size(); first += rows) {
+        if (first) x += 2 * gap_;  // between columns
+        columnLeft->push_back(x);
+        const std::size_t last = std::min(labelWidths.size(), first + rows);
+        x += swatchWidth_ + gap_ + *std::max_element(labelWidths.begin() + first, labelWidths.begin() + last);
     }
-    width_ = 2 * padding_ + swatchWidth_ + gap_ + labelWidth;
-    height_ = 2 * padding_ + rowHeight_ * entries_.size();
+    return x + padding_;
+}
+
+void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
+    if (entries_.empty() || height_ <= maxHeight) return;
+    const std::size_t maxRows = std::max<std::size_t>(1, std::size_t((maxHeight - 2 * padding_) / rowHeight_));
+    const std::size_t n = entries_.size();
+    // Fewest columns first: all entries, balanced over the columns.
+    for (std::size_t columns = (n + maxRows - 1) / maxRows; columns <= n; ++columns) {
+        const std::size_t rows = (n + columns - 1) / columns;
+        std::vector<double> left;
+        const double width = layOut(labelWidths_, rows, &left);
+        if (width <= maxWidth) {
+            rows_ = rows, width_ = width, columnLeft_ = std::move(left);
+            height_ = 2 * padding_ + rowHeight_ * rows_;
+            return;
+        }
+        if (rows == 1) break;
+    }
+    // Too many for the space: keep the most columns that fit, each of
+    // maxRows, and leave out the last marker entries.
+    std::vector<std::size_t> markers;
+    for (std::size_t i = 0; i < n; ++i)
+        if (entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine) markers.push_back(i);
+    for (std::size_t columns = (n + maxRows - 1) / maxRows; columns >= 1; --columns) {
+        const std::size_t slots = maxRows * columns;
+        if (slots >= n || n - slots + 1 > markers.size()) continue;
+        const std::size_t leaveOut = n - slots + 1;  // one slot names them
+        const std::size_t from = markers[markers.size() - leaveOut];
+        std::vector<LegendEntry> kept;
+        std::vector<double> widths;
+        LegendEntry more;
+        more.swatch = SwatchKind::Line;
+        more.color = withAlpha(kWhite, 0.0);
+        more.label = "+ " + std::to_string(leaveOut) + " more, not listed";
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool marker = entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine;
+            if (marker && i >= from) {
+                if (i == from) kept.push_back(more), widths.push_back(canvas.measure(more.label, fontSize_).width);
+                continue;
+            }
+            kept.push_back(entries_[i]), widths.push_back(labelWidths_[i]);
+        }
+        std::vector<double> left;
+        const double width = layOut(widths, maxRows, &left);
+        if (width <= maxWidth || columns == 1) {
+            entries_ = std::move(kept), labelWidths_ = std::move(widths), columnLeft_ = std::move(left);
+            rows_ = std::min(maxRows, entries_.size()), width_ = width;
+            height_ = 2 * padding_ + rowHeight_ * rows_;
+            return;
+        }
+    }
 }
 
 Point PlotLegend::bestPlacement(const Rect& area, const std::vector<Point>& occupied, int* covered) const {
@@ -50,8 +113,9 @@ void PlotLegend::draw(Canvas& canvas, Point topLeft) const {
     canvas.fillRect(box, withAlpha(kWhite, 0.92));
     for (size_t i = 0; i < entries_.size(); ++i) {
         const LegendEntry& entry = entries_[i];
-        const double rowMiddle = std::round(box.top + padding_ + (i + 0.5) * rowHeight_);
-        const double x0 = box.left + padding_, x1 = x0 + swatchWidth_, xMid = 0.5 * (x0 + x1);
+        const std::size_t row = i % rows_, column = i / rows_;
+        const double rowMiddle = std::round(box.top + padding_ + (row + 0.5) * rowHeight_);
+        const double x0 = box.left + columnLeft_[column], x1 = x0 + swatchWidth_, xMid = 0.5 * (x0 + x1);
         const Point from{x0, rowMiddle}, to{x1, rowMiddle}, centre{xMid, rowMiddle};
         switch (entry.swatch) {
         case SwatchKind::Line:

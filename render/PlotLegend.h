@@ -32,6 +32,14 @@ class PlotLegend {
 public:
     PlotLegend(Canvas& canvas, std::vector<LegendEntry> entries, int fontSize, const PlotStroke& stroke);
 
+    // Lays the entries out in as many columns as it takes to stay within
+    // maxHeight, but no wider than maxWidth. Where even that is too little,
+    // the last data-point entries (marker swatches, the most numerous and
+    // the least telling one by one) give way to one saying how many are
+    // left out; lines, clouds, reference lines and vertical markers stay.
+    // The legend never runs off the image.
+    void wrapWithin(Canvas& canvas, double maxWidth, double maxHeight);
+
     bool empty() const { return entries_.empty(); }
     double width() const { return width_; }
     double height() const { return height_; }
@@ -47,7 +55,13 @@ private:
     int fontSize_;
     PlotStroke stroke_;
     double padding_, rowHeight_, swatchWidth_, gap_;
+    std::vector<double> labelWidths_;   // one per entry
+    std::vector<double> columnLeft_;    // from the box's left edge, one per column
+    std::size_t rows_ = 0;
     double width_ = 0.0, height_ = 0.0;
+
+    // The width of `entries` laid out in columns of `rows`; fills columnLeft_.
+    double layOut(const std::vector<double>& labelWidths, std::size_t rows, std::vector<double>* columnLeft) const;
 };
 
 }  // namespace hopperlab::render

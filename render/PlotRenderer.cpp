@@ -506,14 +506,17 @@ Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
         }
     }
 
-    const PlotLegend legend(canvas, legendEntries(spec, styles, t), t.legend, t.stroke);
+    PlotLegend legend(canvas, legendEntries(spec, styles, t), t.legend, t.stroke);
     Axes axes = layoutAxes(canvas, spec, t, xLimits, yLimits, 0.0);
     Point legendAt{};
     if (!legend.empty()) {
         int covered = 0;
         legendAt = legend.bestPlacement(axes.area, occupiedPixels(spec, axes), &covered);
-        // No free corner: move the legend beside the axes rather than over data.
-        if (covered > 0) {
+        // No free corner, or taller than the axes: move the legend beside
+        // them rather than over data, in columns if it is taller than the
+        // image below the axes' top (the axes keep at least 40% of the width).
+        if (covered > 0 || legend.height() > axes.area.bottom - axes.area.top) {
+            legend.wrapWithin(canvas, 0.6 * spec.width, spec.height - axes.area.top - t.margin);
             axes = layoutAxes(canvas, spec, t, xLimits, yLimits, legend.width() + t.margin);
             legendAt = {axes.area.right + t.frame + t.margin, axes.area.top};
         }

@@ -18,6 +18,7 @@ add_executable(render_tests
   ImageCompare.cpp
   GoldenTest.cpp
   InputValidationTest.cpp
+  LegendLayoutTest.cpp
   PngTest.cpp
   ReferenceLineTest.cpp
   SnapshotPixelTest.cpp
