@@ -122,6 +122,14 @@ void writeOptima(std::ostream& md, const std::vector<OptimumSummary>& optima) {
     }
 }
 
+// A breakpoint the data bound on both sides, with its error; one they do
+// not bound is the fit's best guess only, and says so instead of quoting an
+// error that is the distance to the end of the data.
+std::string breakpointText(const PiecewiseLinearFit& f, std::size_t j) {
+    if (f.breakpointResolved[j]) return withError(f.breakpoints[j], f.breakpointErrors[j], "%.3f");
+    return format("%.3f (not resolved)", f.breakpoints[j]);
+}
+
 void writeZones(std::ostream& md, const std::vector<ZoneAnalysis>& zones) {
     for (const ZoneAnalysis& z : zones) {
         bool any = false;
@@ -132,7 +140,8 @@ void writeZones(std::ostream& md, const std::vector<ZoneAnalysis>& zones) {
         md << "\n## Zones of the neck band against " << axisLabelFor(z.parameter)
            << "\n\nContinuous three-zone linear fits with fitted breakpoints, one per curve of the band plot, "
               "weighted by 1/stderr^2 of the point means; breakpoint errors from the profile of chi^2 "
-              "(a rise of max(1, chi^2/dof)).\n\n"
+              "(a rise of max(1, chi^2/dof)); a breakpoint the rise does not bound on both sides within the "
+              "data is not resolved.\n\n"
               "| group | quantity | breakpoints (" << unit << ") | slopes | points |\n|---|---|---|---|---|\n";
         for (const auto& [fits, name, slopeUnit] :
              {std::tuple{&z.velocity, "V", "m/s per " + unit}, std::tuple{&z.density, "rho", "1/m^2 per " + unit}})
@@ -140,7 +149,7 @@ void writeZones(std::ostream& md, const std::vector<ZoneAnalysis>& zones) {
                 if (!f.fit.ok) continue;
                 std::string breaks, slopes;
                 for (std::size_t j = 0; j < f.fit.breakpoints.size(); ++j)
-                    breaks += (j ? ", " : "") + withError(f.fit.breakpoints[j], f.fit.breakpointErrors[j], "%.3f");
+                    breaks += (j ? ", " : "") + breakpointText(f.fit, j);
                 for (std::size_t j = 0; j < f.fit.slopes.size(); ++j) slopes += (j ? ", " : "") + format("%.4g", f.fit.slopes[j]);
                 md << "| " << (f.group.empty() ? "all points" : f.group) << " | " << name << " | " << breaks << " | "
                    << slopes << " " << slopeUnit << " | " << f.fit.points << " |\n";
@@ -152,10 +161,15 @@ void writeCriticalDensity(std::ostream& md, const VelocityDensityFit& vd) {
     const PiecewiseLinearFit& f = vd.fit;
     if (!f.ok) return;
     md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots << " band snapshots (every point pooled, rho from "
-       << format("%.4g", vd.densityMin) << " to " << format("%.4g", vd.densityMax) << " 1/m^2): rho_c = "
-       << withError(f.breakpoints[0], f.breakpointErrors[0], "%.3f")
-       << " 1/m^2 (error from the profile of the residuals, snapshots taken as independent), slopes "
-       << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
+       << format("%.4g", vd.densityMin) << " to " << format("%.4g", vd.densityMax) << " 1/m^2): ";
+    if (f.breakpointResolved[0])
+        md << "rho_c = " << withError(f.breakpoints[0], f.breakpointErrors[0], "%.3f")
+           << " 1/m^2 (error from the profile of the residuals, snapshots taken as independent)";
+    else
+        md << "rho_c is not resolved. The best break, at " << format("%.3f", f.breakpoints[0])
+           << " 1/m^2, is not bounded on both sides: on one side the residuals stay within the threshold of their "
+              "minimum up to the end of the data, so the data pin no break down";
+    md << ", slopes " << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
 }
 
 // Points whose flowrate drifted over the window, first: their numbers

@@ -80,7 +80,9 @@ void drawVelocityDensity(const PlotOutputs& p, const StoredResults& r, const Res
         spec.series.push_back(std::move(line));
         char label[96];
         const double error = fit.breakpointErrors.empty() ? NAN : fit.breakpointErrors[0];
-        if (std::isfinite(error))
+        if (!fit.breakpointResolved[0])
+            std::snprintf(label, sizeof label, "best break ρ = %.1f m⁻², not resolved", fit.breakpoints[0]);
+        else if (std::isfinite(error))
             std::snprintf(label, sizeof label, "critical density ρc = %.1f ± %.1f m⁻²", fit.breakpoints[0],
                           error);
         else

@@ -138,12 +138,14 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             std::vector<std::string> group;
             std::vector<const std::vector<double>*> shared;
             std::vector<double> breaks, breakErrors, slopes, intercept, points, chi2;
+            std::vector<bool> breakResolved;
             for (const ZoneFit* f : ok) {
                 group.push_back(f->group);
                 shared.push_back(&f->shared);
                 for (hsize_t j = 0; j < B; ++j) {
                     breaks.push_back(f->fit.breakpoints[j]);
                     breakErrors.push_back(f->fit.breakpointErrors[j]);
+                    breakResolved.push_back(f->fit.breakpointResolved[j]);
                 }
                 for (double slope : f->fit.slopes) slopes.push_back(slope);
                 intercept.push_back(f->fit.intercept);
@@ -155,6 +157,8 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             doubles(file, at + "/breakpoints", {row, breakpoint}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
             doubles(file, at + "/breakpoint_stderr", {row, breakpoint}, breakErrors, xUnit.c_str(),
                     "half-width of the interval where chi^2 rises by max(1, chi^2/dof), the other breakpoint held");
+            flags(file, at + "/breakpoint_resolved", {row, breakpoint}, breakResolved, "resolved",
+                  "1: chi^2 rises by max(1, chi^2/dof) on both sides within the data; 0: on one side it does not");
             doubles(file, at + "/slopes", {row, zone}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
             doubles(file, at + "/intercept", {row}, intercept, unit, "the first zone's line at x = 0");
             integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
@@ -193,6 +197,9 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
         doubles(file, at + "/critical_density", {}, {vd.breakpoints[0]}, "1/m^2", "breakpoint of the bilinear V(rho)");
         doubles(file, at + "/critical_density_stderr", {}, {vd.breakpointErrors[0]}, "1/m^2",
                 "half-width of the interval where the residual sum of squares rises by RSS/dof (snapshots taken as independent)");
+        flags(file, at + "/critical_density_resolved", {}, {bool(vd.breakpointResolved[0])}, "resolved",
+              "1: the residuals rise by RSS/dof on both sides within the data; 0: on one side they do not, and the "
+              "breakpoint is not a measured critical density");
         const Dim side = indexScale(file, at + "/side", 2, "0: below the critical density, 1: above it");
         const Dim bound = indexScale(file, at + "/bound", 2, "0: the lower end, 1: the upper end");
         doubles(file, at + "/slopes", {side}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");

@@ -157,6 +157,7 @@ PiecewiseLinearFit fitPiecewiseLinear(const std::vector<double>& x, const std::v
     for (int j = 0; j < breakpoints; ++j) {
         if (!(rise > 0.0)) {  // no degree of freedom left (NaN), or the data lie on the fit (0)
             best.breakpointErrors.push_back(std::isnan(rise) ? NAN : 0.0);
+            best.breakpointResolved.push_back(rise == 0.0);
             continue;
         }
         auto rssAt = [&](double v) {
@@ -165,8 +166,11 @@ PiecewiseLinearFit fitPiecewiseLinear(const std::vector<double>& x, const std::v
             return solve(d, t, nullptr);
         };
         // Distance from the breakpoint, towards `limit`, where the RSS reaches
-        // bestRss + rise: bracket by doubling, then bisect.
-        auto reach = [&](double limit) {
+        // bestRss + rise: bracket by doubling, then bisect. `rose` says
+        // whether it got there; if not, the side ends at the data's end or
+        // where a zone runs out of points, and the data do not bound it.
+        auto reach = [&](double limit, bool& rose) {
+            rose = false;
             const double span = limit - bestBeta[j];
             if (span == 0.0) return 0.0;
             double inside = 0.0, outside = NAN;
@@ -188,10 +192,14 @@ PiecewiseLinearFit fitPiecewiseLinear(const std::vector<double>& x, const std::v
                     outside = mid;
             }
             // A zone that ran out of points ends the interval where it did.
-            return std::fabs(span) * (std::isfinite(rssAt(bestBeta[j] + outside * span)) ? outside : inside);
+            rose = std::isfinite(rssAt(bestBeta[j] + outside * span));
+            return std::fabs(span) * (rose ? outside : inside);
         };
         const double lo = j ? bestBeta[j - 1] : xmin, hi = j + 1 < breakpoints ? bestBeta[j + 1] : xmax;
-        best.breakpointErrors.push_back(0.5 * (reach(lo) + reach(hi)));
+        bool roseBelow = false, roseAbove = false;
+        const double below = reach(lo, roseBelow), above = reach(hi, roseAbove);
+        best.breakpointErrors.push_back(0.5 * (below + above));
+        best.breakpointResolved.push_back(roseBelow && roseAbove);
     }
     return best;
 }

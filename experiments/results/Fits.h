@@ -17,11 +17,16 @@ namespace hopperlab {
 // (the chi^2 rule, widened when the fit is worse than the errors say),
 // T = RSS / dof with equal weights (sigma estimated from the scatter). It
 // treats the points as independent. Where the interval meets the end of
-// the data or a zone of two points, that side stops there.
+// the data or a zone of two points, that side stops there, and the
+// breakpoint is not resolved: the data do not bound it on that side (a
+// break at the edge of the data, or a curve with no break in it).
 struct PiecewiseLinearFit {
     bool ok = false;
     std::vector<double> breakpoints;  // ascending
     std::vector<double> breakpointErrors;  // one per breakpoint; NaN with no degree of freedom left, 0 for exact data
+    // One per breakpoint: the RSS rose by T on both sides within the data
+    // (true for exact data, false with no degree of freedom left).
+    std::vector<bool> breakpointResolved;
     std::vector<double> slopes;       // one per zone (breakpoints + 1)
     double intercept = 0.0;           // a
     double residualSumOfSquares = 0.0;

@@ -79,6 +79,33 @@ TEST(Fits, ExactDataHaveNoBreakpointErrorAndTooFewHaveNone) {
     EXPECT_TRUE(std::isnan(g.breakpointErrors[0]));
 }
 
+TEST(Fits, ABreakTheDataShowIsResolvedAndOneTheyDoNotShowIsNot) {
+    Random rng(11);
+    std::vector<double> x, bent, straight;
+    for (int i = 0; i <= 400; ++i) {
+        x.push_back(5.0 + 20.0 * i / 400.0);
+        const double noise = 0.05 * std::sqrt(12.0) * (rng.uniform() - 0.5);
+        bent.push_back((x.back() < 13.0 ? 2.0 - 0.10 * (x.back() - 13.0) : 2.0 - 0.02 * (x.back() - 13.0)) + noise);
+        straight.push_back(3.0 - 0.05 * x.back() + noise);
+    }
+    const PiecewiseLinearFit b = fitPiecewiseLinear(x, bent, {}, 1);
+    ASSERT_TRUE(b.ok);
+    ASSERT_EQ(b.breakpointResolved.size(), 1u);
+    EXPECT_TRUE(b.breakpointResolved[0]);
+    EXPECT_NEAR(b.breakpoints[0], 13.0, 3.0 * b.breakpointErrors[0]);
+    EXPECT_LT(b.breakpointErrors[0], 1.0);
+    // A straight line has no break: wherever the fit puts one, the residuals
+    // stay flat towards one end of the data, and its "error" is only the
+    // distance to that end.
+    const PiecewiseLinearFit s = fitPiecewiseLinear(x, straight, {}, 1);
+    ASSERT_TRUE(s.ok);
+    ASSERT_EQ(s.breakpointResolved.size(), 1u);
+    EXPECT_FALSE(s.breakpointResolved[0]);
+    // Exact data are resolved with no error; no degree of freedom, not at all.
+    EXPECT_TRUE(fitPiecewiseLinear({0, 1, 2, 3, 4, 5}, {0, 1, 2, 2, 2, 2}, {}, 1).breakpointResolved[0]);
+    EXPECT_FALSE(fitPiecewiseLinear({1, 2, 3, 4}, {1, 2, 2, 1}, {}, 1).breakpointResolved[0]);
+}
+
 TEST(Fits, TooFewPointsForTheZonesIsNotAFit) {
     EXPECT_FALSE(fitPiecewiseLinear({1, 2, 3}, {1, 2, 3}, {}, 1).ok);
 }

@@ -117,7 +117,7 @@ std::vector<std::string> readStrings(hid_t file, const std::string& path) {
     return out;
 }
 
-std::string format(const char* pattern, double a, double b) {
+std::string format(const char* pattern, double a, double b = 0.0) {
     char buf[128];
     std::snprintf(buf, sizeof buf, pattern, a, b);
     return buf;
@@ -204,16 +204,26 @@ TEST_F(AnalysisFileTest, AnalysisInTheFileIsWhatTheReportShows) {
     // Zone breakpoints against D (six obstacle points) and the critical density.
     const auto breaks = readDoubles(f, "/analysis/zones/obstacle.diameter/velocity/breakpoints");
     const auto breakErr = readDoubles(f, "/analysis/zones/obstacle.diameter/velocity/breakpoint_stderr");
+    const auto breakResolved = readDoubles(f, "/analysis/zones/obstacle.diameter/velocity/breakpoint_resolved");
     ASSERT_EQ(breaks.size(), 2u);
+    ASSERT_EQ(breakResolved.size(), 2u);
     EXPECT_LT(breaks[0], breaks[1]);
+    // An unresolved breakpoint shows no error: it would be a distance to the end of the data.
     for (int j = 0; j < 2; ++j) {
-        const std::string shown = format("%.3f +- %.3f", breaks[j], breakErr[j]);
+        const std::string shown = breakResolved[j] == 1.0 ? format("%.3f +- %.3f", breaks[j], breakErr[j])
+                                                          : format("%.3f (not resolved)", breaks[j]);
         EXPECT_NE(report.find(shown), std::string::npos) << shown << "\n" << report;
     }
     const auto rhoC = readDoubles(f, "/analysis/velocity_density/critical_density");
     const auto rhoCErr = readDoubles(f, "/analysis/velocity_density/critical_density_stderr");
+    const auto rhoCResolved = readDoubles(f, "/analysis/velocity_density/critical_density_resolved");
     ASSERT_EQ(rhoC.size(), 1u);
-    EXPECT_NE(report.find("rho_c = " + format("%.3f +- %.3f", rhoC[0], rhoCErr[0])), std::string::npos) << report;
+    ASSERT_EQ(rhoCResolved.size(), 1u);
+    if (rhoCResolved[0] == 1.0)
+        EXPECT_NE(report.find("rho_c = " + format("%.3f +- %.3f", rhoC[0], rhoCErr[0])), std::string::npos) << report;
+    else
+        EXPECT_NE(report.find("rho_c is not resolved. The best break, at " + format("%.3f", rhoC[0])),
+                  std::string::npos) << report;
     H5Fclose(f);
 
     // The same numbers as the analysis made afresh from the file.
