@@ -35,9 +35,10 @@ void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
     if (entries_.empty() || height_ <= maxHeight) return;
     const std::size_t maxRows = std::max<std::size_t>(1, std::size_t((maxHeight - 2 * padding_) / rowHeight_));
     const std::size_t n = entries_.size();
-    // Fewest columns first: all entries, balanced over the columns.
-    for (std::size_t columns = (n + maxRows - 1) / maxRows; columns <= n; ++columns) {
-        const std::size_t rows = (n + columns - 1) / columns;
+    // The fewest columns that hold every entry, balanced (more columns
+    // would only be wider).
+    {
+        const std::size_t columns = (n + maxRows - 1) / maxRows, rows = (n + columns - 1) / columns;
         std::vector<double> left;
         const double width = layOut(labelWidths_, rows, &left);
         if (width <= maxWidth) {
@@ -45,13 +46,15 @@ void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
             height_ = 2 * padding_ + rowHeight_ * rows_;
             return;
         }
-        if (rows == 1) break;
     }
     // Too many for the space: keep the most columns that fit, each of
     // maxRows, and leave out the last marker entries.
+    auto isPoint = [&](std::size_t i) {
+        return entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine;
+    };
     std::vector<std::size_t> markers;
     for (std::size_t i = 0; i < n; ++i)
-        if (entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine) markers.push_back(i);
+        if (isPoint(i)) markers.push_back(i);
     for (std::size_t columns = (n + maxRows - 1) / maxRows; columns >= 1; --columns) {
         const std::size_t slots = maxRows * columns;
         if (slots >= n || n - slots + 1 > markers.size()) continue;
@@ -64,8 +67,7 @@ void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
         more.color = withAlpha(kWhite, 0.0);
         more.label = "+ " + std::to_string(leaveOut) + " more, not listed";
         for (std::size_t i = 0; i < n; ++i) {
-            const bool marker = entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine;
-            if (marker && i >= from) {
+            if (isPoint(i) && i >= from) {
                 if (i == from) kept.push_back(more), widths.push_back(canvas.measure(more.label, fontSize_).width);
                 continue;
             }
