@@ -19,7 +19,7 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
     std::string outDir;
     try {
         e = loadExperiment(args.experimentFile);
-        applyOverrides(e, {args.samples, args.duration});
+        applyOverrides(e, args.overrides);
         if (!e.accuracy)
             throw InputError(e.sourcePath, {}, "accuracy", "missing: this command needs an 'accuracy:' section");
         outDir = args.outDir.empty() ? "out/" + e.name : args.outDir;

@@ -153,7 +153,7 @@ int checkCommand(const CheckCommandArgs& args) {
     double budget = 0.0;
     try {
         e = loadExperiment(args.experimentFile);
-        applyOverrides(e, {args.samples, args.duration});
+        applyOverrides(e, args.overrides);
         validateOutputNames(e);
         budget = budgetHours(args.budgetHours);
     } catch (const InputError& err) {

@@ -5,6 +5,7 @@
 
 #include "cli/CommandSkeleton.h"
 #include "execution/Provenance.h"
+#include "experiment/Validation.h"
 
 // Every command's flags (one *Args struct each) and its entry point; the
 // exit codes and the pieces every command is built from are in
@@ -15,8 +16,7 @@ struct RunCommandArgs {
     std::string experimentFile;
     std::string outDir;          // default: out/<experiment name>
     int jobs = 0;                // 0: all cores
-    std::optional<int> samples;
-    std::optional<double> duration;
+    RunOverrides overrides;      // --samples, --duration
     bool quiet = false;
     std::optional<double> budgetHours;  // --budget; else HOPPERLAB_BUDGET_HOURS, else 24
     bool yes = false;                   // start even beyond the time or memory budget
@@ -31,8 +31,7 @@ int runCommand(const RunCommandArgs& args);
 
 struct CheckCommandArgs {
     std::string experimentFile;
-    std::optional<int> samples;
-    std::optional<double> duration;
+    RunOverrides overrides;  // --samples, --duration
     int jobs = 0;
     std::optional<double> budgetHours;
     int probes = 0;  // --probe K: measure the cost on K full samples (0: calibration only)
@@ -55,8 +54,7 @@ struct AccuracyCommandArgs {
     std::string experimentFile;
     std::string outDir;  // default: out/<experiment name>
     int jobs = 0;        // 0: all cores
-    std::optional<int> samples;
-    std::optional<double> duration;
+    RunOverrides overrides;  // --samples, --duration
     bool quiet = false;
 };
 int accuracyCommand(const AccuracyCommandArgs& args);

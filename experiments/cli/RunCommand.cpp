@@ -65,7 +65,7 @@ static void reportLoadedLibraries() {
 static std::string loadRun(const RunCommandArgs& args, Experiment& experiment) {
     try {
         experiment = loadExperiment(args.experimentFile);
-        applyOverrides(experiment, {args.samples, args.duration});
+        applyOverrides(experiment, args.overrides);
         validateOutputNames(experiment);
     } catch (const InputError& e) {
         return e.what();

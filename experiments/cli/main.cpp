@@ -157,6 +157,12 @@ int main(int argc, char** argv) {
     const CLI::Validator samplesRange = numberIn(1, 1e6, "a whole number of samples", true);
     const CLI::Validator durationRange = numberIn(1e-6, 1e7, "a number of simulated seconds");
     const CLI::Validator hoursRange = numberIn(1e-9, 1e6, "a number of hours");
+    // --samples and --duration, the same for every command that runs (or
+    // estimates) an experiment file's samples.
+    auto addOverrideOptions = [&](CLI::App* command, RunOverrides& overrides) {
+        command->add_option("--samples", overrides.samples, "Override run.samples")->check(samplesRange);
+        command->add_option("--duration", overrides.duration, "Override run.duration (s)")->check(durationRange);
+    };
 
     RunCommandArgs run;
     auto* runCmd = app.add_subcommand("run", "Run an experiment and write results.h5 and its table");
@@ -164,8 +170,7 @@ int main(int argc, char** argv) {
     runCmd->add_option("--out", run.outDir, "Output folder (default: out/<experiment name>)");
     runCmd->add_option("--jobs,-j", run.jobs, "Threads (default: all cores); results do not depend on it")
         ->check(jobsRange);
-    runCmd->add_option("--samples", run.samples, "Override run.samples")->check(samplesRange);
-    runCmd->add_option("--duration", run.duration, "Override run.duration (s)")->check(durationRange);
+    addOverrideOptions(runCmd, run.overrides);
     runCmd->add_flag("--quiet,-q", run.quiet, "No progress line");
     runCmd->add_option("--budget", run.budgetHours,
                        "Refuse a run estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
@@ -189,8 +194,7 @@ int main(int argc, char** argv) {
     auto* checkCmd = app.add_subcommand(
         "check", "Validate an experiment; print the resolved scene, A, A/d, t_c, dt, steps and cost");
     checkCmd->add_option("file", check.experimentFile, "Experiment YAML file")->required();
-    checkCmd->add_option("--samples", check.samples, "Override run.samples")->check(samplesRange);
-    checkCmd->add_option("--duration", check.duration, "Override run.duration (s)")->check(durationRange);
+    addOverrideOptions(checkCmd, check.overrides);
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(jobsRange);
     checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
         ->check(hoursRange);
@@ -217,8 +221,7 @@ int main(int argc, char** argv) {
         ->required();
     accuracyCmd->add_option("--out", accuracy.outDir, "Output folder (default: out/<experiment name>)");
     accuracyCmd->add_option("--jobs,-j", accuracy.jobs, "Threads (default: all cores)")->check(jobsRange);
-    accuracyCmd->add_option("--samples", accuracy.samples, "Override run.samples")->check(samplesRange);
-    accuracyCmd->add_option("--duration", accuracy.duration, "Override run.duration (s)")->check(durationRange);
+    addOverrideOptions(accuracyCmd, accuracy.overrides);
     accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "No progress line");
 
     OptimizeCommandArgs optimize;
