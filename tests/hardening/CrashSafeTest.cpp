@@ -15,8 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 2 points x 2 samples of 120 discs, and one 1000 x 2000 snapshot: the
-// results file is about 20 KiB, the PNG about 130 KiB.
+// 2 points x 2 samples of 120 discs, and one 1400 x 2800 snapshot: the
+// results file is about 64 KiB, the PNG about 134 KiB; the size limit
+// between them keeps about 35 KiB from each, so that a results file grown
+// by a few datasets still fits.
 const char* kExperiment = R"(
 name: crash-safe
 scene:
@@ -25,9 +27,9 @@ scene:
 run: {duration: 2.5, warmup: 1, samples: 2, seed: 5, band: {snapshots: 20}}
 sweep: {parameter: obstacle.diameter, values: [none, 2]}
 outputs:
-  snapshots: {times: [2], samples: [0], points: [1], size: [1000, 2000]}
+  snapshots: {times: [2], samples: [0], points: [1], size: [1400, 2800]}
 )";
-constexpr long long kFitsResultsNotFigure = 64 * 1024;
+constexpr long long kFitsResultsNotFigure = 100 * 1024;
 constexpr long long kFitsNothing = 8 * 1024;
 const char* kFigure = "snapshots/point001_sample000_t0002.000.png";
 
