@@ -163,6 +163,11 @@ void checkText(const std::string& text, const std::string& file) {
         } else if (c == ']' || c == '}') {
             if (flowDepth > 0) --flowDepth;
         } else if ((c == '-' || c == '?' || c == ':') && (blank(at(i)) || (flowDepth > 0 && flowIndicator(at(i))))) {
+            // yaml-cpp 0.7 can spend minutes on explicit keys mixed with
+            // unclosed flows (a 2 kB file found by the fuzzer ran for more
+            // than a minute); an experiment file's keys are plain words.
+            if (c == '?')
+                fail(line, column, "an explicit key ('?'); experiment files write every key as a plain word before ':'");
             // "- - - x": compact block sequences nest on one line.
             if (c == '-' && flowDepth == 0) {
                 indents.push_back(column + 1);
