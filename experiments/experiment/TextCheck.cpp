@@ -49,6 +49,11 @@ void checkText(const std::string& text, const std::string& file) {
         "a tag or anchor on the document's top-level node; an experiment file's top level is a plain map "
         "(name:, scene:, run:, sweep:, outputs:)";
     char quote = 0;  // ' or " inside a quoted scalar
+    // The outermost [ or { open, for the error of one never closed.
+    struct {
+        int line = 0, column = 0;
+        char bracket = 0;
+    } outerFlow;
     std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a byte-order mark
     while (i < text.size()) {
         unsigned char c = static_cast<unsigned char>(text[i]);
@@ -160,6 +165,7 @@ void checkText(const std::string& text, const std::string& file) {
             quote = char(c);
         } else if (c == '[' || c == '{') {
             if (++flowDepth > kMaxNesting) fail(line, column, tooDeep);
+            if (flowDepth == 1) outerFlow = {line, column, char(c)};
         } else if (c == ']' || c == '}') {
             if (flowDepth > 0) --flowDepth;
         } else if ((c == '-' || c == '?' || c == ':') && (blank(at(i)) || (flowDepth > 0 && flowIndicator(at(i))))) {
@@ -203,6 +209,12 @@ void checkText(const std::string& text, const std::string& file) {
             plain = true;
         }
     }
+    // yaml-cpp 0.7 can loop for minutes on a flow left open at the end of
+    // the file (82 bytes, "- {p9[39\n,hoppe", found by the fuzzer).
+    if (flowDepth > 0)
+        fail(outerFlow.line, outerFlow.column,
+             std::string("'") + outerFlow.bracket + "' is never closed (no matching '" +
+                 (outerFlow.bracket == '[' ? ']' : '}') + "' before the end of the file)");
 }
 
 }  // namespace hopperlab

@@ -17,8 +17,9 @@ constexpr std::size_t kMaxFileBytes = 1 << 20;
 // any [...] or {...}, and a tag or anchor on a document's top-level node
 // (yaml-cpp 0.7 loops forever on a tag like "!a^ {\n,", on a top-level ','
 // and on a tagged top-level scalar followed by a '?' line, "! x\n? :";
-// none belongs in an experiment file), and an explicit key ('?'), on which
-// it can spend minutes. Throws InputError naming `file`.
+// none belongs in an experiment file), and an explicit key ('?') or a
+// [...] or {...} never closed, on which it can spend minutes. Throws
+// InputError naming `file`.
 void checkText(const std::string& text, const std::string& file);
 
 }  // namespace hopperlab

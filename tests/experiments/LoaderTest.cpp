@@ -114,9 +114,15 @@ TEST(Loader, DuplicateKeysAreRejected) {
 }
 
 TEST(Loader, SyntaxErrorsGiveTheirPlace) {
-    const std::string e = loadErrorOf("scene:\n  hopper: {angle: 30\n");
+    const std::string e = loadErrorOf("scene:\n  hopper: {angle: 30]\n");
     EXPECT_EQ(e.rfind("bad.yaml:", 0), 0u) << e;
     EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+// Refused before yaml-cpp, which can loop for minutes on an open flow.
+TEST(Loader, AFlowNeverClosedIsNamedWhereItOpens) {
+    EXPECT_EQ(loadErrorOf("scene:\n  hopper: {angle: [30\n"),
+              "bad.yaml:2:11: '{' is never closed (no matching '}' before the end of the file)");
 }
 
 TEST(Loader, WarmupMustBeShorterThanDuration) {
