@@ -1,3 +1,1 @@
-scene:
-  ? {box: 1}
-  : 2
+scene: {{box: 1}: 2}
