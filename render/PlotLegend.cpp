@@ -13,7 +13,11 @@ PlotLegend::PlotLegend(Canvas& canvas, std::vector<LegendEntry> entries, int fon
       gap_(std::round(0.5 * fontSize)) {
     if (entries_.empty()) return;
     for (const LegendEntry& entry : entries_) labelWidths_.push_back(canvas.measure(entry.label, fontSize_).width);
-    rows_ = entries_.size();
+    setRows(entries_.size());
+}
+
+void PlotLegend::setRows(std::size_t rows) {
+    rows_ = rows;
     width_ = layOut(labelWidths_, rows_, &columnLeft_);
     height_ = 2 * padding_ + rowHeight_ * rows_;
 }
@@ -37,27 +41,23 @@ void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
     const std::size_t n = entries_.size();
     // The fewest columns that hold every entry, balanced (more columns
     // would only be wider).
-    {
-        const std::size_t columns = (n + maxRows - 1) / maxRows, rows = (n + columns - 1) / columns;
-        std::vector<double> left;
-        const double width = layOut(labelWidths_, rows, &left);
-        if (width <= maxWidth) {
-            rows_ = rows, width_ = width, columnLeft_ = std::move(left);
-            height_ = 2 * padding_ + rowHeight_ * rows_;
-            return;
-        }
+    const std::size_t fewest = (n + maxRows - 1) / maxRows, balanced = (n + fewest - 1) / fewest;
+    std::vector<double> left;
+    if (layOut(labelWidths_, balanced, &left) <= maxWidth) {
+        setRows(balanced);
+        return;
     }
-    // Too many for the space: keep the most columns that fit, each of
-    // maxRows, and leave out the last marker entries.
+    // Too many for the space: keep the most columns that fit, fewer than
+    // those, each of maxRows, and leave out the last marker entries.
     auto isPoint = [&](std::size_t i) {
         return entries_[i].swatch == SwatchKind::Marker || entries_[i].swatch == SwatchKind::MarkerOnLine;
     };
     std::vector<std::size_t> markers;
     for (std::size_t i = 0; i < n; ++i)
         if (isPoint(i)) markers.push_back(i);
-    for (std::size_t columns = (n + maxRows - 1) / maxRows; columns >= 1; --columns) {
+    for (std::size_t columns = fewest - 1; columns >= 1; --columns) {
         const std::size_t slots = maxRows * columns;
-        if (slots >= n || n - slots + 1 > markers.size()) continue;
+        if (n - slots + 1 > markers.size()) continue;
         const std::size_t leaveOut = n - slots + 1;  // one slot names them
         const std::size_t from = markers[markers.size() - leaveOut];
         std::vector<LegendEntry> kept;
@@ -73,12 +73,9 @@ void PlotLegend::wrapWithin(Canvas& canvas, double maxWidth, double maxHeight) {
             }
             kept.push_back(entries_[i]), widths.push_back(labelWidths_[i]);
         }
-        std::vector<double> left;
-        const double width = layOut(widths, maxRows, &left);
-        if (width <= maxWidth || columns == 1) {
-            entries_ = std::move(kept), labelWidths_ = std::move(widths), columnLeft_ = std::move(left);
-            rows_ = std::min(maxRows, entries_.size()), width_ = width;
-            height_ = 2 * padding_ + rowHeight_ * rows_;
+        if (layOut(widths, maxRows, &left) <= maxWidth || columns == 1) {
+            entries_ = std::move(kept), labelWidths_ = std::move(widths);
+            setRows(maxRows);
             return;
         }
     }

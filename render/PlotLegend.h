@@ -60,8 +60,11 @@ private:
     std::size_t rows_ = 0;
     double width_ = 0.0, height_ = 0.0;
 
-    // The width of `entries` laid out in columns of `rows`; fills columnLeft_.
+    // The width of labels of these widths laid out in columns of `rows`;
+    // fills *columnLeft with each column's left edge.
     double layOut(const std::vector<double>& labelWidths, std::size_t rows, std::vector<double>* columnLeft) const;
+    // Lays the entries out in columns of `rows`: rows_, columnLeft_, width_, height_.
+    void setRows(std::size_t rows);
 };
 
 }  // namespace hopperlab::render
