@@ -2,6 +2,7 @@
 add_library(hopperlab_sim STATIC
   BinaryCollision.cpp
   Boundary.cpp
+  CellBins.cpp
   ContactForces.cpp
   GearIntegrator.cpp
   Guards.cpp

@@ -37,7 +37,7 @@ void carrySprings(const std::vector<double>& oldXi, const OldKey& oldKey, int ol
 // Sorts keys first * n + second (first < second < n) in O(P): a counting
 // sort by `first`, then each disc's few partners (about three in a dense
 // heap) by insertion. std::sort's P log P was 45% of a rebuild at 2185 discs
-// (perf, session 4), the only part of a step that grew faster than N.
+// (measured with perf), the only part of a step that grew faster than N.
 void sortPairKeys(std::vector<std::uint64_t>& keys, int n) {
     const std::uint64_t un = std::uint64_t(n);
     std::vector<int> start(n + 1, 0);
@@ -133,35 +133,18 @@ bool NeighborList::needsRebuild(const Particles& p) const {
 void NeighborList::buildPairs(const Particles& p, std::vector<std::uint64_t>& keys) {
     const int n = p.size();
     keys.clear();
-    const double cutoff = cellSize(p);
-    const int nx = std::max(1, int(boxWidth_ / cutoff));
-    const int ny = std::max(1, int(periodY_ / cutoff));
     auto push = [&](int i, int j) {
         if (i > j) std::swap(i, j);
         keys.push_back(std::uint64_t(i) * std::uint64_t(n) + std::uint64_t(j));
     };
+    cells_.bin(p, boxWidth_, periodY_, cellSize(p));
+    const int nx = cells_.nx, ny = cells_.ny;
     if (ny < 3) {  // too few rows for a periodic stencil to see each pair once
         keys = bruteForcePairs(p, periodY_, skin_);
         return;
     }
-    const double cellW = boxWidth_ / nx, cellH = periodY_ / ny;
-    auto& start = cellStart_;
-    auto& members = cellParticles_;
-    auto& cellOf = particleCell_;
-    start.assign(nx * ny + 1, 0);
-    members.resize(n);
-    cellOf.resize(n);
-    for (int i = 0; i < n; ++i) {
-        const int cx = std::clamp(int(p.x[i] / cellW), 0, nx - 1);
-        const int cy = std::clamp(int(p.y[i] / cellH), 0, ny - 1);
-        cellOf[i] = cy * nx + cx;
-        ++start[cellOf[i] + 1];
-    }
-    for (int c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
-    {
-        std::vector<int> fill(start.begin(), start.end() - 1);
-        for (int i = 0; i < n; ++i) members[fill[cellOf[i]]++] = i;
-    }
+    const std::vector<int>& start = cells_.start;
+    const std::vector<int>& members = cells_.members;
     // Half stencil: the cell itself, its right neighbour and the three above.
     static const int stencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
     for (int cy = 0; cy < ny; ++cy) {

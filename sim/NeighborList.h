@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "Boundary.h"
+#include "CellBins.h"
 #include "Particles.h"
 
 namespace hopperlab {
@@ -70,7 +71,7 @@ private:
 
     double boxWidth_, periodY_, skin_;
     std::vector<double> xAtBuild_, yAtBuild_;
-    std::vector<int> cellStart_, cellParticles_, particleCell_;
+    CellBins cells_;
     long long rebuilds_ = 0;
 };
 

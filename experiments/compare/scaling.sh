@@ -31,7 +31,7 @@
 # (rows measured by several runs, e.g. one per core, concatenated there).
 # Where rows.txt holds the same N more than once, the fastest row is kept
 # and "runs" says how many there were: on a shared host other tenants only
-# ever slow a run down, by up to 30% for minutes at a time (session 4), so
+# ever slow a run down, by up to 30% for minutes at a time (as measured), so
 # the fastest of repeated runs is the engine's cost.
 # Part 2: the default scene, S2 samples of T2 s, with --jobs 1 and --jobs 2
 # (no pinning): samples per hour = S2 * 3600 / wall of the whole run;
