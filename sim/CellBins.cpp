@@ -8,8 +8,7 @@ void CellBins::bin(const Particles& p, double boxWidth, double periodY, double c
     const int n = p.size();
     nx = std::max(1, int(boxWidth / cell));
     ny = std::max(1, int(periodY / cell));
-    cellW = boxWidth / nx;
-    cellH = periodY / ny;
+    const double cellW = boxWidth / nx, cellH = periodY / ny;
     start.assign(nx * ny + 1, 0);
     members.resize(n);
     cellOf.resize(n);

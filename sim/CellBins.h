@@ -12,7 +12,6 @@ namespace hopperlab {
 // the renumbering in cell order both read it.
 struct CellBins {
     int nx = 1, ny = 1;
-    double cellW = 0.0, cellH = 0.0;
     std::vector<int> start, members, cellOf;
 
     // Re-bins every disc; the vectors keep their storage between calls.
