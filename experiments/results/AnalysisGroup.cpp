@@ -23,33 +23,36 @@ std::string perUnitOf(const std::string& quantityUnit, const std::string& parame
 // /analysis/local_peaks: one row per local maximum of every optimum curve,
 // the row of /analysis/optimum it belongs to in `optimum`.
 void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
-    std::vector<double> row, location, locationError, value, valueError, prominence, prominenceError, significant,
-        beats;
+    struct PeakRow {
+        long long optimum;
+        LocalPeak peak;
+        bool beats;
+    };
+    std::vector<PeakRow> rows;
     for (std::size_t k = 0; k < a.optima.size(); ++k)
-        for (const LocalPeak& p : a.optima[k].localPeaks) {
-            row.push_back(double(k));
-            location.push_back(p.location);
-            locationError.push_back(p.locationError);
-            value.push_back(p.value);
-            valueError.push_back(p.valueError);
-            prominence.push_back(p.prominence);
-            prominenceError.push_back(p.prominenceError);
-            significant.push_back(p.significant() ? 1.0 : 0.0);
-            beats.push_back(a.optima[k].peakBeatsNoObstacle(p) ? 1.0 : 0.0);
-        }
+        for (const LocalPeak& p : a.optima[k].localPeaks)
+            rows.push_back({(long long)k, p, a.optima[k].peakBeatsNoObstacle(p)});
+    auto of = [&rows](auto member) {
+        return column<double>(rows, [member](const PeakRow& r) { return r.peak.*member; });
+    };
     const std::string at = "/analysis/local_peaks";
-    const Dim peak = indexScale(file, at + "/peak", row.size(), "the local peak (0-based)");
-    integers(file, at + "/optimum", {peak}, std::vector<long long>(row.begin(), row.end()), "1",
+    const Dim peak = indexScale(file, at + "/peak", rows.size(), "the local peak (0-based)");
+    integers(file, at + "/optimum", {peak}, column<long long>(rows, &PeakRow::optimum), "1",
              "the row of /analysis/optimum (the curve) this peak lies on");
-    doubles(file, at + "/value", {peak}, location, "m", "where the peak lies: the vertex of the parabola through it and its two neighbours");
-    doubles(file, at + "/value_stderr", {peak}, locationError, "m", "its spread over bootstrap resamples of the samples");
-    doubles(file, at + "/flowrate", {peak}, value, "1/s", "the peak point's mean flowrate");
-    doubles(file, at + "/flowrate_stderr", {peak}, valueError, "1/s", "its spread over bootstrap resamples");
-    doubles(file, at + "/prominence", {peak}, prominence, "1/s", "height above the higher of its two neighbours");
-    doubles(file, at + "/prominence_stderr", {peak}, prominenceError, "1/s", "its spread over bootstrap resamples");
-    flags(file, at + "/significant", {peak}, std::vector<bool>(significant.begin(), significant.end()), "significant",
-          "1: prominence above twice its error");
-    flags(file, at + "/beats_none", {peak}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+    doubles(file, at + "/value", {peak}, of(&LocalPeak::location), "m",
+            "where the peak lies: the vertex of the parabola through it and its two neighbours");
+    doubles(file, at + "/value_stderr", {peak}, of(&LocalPeak::locationError), "m",
+            "its spread over bootstrap resamples of the samples");
+    doubles(file, at + "/flowrate", {peak}, of(&LocalPeak::value), "1/s", "the peak point's mean flowrate");
+    doubles(file, at + "/flowrate_stderr", {peak}, of(&LocalPeak::valueError), "1/s",
+            "its spread over bootstrap resamples");
+    doubles(file, at + "/prominence", {peak}, of(&LocalPeak::prominence), "1/s",
+            "height above the higher of its two neighbours");
+    doubles(file, at + "/prominence_stderr", {peak}, of(&LocalPeak::prominenceError), "1/s",
+            "its spread over bootstrap resamples");
+    flags(file, at + "/significant", {peak}, column<bool>(rows, [](const PeakRow& r) { return r.peak.significant(); }),
+          "significant", "1: prominence above twice its error");
+    flags(file, at + "/beats_none", {peak}, column<bool>(rows, &PeakRow::beats), "beats_none",
           "1: the peak's flowrate exceeds the no-obstacle one by more than the combined standard error");
     groupDescription(file, at, "every local maximum of the flowrate along each optimum curve (a point above both "
                                "neighbours; the ends are never peaks), chosen from the same samples that measure it");
@@ -58,11 +61,12 @@ void writeLocalPeaks(hid_t file, const ResultsAnalysis& a) {
 }  // namespace
 
 void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
-    auto sweepColumns = [&](const std::string& at, const Dim& row, const std::vector<const std::vector<double>*>& rows) {
+    // Every row's value of each swept parameter, from the rows' `shared`.
+    using Shared = const std::vector<double>*;
+    auto sweepColumns = [&](const std::string& at, const Dim& row, const std::vector<Shared>& shared) {
         for (std::size_t i = 0; i < a.parameters.size(); ++i) {
-            std::vector<double> column;
-            for (const std::vector<double>* r : rows) column.push_back((*r)[i]);
-            doubles(file, at + "/sweep/" + a.parameters[i], {row}, column, "as in the scene",
+            doubles(file, at + "/sweep/" + a.parameters[i], {row},
+                    column<double>(shared, [i](Shared s) { return (*s)[i]; }), "as in the scene",
                     "the value of this swept parameter that every point of the row shares; NaN for the parameter "
                     "optimised or fitted against, one that varies, or no obstacle");
         }
@@ -77,46 +81,35 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
     if (!a.optima.empty()) {
         const std::string at = "/analysis/optimum";
         const Dim row = indexScale(file, at + "/row", a.optima.size(), "the group of points (0-based)");
-        std::vector<std::string> group, parameter, held;
-        std::vector<const std::vector<double>*> shared;
-        std::vector<double> value, valueError, best, bestError, none, noneError, ad, adError, interior, beats, points;
-        for (const OptimumSummary& o : a.optima) {
-            group.push_back(o.group);
-            parameter.push_back(o.parameter);
-            held.push_back(o.held);
-            shared.push_back(&o.shared);
-            value.push_back(o.location);
-            valueError.push_back(o.locationError);
-            best.push_back(o.best);
-            bestError.push_back(o.bestError);
-            none.push_back(o.noObstacle);
-            noneError.push_back(o.noObstacleError);
-            ad.push_back(o.apertureOverD);
-            adError.push_back(o.apertureOverDError);
-            interior.push_back(o.interior ? 1.0 : 0.0);
-            beats.push_back(o.beatsNoObstacle() ? 1.0 : 0.0);
-            points.push_back(o.points);
-        }
-        strings(file, at + "/group", {row}, group, "the other swept values of the row's points");
-        strings(file, at + "/parameter", {row}, parameter, "the obstacle dimension the best flowrate is taken over");
-        strings(file, at + "/held", {row}, held, "the other obstacle dimension, held at this value (empty: it varies)");
-        sweepColumns(at, row, shared);
-        doubles(file, at + "/value", {row}, value, "m",
+        const std::vector<OptimumSummary>& o = a.optima;
+        strings(file, at + "/group", {row}, column<std::string>(o, &OptimumSummary::group),
+                "the other swept values of the row's points");
+        strings(file, at + "/parameter", {row}, column<std::string>(o, &OptimumSummary::parameter),
+                "the obstacle dimension the best flowrate is taken over");
+        strings(file, at + "/held", {row}, column<std::string>(o, &OptimumSummary::held),
+                "the other obstacle dimension, held at this value (empty: it varies)");
+        sweepColumns(at, row, column<Shared>(o, [](const OptimumSummary& r) { return &r.shared; }));
+        doubles(file, at + "/value", {row}, column<double>(o, &OptimumSummary::location), "m",
                 "where the best flowrate lies: the vertex of a parabola through the best mean and up to two neighbours on each side");
-        doubles(file, at + "/value_stderr", {row}, valueError, "m",
+        doubles(file, at + "/value_stderr", {row}, column<double>(o, &OptimumSummary::locationError), "m",
                 "standard deviation of that location over bootstrap resamples of the samples");
-        doubles(file, at + "/flowrate", {row}, best, "1/s", "the best flowrate: the parabola's maximum");
-        doubles(file, at + "/flowrate_stderr", {row}, bestError, "1/s",
+        doubles(file, at + "/flowrate", {row}, column<double>(o, &OptimumSummary::best), "1/s",
+                "the best flowrate: the parabola's maximum");
+        doubles(file, at + "/flowrate_stderr", {row}, column<double>(o, &OptimumSummary::bestError), "1/s",
                 "standard deviation of the best flowrate over bootstrap resamples of the samples");
-        doubles(file, at + "/none_flowrate", {row}, none, "1/s", "mean flowrate without obstacle for the same other values (NaN: not swept)");
-        doubles(file, at + "/none_flowrate_stderr", {row}, noneError, "1/s", "its standard error");
-        doubles(file, at + "/aperture_over_d", {row}, ad, "1", "aperture A/d at the optimum");
-        doubles(file, at + "/aperture_over_d_stderr", {row}, adError, "1", "A/d across the optimum's +- its error, halved");
-        flags(file, at + "/interior", {row}, std::vector<bool>(interior.begin(), interior.end()), "interior",
+        doubles(file, at + "/none_flowrate", {row}, column<double>(o, &OptimumSummary::noObstacle), "1/s",
+                "mean flowrate without obstacle for the same other values (NaN: not swept)");
+        doubles(file, at + "/none_flowrate_stderr", {row}, column<double>(o, &OptimumSummary::noObstacleError), "1/s",
+                "its standard error");
+        doubles(file, at + "/aperture_over_d", {row}, column<double>(o, &OptimumSummary::apertureOverD), "1",
+                "aperture A/d at the optimum");
+        doubles(file, at + "/aperture_over_d_stderr", {row}, column<double>(o, &OptimumSummary::apertureOverDError), "1",
+                "A/d across the optimum's +- its error, halved");
+        flags(file, at + "/interior", {row}, column<bool>(o, &OptimumSummary::interior), "interior",
               "1: the best mean lies inside the scanned range; 0: at an end (the optimum may lie beyond it)");
-        flags(file, at + "/beats_none", {row}, std::vector<bool>(beats.begin(), beats.end()), "beats_none",
+        flags(file, at + "/beats_none", {row}, column<bool>(o, &OptimumSummary::beatsNoObstacle), "beats_none",
               "1: the best flowrate exceeds the no-obstacle one by more than the combined error");
-        integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
+        integers(file, at + "/points", {row}, column<long long>(o, &OptimumSummary::points), "1",
                  "obstacle points the optimum is taken over");
         groupDescription(file, at, "the best flowrate over an obstacle dimension, one row per group of points; "
                                    "errors from " + std::to_string(kOptimumResamples) + " bootstrap resamples of the samples");
@@ -135,58 +128,51 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
             const Dim zone = indexScale(file, at + "/zone", B + 1, "the zone (0-based, from low x)");
             const SceneParameter* x = findSceneParameter(z.parameter);
             const std::string xUnit = x ? x->unit : "";
-            std::vector<std::string> group;
-            std::vector<const std::vector<double>*> shared;
-            std::vector<double> breaks, breakErrors, slopes, intercept, points, chi2;
+            // Row-major [curve][breakpoint] and [curve][zone].
+            std::vector<double> breaks, breakErrors, slopes;
             std::vector<bool> breakResolved;
             for (const ZoneFit* f : ok) {
-                group.push_back(f->group);
-                shared.push_back(&f->shared);
                 for (hsize_t j = 0; j < B; ++j) {
                     breaks.push_back(f->fit.breakpoints[j]);
                     breakErrors.push_back(f->fit.breakpointErrors[j]);
                     breakResolved.push_back(f->fit.breakpointResolved[j]);
                 }
                 for (double slope : f->fit.slopes) slopes.push_back(slope);
-                intercept.push_back(f->fit.intercept);
-                points.push_back(f->fit.points);
-                chi2.push_back(f->fit.residualSumOfSquares);
             }
-            strings(file, at + "/group", {row}, group, "the other swept values of the curve's points");
-            sweepColumns(at, row, shared);
+            strings(file, at + "/group", {row}, column<std::string>(ok, &ZoneFit::group),
+                    "the other swept values of the curve's points");
+            sweepColumns(at, row, column<Shared>(ok, [](const ZoneFit* f) { return &f->shared; }));
             doubles(file, at + "/breakpoints", {row, breakpoint}, breaks, xUnit.c_str(), "the fitted zone boundaries, ascending");
             doubles(file, at + "/breakpoint_stderr", {row, breakpoint}, breakErrors, xUnit.c_str(),
                     "half-width of the interval where chi^2 rises by max(1, chi^2/dof), the other breakpoint held");
             flags(file, at + "/breakpoint_resolved", {row, breakpoint}, breakResolved, "resolved",
                   "1: chi^2 rises by max(1, chi^2/dof) on both sides within the data; 0: on one side it does not");
             doubles(file, at + "/slopes", {row, zone}, slopes, perUnitOf(unit, z.parameter).c_str(), "slope of each zone");
-            doubles(file, at + "/intercept", {row}, intercept, unit, "the first zone's line at x = 0");
-            integers(file, at + "/points", {row}, std::vector<long long>(points.begin(), points.end()), "1",
-                     "points fitted");
-            doubles(file, at + "/chi2", {row}, chi2, "1", "weighted residual sum of squares");
+            doubles(file, at + "/intercept", {row}, column<double>(ok, [](const ZoneFit* f) { return f->fit.intercept; }),
+                    unit, "the first zone's line at x = 0");
+            integers(file, at + "/points", {row}, column<long long>(ok, [](const ZoneFit* f) { return f->fit.points; }),
+                     "1", "points fitted");
+            doubles(file, at + "/chi2", {row},
+                    column<double>(ok, [](const ZoneFit* f) { return f->fit.residualSumOfSquares; }), "1",
+                    "weighted residual sum of squares");
             groupDescription(file, at, std::string("continuous three-zone linear fit of the band ") + name + " against " +
                                            z.parameter + ", weights 1/stderr^2, one row per curve of the band plot");
         }
     if (!a.steadiness.empty()) {
         const std::string at = "/analysis/steadiness";
         const Dim point{hsize_t(a.steadiness.size()), "/point"};
-        std::vector<double> first, second, difference, error, samples, drifts;
-        for (const SteadinessCheck& c : a.steadiness) {
-            first.push_back(c.firstHalf);
-            second.push_back(c.secondHalf);
-            difference.push_back(c.difference);
-            error.push_back(c.stderror);
-            samples.push_back(c.samples);
-            drifts.push_back(c.drifts() ? 1.0 : 0.0);
-        }
-        doubles(file, at + "/first_half", {point}, first, "1/s", "mean flowrate over the first half of the measured window");
-        doubles(file, at + "/second_half", {point}, second, "1/s", "mean flowrate over its second half");
-        doubles(file, at + "/difference", {point}, difference, "1/s", "second half - first half, mean over samples");
-        doubles(file, at + "/difference_stderr", {point}, error, "1/s",
+        const std::vector<SteadinessCheck>& c = a.steadiness;
+        doubles(file, at + "/first_half", {point}, column<double>(c, &SteadinessCheck::firstHalf), "1/s",
+                "mean flowrate over the first half of the measured window");
+        doubles(file, at + "/second_half", {point}, column<double>(c, &SteadinessCheck::secondHalf), "1/s",
+                "mean flowrate over its second half");
+        doubles(file, at + "/difference", {point}, column<double>(c, &SteadinessCheck::difference), "1/s",
+                "second half - first half, mean over samples");
+        doubles(file, at + "/difference_stderr", {point}, column<double>(c, &SteadinessCheck::stderror), "1/s",
                 "its standard error over the samples (NaN: fewer than 2 samples)");
-        integers(file, at + "/samples", {point}, std::vector<long long>(samples.begin(), samples.end()), "1",
+        integers(file, at + "/samples", {point}, column<long long>(c, &SteadinessCheck::samples), "1",
                  "samples with a whole discharge curve");
-        flags(file, at + "/drifts", {point}, std::vector<bool>(drifts.begin(), drifts.end()), "drifts",
+        flags(file, at + "/drifts", {point}, column<bool>(c, &SteadinessCheck::drifts), "drifts",
               "1: the difference exceeds 3 standard errors (not steady; a longer run.warmup may help)");
         groupDescription(file, at, "whether each point flowed steadily: the flowrate of the window's two halves "
                                    "from the discharge curve /samples/refills, paired per sample");

@@ -222,6 +222,17 @@ inline void groupDescription(hid_t file, const std::string& path, const std::str
     stringAttribute(group.id, "description", description);
 }
 
+// One column of a table whose rows are `rows`: `get` (a data member, a
+// const member function or a lambda) of every row, as T, the element type
+// the dataset helpers above take.
+template <class T, class Rows, class Get>
+std::vector<T> column(const Rows& rows, Get get) {
+    std::vector<T> values;
+    values.reserve(rows.size());
+    for (const auto& row : rows) values.push_back(static_cast<T>(std::invoke(get, row)));
+    return values;
+}
+
 // The build and run that wrote a file (Provenance.h), as root attributes.
 inline void provenanceAttributes(hid_t file, const Provenance& p) {
     stringAttribute(file, "hopperlab_version", p.version);
