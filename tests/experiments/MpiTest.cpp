@@ -23,6 +23,7 @@
 #include "experiment/ExperimentLoader.h"
 #include "sim/Random.h"
 #include "execution/SampleJournal.h"
+#include "JournalRecords.h"
 #include "TinyExperiment.h"
 #include "ScratchFolder.h"
 
@@ -395,20 +396,7 @@ TEST_F(Mpi, AnOptimizeSearchResumesOnTwoRanks) {
     fs::create_directories(out / "optimize.h5.partial" / "inside");
     ASSERT_EQ(shell(join({HOPPERLAB_EXE}, search("resumed")), dir).exitCode, 1);
     fs::remove_all(out / "optimize.h5.partial");
-    {
-        // The journal's layout (SampleJournal.h): a 28-byte header, then
-        // [u32 point, u32 sample, u64 length, payload, u64 checksum].
-        std::ifstream in(journal, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        std::size_t at = 28;
-        for (int k = 0; k < 5; ++k) {
-            std::uint64_t length = 0;
-            std::memcpy(&length, bytes.data() + at + 8, 8);
-            at += 16 + length + 8;
-        }
-        in.close();
-        fs::resize_file(journal, at);
-    }
+    testing::keepJournalRecords(journal, 5);
     const Outcome resumed = shell(join(onRanks(2, dir), join(search("resumed"), {"--resume"})), dir);
     ASSERT_EQ(resumed.exitCode, 0) << resumed.out << resumed.err;
     EXPECT_NE(resumed.err.find("resuming: 5 sample(s)"), std::string::npos) << resumed.err;

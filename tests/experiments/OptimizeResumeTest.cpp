@@ -17,6 +17,7 @@
 #include <fstream>
 #include <thread>
 
+#include "JournalRecords.h"
 #include "TinyExperiment.h"
 #include "ScratchFolder.h"
 
@@ -65,37 +66,6 @@ void expectSameNumbers(const fs::path& a, const fs::path& b) {
     }
 }
 
-// Whole records in a journal (SampleJournal.h: a 28-byte header, then
-// [u32 point, u32 sample, u64 length, payload, u64 checksum]).
-int wholeRecords(const fs::path& journal) {
-    std::ifstream in(journal, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::size_t at = 28;
-    int count = 0;
-    while (at + 16 <= bytes.size()) {
-        std::uint64_t length = 0;
-        std::memcpy(&length, bytes.data() + at + 8, 8);
-        if (at + 16 + length + 8 > bytes.size()) break;
-        ++count;
-        at += 16 + length + 8;
-    }
-    return count;
-}
-
-// Cuts a journal after its first `keep` whole records: the journal of a
-// search stopped there (without killing one).
-void keepRecords(const fs::path& journal, int keep) {
-    std::ifstream in(journal, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::size_t at = 28;
-    for (int k = 0; k < keep; ++k) {
-        std::uint64_t length = 0;
-        std::memcpy(&length, bytes.data() + at + 8, 8);
-        at += 16 + length + 8;
-    }
-    fs::resize_file(journal, at);
-}
-
 class OptimizeResume : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -131,12 +101,12 @@ TEST_F(OptimizeResume, AKilledSearchResumesToTheSameNumbers) {
         _exit(127);
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (std::chrono::steady_clock::now() < deadline && wholeRecords(journal) < 2)
+    while (std::chrono::steady_clock::now() < deadline && testing::wholeJournalRecords(journal) < 2)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
     ASSERT_FALSE(fs::exists(out / "optimize.h5"));
-    const int journalled = wholeRecords(journal);
+    const int journalled = testing::wholeJournalRecords(journal);
     ASSERT_GE(journalled, 2);
     ASSERT_LT(journalled, 12);
 
@@ -166,7 +136,7 @@ TEST_F(OptimizeResume, AFailedWriteKeepsTheJournalForResume) {
     fs::create_directories(out / "optimize.h5.partial" / "inside");
     const Outcome failed = hopperlab(search(out));
     ASSERT_EQ(failed.exitCode, 1) << failed.output;
-    ASSERT_EQ(wholeRecords(journal), 12);
+    ASSERT_EQ(testing::wholeJournalRecords(journal), 12);
     fs::remove_all(out / "optimize.h5.partial");
 
     // A journal of another search (another budget: other points) is not used.
@@ -198,8 +168,8 @@ TEST_F(OptimizeResume, APartialJournalResumesToTheSameNumbers) {
     fs::create_directories(out / "optimize.h5.partial" / "inside");
     ASSERT_EQ(hopperlab(search(out)).exitCode, 1);
     fs::remove_all(out / "optimize.h5.partial");
-    keepRecords(journal, 5);
-    ASSERT_EQ(wholeRecords(journal), 5);
+    testing::keepJournalRecords(journal, 5);
+    ASSERT_EQ(testing::wholeJournalRecords(journal), 5);
     // On two threads this time: the numbers do not depend on it.
     std::vector<std::string> args = search(out, {"--resume"});
     *(std::find(args.begin(), args.end(), "--jobs") + 1) = "2";

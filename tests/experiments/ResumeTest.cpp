@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "JournalRecords.h"
 #include "TinyExperiment.h"
 #include "ScratchFolder.h"
 
@@ -44,24 +45,6 @@ pid_t start(const std::vector<std::string>& args, const std::string& errorLog = 
         _exit(127);
     }
     return pid;
-}
-
-// Whole records in a journal, read with the layout of SampleJournal.h
-// (28-byte header, then [u32 point, u32 sample, u64 length, payload, u64
-// checksum]), independently of SampleJournal: a torn last one is not counted.
-int wholeRecords(const fs::path& journal) {
-    std::ifstream in(journal, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::size_t at = 28;
-    int count = 0;
-    while (at + 16 <= bytes.size()) {
-        std::uint64_t length = 0;
-        std::memcpy(&length, bytes.data() + at + 8, 8);
-        if (at + 16 + length + 8 > bytes.size()) break;
-        ++count;
-        at += 16 + length + 8;
-    }
-    return count;
 }
 
 int wait(pid_t pid) {
@@ -107,7 +90,7 @@ TEST(Resume, AKilledRunResumesToTheSameNumbers) {
     // The resumed run restores exactly the journal's whole records (at
     // least the two waited for, not all six, since no results file was
     // written) and says so.
-    const int journalled = wholeRecords(journal);
+    const int journalled = testing::wholeJournalRecords(journal);
     EXPECT_GE(journalled, 2);
     EXPECT_LT(journalled, 6);
     const fs::path log = dir / "resume.log";
