@@ -1,0 +1,22 @@
+#pragma once
+// What main checks on the command line before any command runs: the range
+// of every numeric flag, and the nearest known name to an unknown command
+// or flag.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace hopperlab {
+
+// Every numeric flag is checked as a YAML field is: a finite number within
+// a range, named in a one-line message (NaN, infinities, negatives and
+// absurd magnitudes never reach the command). CLI11 runs validators on the
+// text, before conversion, so "nan", "1e999" and "9999999999" get the same
+// message as "0". `whole`: digits only, no fraction or exponent.
+CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whole = false);
+
+// An unknown command, or an unknown flag of a known one, named with the
+// nearest known one ("did you mean"); "" when the command line has neither.
+std::string unknownWord(CLI::App& app, int argc, char** argv);
+
+}  // namespace hopperlab
