@@ -57,6 +57,7 @@ add_executable(experiment_tests
   experiments/MovieTest.cpp
   experiments/TrajectoryTest.cpp
   experiments/NumberTextTest.cpp
+  experiments/ObstacleFitTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp
   hardening/Launch.cpp)

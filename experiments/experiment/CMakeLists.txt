@@ -8,6 +8,7 @@ add_library(hopperlab_experiment STATIC
   ExperimentReader.cpp
   FieldReader.cpp
   FigureSizes.cpp
+  ObstacleFit.cpp
   OutputNames.cpp
   OutputsReader.cpp
   ResolvedYaml.cpp
