@@ -112,6 +112,15 @@ gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 add_test(NAME Docs.QuotedTablesMatchTheRecords
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/QuotedTables.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hopperlab>)
 
+# Every mutant of tests/mutants/ still applies to the tree (run.sh --check:
+# its files exist and each anchor occurs exactly once; nothing is built), so
+# the mutation check cannot go stale unseen between its full runs; and the
+# check reports a mutant whose anchor the code does not hold.
+add_test(NAME Mutants.EveryMutantApplies COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run.sh --check)
+add_test(NAME Mutants.ACheckOfAStaleMutantFails
+  COMMAND bash -c "out=$(bash \"$0\" --check \"$1\"); rc=$?; echo \"$out\"; ((rc == 1)) && [[ $out == *'anchor_moved_away: does not apply'* ]]"
+          ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run.sh ${CMAKE_CURRENT_SOURCE_DIR}/mutants/stale/anchor_moved_away.mutant)
+
 # The layers of experiments/ link only downward (tests/layering/CheckLayers.cmake),
 # and the check refuses a tree whose runner includes a figure header, a bare
 # name and HDF5, and whose command includes a results header that carries HDF5.

@@ -4,6 +4,7 @@
 # applied to a scratch copy of the tree, never to this working tree.
 #
 #   tests/mutants/run.sh [mutant files...]     (default: all of them)
+#   tests/mutants/run.sh --check [mutant files...]   (do they still apply? no build)
 #
 # Environment: HOPPERLAB_MUTANT_DIR (scratch folder, default
 # /tmp/hopperlab-mutants), JOBS (build jobs, default 2), NICE (default 15).
@@ -21,24 +22,10 @@ src="$(cd "$here/../.." && pwd)"
 scratch="${HOPPERLAB_MUTANT_DIR:-/tmp/hopperlab-mutants}"
 jobs="${JOBS:-2}"
 nice_level="${NICE:-15}"
+check_only=0
+if [[ "${1:-}" == "--check" ]]; then check_only=1; shift; fi
 mutants=("$@")
 ((${#mutants[@]})) || mutants=("$here"/*.mutant)
-
-start=$(date +%s)
-tree="$scratch/src" build="$scratch/build" log="$scratch/log" originals="$scratch/originals"
-mkdir -p "$scratch" "$log"
-echo "copying $src to $tree"
-rm -rf "$tree" "$originals"
-mkdir -p "$tree" "$originals"
-if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
-else
-  (cd "$src" && tar --exclude='./build*' -cf - .) | tar -xf - -C "$tree"
-fi
-[[ "$tree" != "$src" ]] || { echo "refusing to mutate the working tree" >&2; exit 2; }
-
-nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
-  { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
 
 field() { sed -n "s/^$1: *//p" "$2" | head -1; }
 
@@ -91,6 +78,50 @@ build_and_test() {  # target filter logfile; 0 when the tests pass
   nice -n "$nice_level" "$build/tests/$1" --gtest_filter="$2" >>"$3" 2>&1 || return 1
   return 0
 }
+
+# --check: every mutant still applies to this tree (its files exist, each
+# anchor occurs exactly once, in order) and names a known test binary and a
+# filter; nothing is built. ctest runs it (Mutants.EveryMutantApplies), so an
+# anchor the code has moved away from fails the suite, not the next full run.
+if ((check_only)); then
+  tree="$(mktemp -d)" originals="$(mktemp -d)"
+  trap 'rm -rf "$tree" "$originals"' EXIT
+  broken=0
+  for m in "${mutants[@]}"; do
+    name="$(basename "$m" .mutant)" target="$(field target "$m")"
+    parse "$m"
+    if [[ "$target" != sim_tests && "$target" != experiment_tests ]]; then
+      echo "$name: target '$target' is not sim_tests or experiment_tests"; broken=1; continue
+    fi
+    [[ -n "$(field tests "$m")" ]] || { echo "$name: no tests: filter"; broken=1; continue; }
+    ((${#files[@]})) || { echo "$name: no edit"; broken=1; continue; }
+    for f in "${files[@]}"; do
+      [[ -f "$src/$f" ]] || continue
+      mkdir -p "$(dirname "$tree/$f")"
+      cp -p "$src/$f" "$tree/$f"
+    done
+    if apply; then echo "$name: applies"; else echo "$name: does not apply"; broken=1; fi
+    restore
+  done
+  exit "$broken"
+fi
+
+start=$(date +%s)
+tree="$scratch/src" build="$scratch/build" log="$scratch/log" originals="$scratch/originals"
+mkdir -p "$scratch" "$log"
+echo "copying $src to $tree"
+rm -rf "$tree" "$originals"
+mkdir -p "$tree" "$originals"
+if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
+else
+  (cd "$src" && tar --exclude='./build*' -cf - .) | tar -xf - -C "$tree"
+fi
+[[ "$tree" != "$src" ]] || { echo "refusing to mutate the working tree" >&2; exit 2; }
+
+nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
+  { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
+
 
 # The killing tests must pass on the unmutated copy, or a kill means nothing.
 echo "baseline: the killing tests on the unmutated copy"
