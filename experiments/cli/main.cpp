@@ -1,12 +1,9 @@
 #include <CLI/CLI.hpp>
 #include <malloc.h>
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
-#include <vector>
 
 #include "cli/CommandLineChecks.h"
 #include "cli/Commands.h"

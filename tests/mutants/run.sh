@@ -122,7 +122,6 @@ fi
 nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
   { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
 
-
 # The killing tests must pass on the unmutated copy, or a kill means nothing.
 echo "baseline: the killing tests on the unmutated copy"
 declare -A baseline=()
