@@ -1,5 +1,6 @@
 #include "Png.h"
 
+#include <fcntl.h>
 #include <png.h>
 #include <zlib.h>
 #include <unistd.h>
@@ -62,9 +63,17 @@ void writePngAtomically(const std::string& path, const Image& image) {
     }
     // Same folder as the target, so rename() is atomic (no cross-device move);
     // the pid keeps two processes writing the same figure from sharing it.
+    // Created new (O_EXCL), never through a link planted at that name
+    // (O_NOFOLLOW), as every file the application creates (DurableFile.h).
     const std::string temporary = path + ".tmp." + std::to_string(getpid());
-    FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (file == nullptr) throw RenderError("cannot write " + path + ": " + errnoText(errno));
+    ::unlink(temporary.c_str());  // what this pid's name may hold from a killed process, never followed
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    FILE* file = fd < 0 ? nullptr : ::fdopen(fd, "wb");
+    if (file == nullptr) {
+        const int error = errno;
+        if (fd >= 0) ::close(fd);
+        throw RenderError("cannot write " + path + ": " + errnoText(error));
+    }
 
     // RGB without the alpha channel when every pixel is opaque (every figure
     // is): a quarter less data to compress (ScanlineDeflate.h, made for

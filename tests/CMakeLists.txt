@@ -95,10 +95,17 @@ add_executable(hardening_tests
   hardening/FlagsTest.cpp
   hardening/Launch.cpp
   hardening/LoaderLimitsTest.cpp
+  hardening/NoLinkFollowedTest.cpp
+  hardening/MovieOutputsTest.cpp
   hardening/OutputLockTest.cpp
   hardening/OutputNamesTest.cpp
+  hardening/OutputsOverRecordsTest.cpp
+  hardening/ReadersWriteNothingTest.cpp
   hardening/RecordedTableTest.cpp
-  hardening/SweepPointErrorsTest.cpp)
+  hardening/ResultsIntegrityTest.cpp
+  hardening/RoundTripTest.cpp
+  hardening/SweepPointErrorsTest.cpp
+  hardening/TrueMessagesTest.cpp)
 target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest_main ${HDF5_C_LIBRARIES})
 target_include_directories(hardening_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hardening_tests PRIVATE

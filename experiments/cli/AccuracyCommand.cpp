@@ -8,6 +8,7 @@
 #include "cli/Commands.h"
 #include "experiment/ExperimentLoader.h"
 #include "execution/OutputLock.h"
+#include "execution/OutputPlan.h"
 
 namespace hopperlab {
 
@@ -29,7 +30,14 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
+        // Every file it writes, checked before the folder is made or locked
+        // and again under the lock.
+        OutputPlan plan("--out");
+        plan.input(args.experimentFile);
+        for (const std::string& name : accuracyReportFiles()) plan.file((fs::path(outDir) / name).string());
+        plan.check();
         lock = prepareOutputFolder(outDir, "accuracy");
+        plan.check();
     } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;

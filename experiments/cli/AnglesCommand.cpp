@@ -4,6 +4,7 @@
 
 #include "cli/Commands.h"
 #include "execution/OutputLock.h"
+#include "execution/OutputPlan.h"
 #include "experiment/ExperimentLoader.h"
 #include "figures/AngleReport.h"
 #include "results/FactorialRecord.h"
@@ -38,7 +39,18 @@ int anglesCommand(const AnglesCommandArgs& args) {
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
+        // Every file it will write, checked before it writes any.
+        OutputPlan plan("--out");
+        for (const std::string& file : args.parts) plan.input(file);
+        for (const AnglePart& p : parts) {
+            plan.input((fs::path(p.record) / "points.csv").string());
+            plan.input((fs::path(p.record) / "factorial.csv").string());
+        }
+        if (!args.referencesFile.empty()) plan.input(args.referencesFile);
+        for (const std::string& name : angleReportFiles(parts)) plan.file((fs::path(args.outDir) / name).string());
+        plan.check();
         lock = prepareOutputFolder(args.outDir, "angles");
+        plan.check();  // again under the lock, for what changed meanwhile
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;

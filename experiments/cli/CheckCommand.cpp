@@ -1,7 +1,11 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/Commands.h"
+#include "cli/RunOutputs.h"
 #include "execution/CostEstimate.h"
 #include "experiment/ExperimentLoader.h"
 #include "sim/Hopper.h"
@@ -12,6 +16,8 @@
 #include "results/TrajectoryCost.h"
 
 namespace hopperlab {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -146,6 +152,28 @@ PartCost estimateTrajectories(const Experiment& e) {
     return cost;
 }
 
+// Why `hopperlab run` would refuse to write into `outDir`, or "": the
+// folder (or the nearest one above it that exists, where the run would
+// create it) is not writable by this user, or an output is in the way
+// (RunOutputs.h). Nothing is created or written to find out.
+std::string outputRefusal(const std::string& experimentFile, const std::string& outDir, const Experiment& e) {
+    fs::path existing = fs::absolute(outDir);
+    std::error_code ec;
+    while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+        existing = existing.parent_path();
+    if (fs::exists(existing, ec) && !fs::is_directory(existing, ec))
+        return outDir + ": --out: cannot create the output folder: " + existing.string() + " is a file, not a folder";
+    if (::access(existing.c_str(), W_OK | X_OK) != 0)
+        return outDir + ": --out: the output folder is not writable" +
+               (existing == fs::absolute(outDir) ? std::string() : " (" + existing.string() + " is not, where it would be created)");
+    try {
+        runOutputPlan(experimentFile, outDir, e).check();
+    } catch (const std::exception& err) {
+        return err.what();
+    }
+    return "";
+}
+
 }  // namespace
 
 int checkCommand(const CheckCommandArgs& args) {
@@ -191,10 +219,18 @@ int checkCommand(const CheckCommandArgs& args) {
     for (const auto& [over, what] : {std::pair{overTime, "time"}, std::pair{overMemory, "memory"},
                                      std::pair{overDisk, "disk"}})
         if (over) exceeded += std::string(exceeded.empty() ? "" : ", ") + what;
+    // What the run would refuse in its output folder, it is told here:
+    // "will start" is said only of a run that will.
+    const std::string refusal = outputRefusal(args.experimentFile, outDir, e);
     std::printf("budget: %g h (--budget, HOPPERLAB_BUDGET_HOURS), simulation and figures %s: %s\n", budget,
                 formatDuration(measured + figures.seconds + trajectories.seconds).c_str(),
-                exceeded.empty() ? "within; 'hopperlab run' will start it"
-                                 : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
+                !refusal.empty()   ? "'hopperlab run' will not start it (its output folder, below)"
+                : exceeded.empty() ? "within; 'hopperlab run' will start it"
+                                   : ("exceeded (" + exceeded + "); 'hopperlab run' needs --yes to start it").c_str());
+    if (!refusal.empty()) {
+        std::fprintf(stderr, "error: %s\n", refusal.c_str());
+        return kExitBadInput;
+    }
     return kExitDone;
 }
 

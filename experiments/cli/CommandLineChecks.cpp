@@ -52,26 +52,55 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whole) {
-    auto show = [](double v) {
-        char b[32];
-        std::snprintf(b, sizeof b, "%g", v);
-        return std::string(b);
-    };
-    const std::string expected = "expected " + what + " in [" + show(lo) + ", " + show(hi) + "]";
+namespace {
+
+// A bound as a user would type it: 3600, 0.5, 1e-6, 10000000.
+std::string boundText(double v) {
+    char text[32];
+    if (v == std::floor(v) && std::fabs(v) < 1e15) {
+        std::snprintf(text, sizeof text, "%.0f", v);
+        return text;
+    }
+    std::snprintf(text, sizeof text, "%.6g", v);
+    std::string s = text;
+    // "1e-06" -> "1e-6", "1e+07" -> "1e7"
+    if (const auto e = s.find('e'); e != std::string::npos) {
+        std::string exponent = s.substr(e + 1);
+        const bool negative = exponent[0] == '-';
+        exponent.erase(0, exponent.find_first_not_of("+-0"));
+        s = s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+    }
+    return s;
+}
+
+// Decimal notation only (strtod would also take hex and "infinity"), in range.
+CLI::Validator rangeValidator(double lo, bool loIncluded, double hi, bool whole, const std::string& expected) {
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             const char* begin = text.c_str();
             char* end = nullptr;
             errno = 0;
             const double v = std::strtod(begin, &end);
-            // Decimal notation only (strtod would also take hex and "infinity").
-            bool ok = end != begin && *end == '\0' && errno != ERANGE && std::isfinite(v) && v >= lo && v <= hi &&
+            bool ok = end != begin && *end == '\0' && errno != ERANGE && std::isfinite(v) &&
+                      (loIncluded ? v >= lo : v > lo) && v <= hi &&
                       text.find_first_not_of("0123456789+-.eE") == std::string::npos;
             if (ok && whole) ok = text.find_first_not_of("0123456789+") == std::string::npos;
             return ok ? std::string() : expected + ", got '" + text + "'";
         },
         "", "numberIn");
+}
+
+}  // namespace
+
+CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whole) {
+    return rangeValidator(lo, true, hi, whole,
+                          "expected " + what + " in [" + boundText(lo) + ", " + boundText(hi) + "]");
+}
+
+CLI::Validator numberAbove(double lo, double hi, const std::string& what) {
+    return rangeValidator(lo, false, hi, false,
+                          "expected " + what + " more than " + boundText(lo) + " and at most " +
+                              boundText(hi));
 }
 
 std::string unknownWord(CLI::App& app, int argc, char** argv) {

@@ -13,7 +13,10 @@ namespace hopperlab {
 // absurd magnitudes never reach the command). CLI11 runs validators on the
 // text, before conversion, so "nan", "1e999" and "9999999999" get the same
 // message as "0". `whole`: digits only, no fraction or exponent.
+// The bounds read as a user would write them ("[1e-9, 1000000]").
 CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whole = false);
+// The same for a range open at `lo`: "more than 5 and at most 3600".
+CLI::Validator numberAbove(double lo, double hi, const std::string& what);
 
 // An unknown command, or an unknown flag of a known one, named with the
 // nearest known one ("did you mean"); "" when the command line has neither.

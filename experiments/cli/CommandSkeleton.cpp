@@ -1,13 +1,14 @@
 #include "cli/CommandSkeleton.h"
 
 #include <sched.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include "execution/CostEstimate.h"
+#include "execution/DurableFile.h"
 #include "figures/Figures.h"
 #include "results/TrajectoryCost.h"
 #ifdef HOPPERLAB_WITH_MPI
@@ -42,15 +43,22 @@ int runCommandBody(const std::function<int()>& body) {
 }
 
 std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const std::string& command) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError(dir, {}, "--out", "cannot create the output folder: " + ec.message());
+    try {
+        createFolder(dir);
+    } catch (const std::exception& e) {
+        throw InputError(dir, {}, "--out", "cannot create the output folder: " + withoutPath(e.what(), dir));
+    }
+    // Said as such, not as the lock file's "Permission denied".
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError(dir, {}, "--out", "the output folder is not writable");
     auto lock = std::make_unique<OutputLock>(dir, command);
-    const fs::path probe = fs::path(dir) / ".hopperlab-write-test";
-    std::ofstream test(probe);
-    if (!test) throw InputError(dir, {}, "--out", "the output folder is not writable");
-    test.close();
-    fs::remove(probe, ec);
+    const std::string probe = (fs::path(dir) / (".hopperlab-write-test-" + std::to_string(::getpid()))).string();
+    ::unlink(probe.c_str());  // a link or file left under this pid's name, never followed
+    try {
+        ::close(createNewFile(probe));
+    } catch (const std::exception&) {
+        throw InputError(dir, {}, "--out", "the output folder is not writable");
+    }
+    ::unlink(probe.c_str());
     return lock;
 }
 

@@ -3,8 +3,8 @@
 
 #include "cli/Commands.h"
 #include "results/Export.h"
-#include "experiment/OutputNames.h"
 #include "execution/DurableFile.h"
+#include "execution/OutputPlan.h"
 #include "results/ResultsFile.h"
 
 namespace hopperlab {
@@ -29,16 +29,15 @@ int exportCommand(const ExportCommandArgs& args) {
         }
         return kExitDone;
     }
-    std::error_code ignored;
-    if (fs::exists(args.outFile) && fs::equivalent(args.outFile, args.resultsFile, ignored)) {
-        std::fprintf(stderr, "error: --out %s: is the results file itself; choose another name\n",
-                     args.outFile.c_str());
-        return kExitBadInput;
-    }
+    // Never over the results file itself, another run's record, a folder
+    // or through a link.
     try {
-        refuseNonRegularOutput(args.outFile);
+        OutputPlan plan("--out");
+        plan.input(args.resultsFile);
+        plan.file(args.outFile);
+        plan.check();
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: --out %s\n", e.what());
+        std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
     }
     try {

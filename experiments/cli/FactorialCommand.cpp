@@ -5,6 +5,7 @@
 #include "cli/Commands.h"
 #include "execution/DurableFile.h"
 #include "execution/OutputLock.h"
+#include "execution/OutputPlan.h"
 #include "figures/FactorialReport.h"
 #include "results/FactorialRecord.h"
 #include "results/ResultsFile.h"
@@ -50,8 +51,20 @@ int factorialCommand(const FactorialCommandArgs& args) {
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
+        // Every file it will write, checked before it writes any: none may be
+        // one of the files it reads, another run's record, a folder or a link.
+        const fs::path out(args.outDir);
+        OutputPlan plan("--out");
+        for (const auto* files : {&args.scans, &args.confirmations, &args.recorded})
+            for (const std::string& f : *files) plan.input(f);
+        for (const std::string& name : factorialReportFiles()) plan.file((out / name).string());
+        plan.folder((out / "confirm").string());
+        for (const GainCell& c : report.cells)
+            if (!c.confirmed && !c.recorded) plan.file((out / "confirm" / (c.slug + ".yaml")).string());
+        plan.check();
         lock = prepareOutputFolder(args.outDir, "factorial");
-        fs::create_directories(fs::path(args.outDir) / "confirm");
+        plan.check();  // again under the lock, for what changed meanwhile
+        createFolder((out / "confirm").string());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;

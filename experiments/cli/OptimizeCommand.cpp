@@ -10,6 +10,7 @@
 #include "cli/Commands.h"
 #include "execution/DurableFile.h"
 #include "execution/MpiRunner.h"
+#include "execution/OutputPlan.h"
 #include "execution/Runner.h"
 #include "execution/SampleJournal.h"
 #include "experiment/ExperimentLoader.h"
@@ -18,6 +19,7 @@
 #include "figures/OptimizeFigures.h"
 #include "results/OptimizeFile.h"
 #include "results/OptimizeStudy.h"
+#include "results/RunIdentity.h"
 #include "sim/Hopper.h"
 #include "studies/Optimize.h"
 #include "studies/OptimizeRounds.h"
@@ -229,9 +231,25 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
     const std::string h5 = (fs::path(outDir) / "optimize.h5").string();
     const std::string md = (fs::path(outDir) / "optimize.md").string();
     try {
+        // Every file it writes, checked before the folder is made or locked
+        // and again under the lock: no link, folder or device where a file
+        // belongs, no input, and no record of another run or search.
+        OutputPlan plan("--out");
+        plan.input(args.experimentFile);
+        const std::string parameter = st.parameter->path;
+        plan.file(h5, [&](const std::string& path) { return searchOfAnotherExperiment(path, e, parameter); });
+        const std::string header = journalHeader(st);
+        plan.file(h5 + ".journal", [&](const std::string& path) {
+            return SampleJournal::ofAnotherExperiment(path, header)
+                       ? std::string("it keeps the finished samples of another search, which neither --resume nor "
+                                     "--fresh may take over; choose another --out, or remove it yourself")
+                       : std::string();
+        });
+        plan.file(md);
+        plan.file((fs::path(outDir) / optimizePlotName(st)).string());
+        plan.check();
         lock = prepareOutputFolder(outDir, "optimize");
-        // A link, folder or device where an output belongs is refused, never written through.
-        for (const std::string& path : {h5, h5 + ".journal", md}) refuseNonRegularOutput(path);
+        plan.check();
     } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;

@@ -7,6 +7,8 @@
 #include "experiment/ResolvedYaml.h"
 #include "figures/Figures.h"
 #include "execution/OutputLock.h"
+#include "execution/OutputPlan.h"
+#include "experiment/OutputNames.h"
 #include "results/ResultsFile.h"
 #include "figures/RunReport.h"
 
@@ -23,10 +25,17 @@ std::string withoutOutputs(Experiment e) {
     return resolvedYaml(e);
 }
 
+// The folder holding `file` ("." for a bare name).
+std::string folderOf(const std::string& file) {
+    const std::string folder = fs::path(file).parent_path().string();
+    return folder.empty() ? "." : folder;
+}
+
 }  // namespace
 
 // Redraws every plot of a results file, and its report.md, from the file
-// alone, and rewrites the file's /analysis from its data.
+// alone. The results file is only read: its /analysis stays what the run
+// wrote, and report.md and the plots show the analysis of this build.
 int plotCommand(const PlotCommandArgs& args) {
     StoredResults results;
     try {
@@ -42,17 +51,26 @@ int plotCommand(const PlotCommandArgs& args) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
     }
-    const std::string outDir =
-        args.outDir.empty() ? fs::path(args.resultsFile).parent_path().string() : args.outDir;
-    // The figures' folder (write-tested), and the results file's when it is
-    // another one (its /analysis is rewritten, or a warning says why not),
-    // belong to this command until it ends.
-    std::vector<std::unique_ptr<OutputLock>> locks;
+    const std::string resultsDir = folderOf(args.resultsFile);
+    const std::string dir = args.outDir.empty() ? resultsDir : args.outDir;
+    // The figures' folder belongs to this command until it ends (created,
+    // locked, write-tested); the results file's folder, when it is another,
+    // is only read: no lock is taken and nothing is written there.
+    std::unique_ptr<FolderReadLock> reading;
+    std::unique_ptr<OutputLock> writing;
     try {
-        const std::string resultsDir = fs::path(args.resultsFile).parent_path().string();
-        locks.push_back(prepareOutputFolder(outDir.empty() ? "." : outDir, "plot"));
-        if (!fs::equivalent(outDir.empty() ? "." : outDir, resultsDir.empty() ? "." : resultsDir))
-            locks.push_back(std::make_unique<OutputLock>(resultsDir.empty() ? "." : resultsDir, "plot"));
+        std::error_code ec;
+        if (!fs::exists(dir, ec) || !fs::equivalent(dir, resultsDir, ec))
+            reading = std::make_unique<FolderReadLock>(resultsDir);
+        OutputPlan plan("--out");
+        plan.input(args.resultsFile);
+        if (!args.plotsFrom.empty()) plan.input(args.plotsFrom);
+        for (const PlotOutputs& p : results.experiment.outputs.plots)
+            for (const std::string& name : plotFiles(p)) plan.file((fs::path(dir) / name).string());
+        plan.file((fs::path(dir) / "report.md").string());
+        plan.check();
+        writing = prepareOutputFolder(dir, "plot");
+        plan.check();  // again under the lock, for what changed meanwhile
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;
@@ -60,15 +78,8 @@ int plotCommand(const PlotCommandArgs& args) {
     try {
         if (results.experiment.outputs.plots.empty())
             std::printf("%s asks for no plots\n", args.resultsFile.c_str());
-        const std::string dir = outDir.empty() ? "." : outDir;
-        // One analysis for the file's /analysis, the plots and report.md.
+        // One analysis for the plots and report.md.
         const ResultsAnalysis analysis = analyzeResults(results);
-        try {
-            writeAnalysis(args.resultsFile, analysis);
-            std::printf("wrote %s:/analysis\n", args.resultsFile.c_str());
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "warning: %s\n", e.what());
-        }
         const std::vector<std::string> plots = writePlots(results, analysis, dir);
         for (const std::string& name : plots) std::printf("wrote %s\n", (fs::path(dir) / name).string().c_str());
         std::printf("wrote %s\n", (fs::path(dir) / writeRunReport(results, analysis, plots, dir)).string().c_str());

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cli/Commands.h"
+#include "cli/RunOutputs.h"
 #include "execution/CostEstimate.h"
 #include "execution/DurableFile.h"
 #include "execution/MpiRunner.h"
@@ -82,20 +83,6 @@ static std::string loadRun(const RunCommandArgs& args, Experiment& experiment) {
     return "";
 }
 
-// A link, folder or device where an output belongs is refused before the
-// run, never written through (std::runtime_error naming it).
-static void refuseOutputsInTheWay(const std::string& outDir, const Experiment& experiment) {
-    for (const std::string& name : {experiment.outputs.resultsFile, experiment.outputs.resultsFile + ".journal",
-                                    std::string("report.md")})
-        refuseNonRegularOutput((fs::path(outDir) / name).string());
-    for (const char* folder : {"snapshots", "trajectories"}) {
-        const fs::path at = fs::path(outDir) / folder;
-        if (fs::is_symlink(at) || (fs::exists(at) && !fs::is_directory(at)))
-            throw std::runtime_error(at.string() + ": is a symbolic link or a file where the " + folder +
-                                     " folder belongs (remove it, or choose another --out)");
-    }
-}
-
 // Everything a finished run writes, from one summary and one analysis:
 // the results file (complete under a temporary name, `partial`, before
 // any figure is drawn, and moved into place after them), the summary
@@ -113,7 +100,7 @@ static void writeRunOutputs(const Experiment& experiment, const ExperimentResult
     const std::vector<std::string> trajectoryFiles = trajectories.finish();
     std::vector<std::string> figures;
     if (experiment.outputs.wantsFigures()) {
-        fs::create_directories(staging);
+        createFolder(staging.string());
         figures = writeSnapshotFigures(experiment, capture, staging.string());
         if (!experiment.outputs.plots.empty())
             for (const std::string& name : writePlots(stored, analysis, staging.string()))
@@ -192,8 +179,12 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, gate)) return stop(*code);
     std::unique_ptr<OutputLock> lock;
     try {
+        // Checked before the folder is made or locked, so a refusal leaves
+        // no trace, and again under the lock, for what changed meanwhile.
+        const OutputPlan plan = runOutputPlan(args.experimentFile, outDir, experiment);
+        plan.check();
         lock = prepareOutputFolder(outDir, "run");
-        refuseOutputsInTheWay(outDir, experiment);
+        plan.check();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
@@ -248,7 +239,10 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
 #endif
     std::string partial;
     try {
-        if (!trajectories.empty()) fs::create_directories(staging / "trajectories");
+        if (!trajectories.empty()) {
+            createFolder(staging.string());
+            createFolder((staging / "trajectories").string());
+        }
         ExperimentResult result = runExperiment(experiment, options);
         result.provenance = args.provenance;
 #ifdef HOPPERLAB_WITH_MPI

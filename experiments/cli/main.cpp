@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
         "bench", "Particle-steps per second on the default scene, one thread, and one sample's wall time");
     benchCmd->add_option("--duration", bench.duration,
                          "Simulated seconds, more than the 5 s warm-up (default 60)")
-        ->check(numberIn(5.001, 3600, "a number of simulated seconds"));
+        ->check(numberAbove(5, 3600, "a number of simulated seconds"));
 
     ExportCommandArgs exportArgs;
     auto* exportCmd = app.add_subcommand(
@@ -166,9 +166,10 @@ int main(int argc, char** argv) {
         ->check(numberIn(0, 1e9, "a point index from 0", true));
     movieCmd->add_option("--sample", movie.sample, "The sample (default 0)")
         ->check(numberIn(0, 1e9, "a sample index from 0", true));
-    movieCmd->add_option("--fps", movie.fps, "Frames per second (default 25)")
+    movieCmd->add_option("--fps", movie.fps, "Frames per second, 1 to 1000, each snapshot one frame (default 25)")
         ->check(numberIn(1, 1000, "a whole number of frames per second", true));
-    movieCmd->add_option("--format", movie.format, "mp4 (needs ffmpeg) or apng (default: mp4 if ffmpeg is on PATH)")
+    movieCmd->add_option("--format", movie.format,
+                         "mp4 (needs ffmpeg) or apng (default: from --out's extension, else mp4 if ffmpeg is on PATH)")
         ->check(CLI::IsMember({"mp4", "apng"}));
     movieCmd->add_option("--out,-o", movie.outFile, "The film (default: DIR/movie_point<P>_sample<S>.mp4 or .png)");
 

@@ -5,6 +5,7 @@ add_library(hopperlab_execution STATIC
   CostEstimate.cpp
   DurableFile.cpp
   OutputLock.cpp
+  OutputPlan.cpp
   Provenance.cpp
   Runner.cpp
   SampleJournal.cpp

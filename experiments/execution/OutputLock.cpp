@@ -44,41 +44,42 @@ std::map<std::string, std::string> fieldsOf(const std::string& text) {
     return fields;
 }
 
+// "hopperlab run (pid 1234 on node07, since ...)" from what the holder of
+// the lock file at `path` (open as `fd`) wrote into it; a reader writes
+// nothing, so a file left empty is held by a command reading the folder.
+std::string holderOf(int fd, const std::string& path) {
+    // The holder writes who it is just after locking: give it a moment.
+    std::map<std::string, std::string> holder;
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        holder = fieldsOf(readAll(fd));
+        if (holder.count("pid")) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!holder.count("pid")) return "a command reading it, or another process (it holds " + path + ")";
+    return "hopperlab " + (holder.count("command") ? holder["command"] : std::string("?")) + " (pid " +
+           holder["pid"] + " on " + (holder.count("host") ? holder["host"] : std::string("unknown host")) +
+           (holder.count("started") ? ", since " + holder["started"] : std::string()) + ")";
+}
+
+std::string lockPath(const std::string& dir) {
+    return (dir.empty() ? std::string(".") : dir) + "/" + OutputLock::kFileName;
+}
+
 }  // namespace
 
 OutputLock::OutputLock(const std::string& dir, const std::string& command) {
-    const std::string path = (dir.empty() ? std::string(".") : dir) + "/" + kFileName;
+    const std::string path = lockPath(dir);
     // Never through a link, never a fifo or device (O_NONBLOCK: opening a
     // fifo must not wait for a writer).
-    refuseNonRegularOutput(path);
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
-    if (fd_ < 0) throw std::runtime_error(path + ": cannot create the lock file of the output folder: " +
-                                          std::strerror(errno));
-    struct stat st {};
-    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
-        ::close(fd_);
-        throw std::runtime_error(path + ": is not a regular file (remove it, or choose another --out)");
-    }
+    fd_ = openOwnFile(path, O_RDWR | O_NONBLOCK);
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
         const int error = errno;
         if (error != EWOULDBLOCK) {
             ::close(fd_);
             throw std::runtime_error(path + ": cannot lock the output folder: " + std::strerror(error));
         }
-        // The holder writes who it is just after locking: give it a moment.
-        std::map<std::string, std::string> holder;
-        for (int attempt = 0; attempt < 20; ++attempt) {
-            holder = fieldsOf(readAll(fd_));
-            if (holder.count("pid")) break;
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
+        const std::string who = holderOf(fd_, path);
         ::close(fd_);
-        const std::string who =
-            holder.count("pid") ? "hopperlab " + (holder.count("command") ? holder["command"] : std::string("?")) +
-                                      " (pid " + holder["pid"] + " on " +
-                                      (holder.count("host") ? holder["host"] : std::string("unknown host")) +
-                                      (holder.count("started") ? ", since " + holder["started"] : std::string()) + ")"
-                                : "another process (it holds " + path + ")";
         throw OutputInUse(dir + " is in use by " + who + "; wait for it to finish, or choose another --out");
     }
     const std::string text = "pid " + std::to_string(::getpid()) + "\nhost " + hostName() + "\ncommand " + command +
@@ -97,6 +98,22 @@ OutputLock::~OutputLock() {
     const int ignored = ::ftruncate(fd_, 0);
     (void)ignored;
     ::close(fd_);
+}
+
+FolderReadLock::FolderReadLock(const std::string& dir) {
+    const std::string path = lockPath(dir);
+    fd_ = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd_ < 0) return;  // no run has locked the folder: nothing to wait for
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode) || ::flock(fd_, LOCK_SH | LOCK_NB) == 0) return;
+    const std::string who = holderOf(fd_, path);
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputInUse(dir + " is being written by " + who + "; wait for it to finish before reading it");
+}
+
+FolderReadLock::~FolderReadLock() {
+    if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace hopperlab

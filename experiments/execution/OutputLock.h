@@ -31,6 +31,24 @@ private:
     int fd_ = -1;
 };
 
+// A command that only reads a run's folder (movie; plot and export writing
+// elsewhere) takes no lock in it and writes nothing there, so a read-only
+// folder reads as well as any. It holds a shared flock on the folder's lock
+// file, opened read-only, when there is one: a run writing the folder holds
+// it exclusively, so reading a half-written folder is refused (OutputInUse
+// naming the run), and a run started while it reads waits for nothing but
+// is refused in turn. No lock file: no run has written there to conflict with.
+class FolderReadLock {
+public:
+    explicit FolderReadLock(const std::string& dir);
+    ~FolderReadLock();
+    FolderReadLock(const FolderReadLock&) = delete;
+    FolderReadLock& operator=(const FolderReadLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
 // "DIR is in use by hopperlab run (pid 1234 on node07, since ...); wait
 // for it to finish, or choose another --out".
 class OutputInUse : public std::runtime_error {

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "execution/DurableFile.h"
+
 namespace hopperlab {
 
 namespace {
@@ -183,10 +185,27 @@ bool deserializeSample(const std::uint8_t* data, std::size_t size, SampleResult&
     return r.ok && r.at == size;
 }
 
+namespace {
+
+std::uint64_t experimentHash(const std::string& resolvedExperiment) {
+    return fnv1a(reinterpret_cast<const std::uint8_t*>(resolvedExperiment.data()), resolvedExperiment.size());
+}
+
+}  // namespace
+
+bool SampleJournal::ofAnotherExperiment(const std::string& path, const std::string& resolvedExperiment) {
+    std::ifstream in(path, std::ios::binary);
+    const std::size_t magic = sizeof(kMagic) - 1;
+    std::string head(magic + 8, '\0');
+    if (!in.read(head.data(), std::streamsize(head.size())) || head.compare(0, magic, kMagic) != 0) return false;
+    Reader r{reinterpret_cast<const std::uint8_t*>(head.data()), head.size()};
+    r.at = magic;
+    return r.get<std::uint64_t>() != experimentHash(resolvedExperiment);
+}
+
 SampleJournal::SampleJournal(const std::string& path, const std::string& resolvedExperiment, bool resume)
     : path_(path) {
-    const std::uint64_t hash =
-        fnv1a(reinterpret_cast<const std::uint8_t*>(resolvedExperiment.data()), resolvedExperiment.size());
+    const std::uint64_t hash = experimentHash(resolvedExperiment);
     std::size_t keep = 0;  // bytes of the existing journal that are whole records
     if (resume) {
         std::ifstream in(path, std::ios::binary);
@@ -199,8 +218,8 @@ SampleJournal::SampleJournal(const std::string& path, const std::string& resolve
                 throw std::runtime_error(path + ": not a hopperlab sample journal");
             r.at = magic;
             if (r.get<std::uint64_t>() != hash)
-                throw std::runtime_error(path + ": the journal belongs to a different experiment; "
-                                                "rerun with --fresh instead of --resume to start again");
+                throw std::runtime_error(path + ": the journal belongs to another experiment, whose finished "
+                                                "samples it keeps; choose another --out, or remove it yourself");
             keep = r.at;
             Scan scan = scanRecords(bytes, r.at);
             for (auto& [key, sample] : scan.records) restored_[key] = std::move(sample);
@@ -214,9 +233,9 @@ SampleJournal::SampleJournal(const std::string& path, const std::string& resolve
                 // renamed over), so appending after them is safe.
                 std::string kept(bytes, 0, magic + 8);
                 for (const auto& [from, to] : scan.records_at) kept.append(bytes, from, to - from);
-                const std::string temporary = path + ".rewrite";
-                const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
-                if (fd < 0) throw std::runtime_error(temporary + ": cannot write: " + std::strerror(errno));
+                const std::string temporary = path + ".rewrite-" + std::to_string(getpid());
+                ::unlink(temporary.c_str());  // a link or file left under this pid's name, never followed
+                const int fd = createNewFile(temporary);
                 try {
                     writeAll(fd, reinterpret_cast<const std::uint8_t*>(kept.data()), kept.size(), temporary);
                 } catch (...) {
@@ -236,8 +255,11 @@ SampleJournal::SampleJournal(const std::string& path, const std::string& resolve
                            std::to_string(scan.tornTail) + " bytes, a run killed mid-write)";
         }
     }
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(path + ": cannot open the sample journal: " + std::strerror(errno));
+    try {
+        fd_ = openOwnFile(path, O_WRONLY);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string(e.what()) + " (the sample journal)");
+    }
     if (keep == 0) {
         // A new journal: header only. Truncation drops a torn tail as well.
         if (::ftruncate(fd_, 0) != 0) throw std::runtime_error(path + ": " + std::strerror(errno));

@@ -49,6 +49,11 @@ public:
     // experiment or another (0 when there is none): a run without --resume
     // must not discard them silently.
     static std::size_t finishedSamples(const std::string& path);
+    // Whether the journal at `path` was written for another experiment than
+    // `resolvedExperiment` (its hash differs; false when there is none, or
+    // it is no journal): such a journal is another run's, which neither
+    // --resume nor --fresh may take over.
+    static bool ofAnotherExperiment(const std::string& path, const std::string& resolvedExperiment);
     // Deletes the journal once the results file is complete.
     void remove();
 

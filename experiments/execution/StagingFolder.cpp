@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "execution/DurableFile.h"
+
 namespace hopperlab {
 
 namespace fs = std::filesystem;
@@ -20,7 +22,7 @@ void moveFigures(const fs::path& staging, const fs::path& outDir) {
     for (const auto& entry : fs::recursive_directory_iterator(staging)) {
         if (!entry.is_regular_file()) continue;
         const fs::path target = outDir / fs::relative(entry.path(), staging);
-        fs::create_directories(target.parent_path());
+        createFolder(target.parent_path().string());
         fs::rename(entry.path(), target);
     }
 }

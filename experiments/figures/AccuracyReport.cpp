@@ -12,6 +12,17 @@
 
 namespace hopperlab {
 
+// The files writeAccuracyReport writes into its folder.
+constexpr const char* kReport = "accuracy.md";
+constexpr const char* kTable = "accuracy.csv";
+constexpr const char* kCostFigure = "error_vs_wall_time.png";
+constexpr const char* kCollisionFigure = "collision_error_vs_dt.png";
+constexpr const char* kSamplingFigure = "sampling_error.png";
+
+std::vector<std::string> accuracyReportFiles() {
+    return {kReport, kTable, kCostFigure, kCollisionFigure, kSamplingFigure};
+}
+
 namespace fs = std::filesystem;
 
 std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const Experiment& e,
@@ -43,8 +54,8 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
                           s.wallSeconds);
             md << line;
         }
-        writeFileReplacing((fs::path(outDir) / "accuracy.md").string(), md.str());
-        written.push_back("accuracy.md");
+        writeFileReplacing((fs::path(outDir) / kReport).string(), md.str());
+        written.push_back(kReport);
     }
     {
         std::ostringstream csv;
@@ -54,8 +65,8 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
             csv << integratorName(r.integrator) << "," << r.dtFraction << "," << r.dt << "," << r.flowrate.mean << ","
                 << r.flowrate.stderror << "," << r.difference << "," << r.differenceError << "," << r.wallPerSample
                 << "," << r.restitutionError << "," << r.contactTimeError << "\n";
-        writeFileReplacing((fs::path(outDir) / "accuracy.csv").string(), csv.str());
-        written.push_back("accuracy.csv");
+        writeFileReplacing((fs::path(outDir) / kTable).string(), csv.str());
+        written.push_back(kTable);
     }
     PlotWriter plots(outDir, "");
     auto save = [&](const render::PlotSpec& spec, const std::string& name) {
@@ -90,7 +101,7 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
         if (!s.x.empty()) cost.series.push_back(s);
     }
     cost.referenceLines.push_back({ref.flowrate.stderror, "standard error of Q_ref", -1});
-    save(cost, "error_vs_wall_time.png");
+    save(cost, kCostFigure);
 
     render::PlotSpec collision;
     collision.title = "Single binary collision against the analytic solution";
@@ -115,7 +126,7 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
             }
             collision.series.push_back(s);
         }
-    save(collision, "collision_error_vs_dt.png");
+    save(collision, kCollisionFigure);
 
     render::PlotSpec sampling;
     sampling.title = "Sampling error of the flowrate (" + report.samplingFrom + ")";
@@ -138,7 +149,7 @@ std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const
             }
         if (!s.x.empty()) sampling.series.push_back(s);
     }
-    save(sampling, "sampling_error.png");
+    save(sampling, kSamplingFigure);
     return written;
 }
 

@@ -12,4 +12,8 @@ namespace hopperlab {
 std::vector<std::string> writeAccuracyReport(const AccuracyReport& report, const Experiment& experiment,
                                              const std::string& outDir);
 
+// The names of every file writeAccuracyReport may write, relative to its
+// folder, for the command to check before it writes any.
+std::vector<std::string> accuracyReportFiles();
+
 }  // namespace hopperlab

@@ -31,7 +31,31 @@ std::string csvOf(const std::vector<AnglePart>& parts) {
     return csv.str();
 }
 
+std::string apertureFigureName(const std::string& slug) { return "flowrate_vs_aperture_" + slug + ".png"; }
+
+std::string scansFigureName(double angle, bool overDiameter) {
+    return std::string(overDiameter ? "flowrate_vs_obstacle_diameter" : "flowrate_vs_obstacle_height") + "_theta" +
+           plainNumber(angle) + ".png";
+}
+
+// The parts' angles, each once, in order.
+std::vector<double> anglesOf(const std::vector<AnglePart>& parts) {
+    std::vector<double> angles;
+    for (const AnglePart& p : parts) angles.push_back(p.angle);
+    std::sort(angles.begin(), angles.end());
+    angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+    return angles;
+}
+
 }  // namespace
+
+std::vector<std::string> angleReportFiles(const std::vector<AnglePart>& parts) {
+    std::vector<std::string> files = {"angles.md", "angles.csv", "optimum_vs_angle.png", "gain_vs_angle.png"};
+    for (const AngleReading& r : angleReadings(parts)) files.push_back(apertureFigureName(r.slug));
+    for (double angle : anglesOf(parts))
+        for (const bool overDiameter : {true, false}) files.push_back(scansFigureName(angle, overDiameter));
+    return files;
+}
 
 void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& references,
                       const std::string& outDir) {
@@ -67,18 +91,13 @@ void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& r
     drawOptimumVsAngle(plots, readings, references, "optimum_vs_angle.png");
     drawGainVsAngle(plots, readings, references, "gain_vs_angle.png");
     for (const AngleReading& r : readings) {
-        const std::string name = "flowrate_vs_aperture_" + r.slug + ".png";
+        const std::string name = apertureFigureName(r.slug);
         drawFlowrateVsAperture(plots, r, references, name);
         md << "\n![flowrate against A/d, " << r.parts.front()->reading << "](" << name << ")\n";
     }
-    std::vector<double> angles;
-    for (const AnglePart& p : parts) angles.push_back(p.angle);
-    std::sort(angles.begin(), angles.end());
-    angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
-    for (double angle : angles)
+    for (double angle : anglesOf(parts))
         for (const bool overDiameter : {true, false}) {
-            const std::string name = std::string(overDiameter ? "flowrate_vs_obstacle_diameter" : "flowrate_vs_obstacle_height") +
-                                     "_theta" + plainNumber(angle) + ".png";
+            const std::string name = scansFigureName(angle, overDiameter);
             if (drawScansAtAngle(plots, readings, angle, overDiameter, references, name))
                 md << "\n![flowrate against " << (overDiameter ? "D" : "H") << " at θ = " << plainNumber(angle) << "°]("
                    << name << ")\n";

@@ -32,4 +32,9 @@ namespace hopperlab {
 void writeAngleReport(const std::vector<AnglePart>& parts, const ReferenceSet& references,
                       const std::string& outDir);
 
+// The names of every file writeAngleReport may write for `parts`, relative
+// to its folder (a scans figure is drawn only where a scan exists), for the
+// command to check before it writes any.
+std::vector<std::string> angleReportFiles(const std::vector<AnglePart>& parts);
+
 }  // namespace hopperlab

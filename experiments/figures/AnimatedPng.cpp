@@ -1,5 +1,6 @@
 #include "figures/AnimatedPng.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -48,6 +49,24 @@ std::vector<Chunk> chunksOf(const std::string& png, const std::string& name) {
     throw std::runtime_error(name + ": truncated PNG (no IEND)");
 }
 
+// The chunks of every frame, each frame checked as checkPngFrames says.
+std::vector<std::vector<Chunk>> framesOf(const std::vector<std::string>& frames, const std::vector<std::string>& names) {
+    auto nameOf = [&](std::size_t f) { return f < names.size() ? names[f] : "frame " + std::to_string(f); };
+    std::vector<std::vector<Chunk>> chunks;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        const std::string name = nameOf(f);
+        chunks.push_back(chunksOf(frames[f], name));
+        const std::vector<Chunk>& c = chunks.back();
+        if (c.empty() || c[0].type != "IHDR" || c[0].data.size() != 13)
+            throw std::runtime_error(name + ": PNG without its header");
+        if (std::none_of(c.begin(), c.end(), [](const Chunk& k) { return k.type == "IDAT"; }))
+            throw std::runtime_error(name + ": PNG without image data");
+        if (c[0].data != chunks[0][0].data)
+            throw std::runtime_error(name + ": differs in size or pixel format from " + nameOf(0));
+    }
+    return chunks;
+}
+
 void putChunk(std::string& out, const std::string& type, const std::string& data) {
     putBigEndian(out, std::uint32_t(data.size()));
     const std::string body = type + data;
@@ -72,26 +91,24 @@ unsigned long pngCrc(const unsigned char* data, std::size_t size, unsigned long 
     return crc ^ 0xffffffffUL;
 }
 
+void checkPngFrames(const std::vector<std::string>& frames, const std::vector<std::string>& names) {
+    framesOf(frames, names);
+}
+
 std::string animatedPng(const std::vector<std::string>& frames, const std::vector<std::string>& names, int fps) {
     if (frames.empty()) throw std::runtime_error("no frames to animate");
     if (fps < 1 || fps > 1000) throw std::runtime_error("frames per second must be 1 to 1000");
-    std::string out = kSignature, header;
+    const std::vector<std::vector<Chunk>> frameChunks = framesOf(frames, names);
+    const std::string& header = frameChunks[0][0].data;
+    std::string out = kSignature;
+    putChunk(out, "IHDR", header);
+    std::string control;  // acTL: frame count, plays (0: loop for ever)
+    putBigEndian(control, std::uint32_t(frames.size()));
+    putBigEndian(control, 0);
+    putChunk(out, "acTL", control);
     std::uint32_t sequence = 0;
     for (std::size_t f = 0; f < frames.size(); ++f) {
-        const std::string& name = f < names.size() ? names[f] : "frame " + std::to_string(f);
-        const std::vector<Chunk> chunks = chunksOf(frames[f], name);
-        if (chunks.empty() || chunks[0].type != "IHDR" || chunks[0].data.size() != 13)
-            throw std::runtime_error(name + ": PNG without its header");
-        if (f == 0) {
-            header = chunks[0].data;
-            putChunk(out, "IHDR", header);
-            std::string control;  // acTL: frame count, plays (0: loop for ever)
-            putBigEndian(control, std::uint32_t(frames.size()));
-            putBigEndian(control, 0);
-            putChunk(out, "acTL", control);
-        } else if (chunks[0].data != header) {
-            throw std::runtime_error(name + ": differs in size or pixel format from " + names[0]);
-        }
+        const std::vector<Chunk>& chunks = frameChunks[f];
         // fcTL: the frame covers the whole image at (0, 0), shows for 1/fps s,
         // and replaces what was there (dispose none, blend source).
         std::string frameControl;

@@ -15,6 +15,12 @@ namespace hopperlab {
 std::string animatedPng(const std::vector<std::string>& framePngs, const std::vector<std::string>& frameNames,
                         int fps);
 
+// The check animatedPng makes of its frames, for a film of any format: each
+// is a whole PNG (signature, IHDR first, image data, every chunk's CRC right,
+// IEND) of the first frame's size and pixel format. Throws
+// std::runtime_error naming the first frame that is not.
+void checkPngFrames(const std::vector<std::string>& framePngs, const std::vector<std::string>& frameNames);
+
 // CRC-32 of PNG chunks (ISO 3309, as the PNG specification gives it).
 unsigned long pngCrc(const unsigned char* data, std::size_t size, unsigned long crc = 0);
 

@@ -1,6 +1,7 @@
 # Everything drawn or written for a reader: plots, snapshot series and
 # panels (through the render module, loaded at run time), report.md, the
-# summary table, animated PNGs and the drawing-cost probe.
+# summary table, films (animated PNGs, MP4 through ffmpeg) and the
+# drawing-cost probe.
 add_library(hopperlab_figures STATIC
   AccuracyReport.cpp
   AngleFigures.cpp
@@ -10,6 +11,7 @@ add_library(hopperlab_figures STATIC
   FactorialFigures.cpp
   FactorialReport.cpp
   FrameCapture.cpp
+  Mp4Film.cpp
   OptimizeFigures.cpp
   OptimumPlot.cpp
   PlotFigures.cpp

@@ -16,6 +16,12 @@
 
 namespace hopperlab {
 
+// The files writeFactorialReport writes into its folder.
+constexpr const char* kReport = "factorial.md";
+constexpr const char* kTable = "factorial.csv";
+constexpr const char* kEffectsFigure = "gain_effects.png";
+constexpr const char* kInteractionFigure = "gain_interaction.png";
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -80,21 +86,23 @@ std::string writeFactorialReport(const FactorialReportInput& in, const std::stri
                << ". The effects below are those of the other factors at these values, not averages over them.\n";
         md << effectsTable("Effects on the flowrate without obstacle", open);
         md << effectsTable("Effects on the gain over D", gd) << effectsTable("Effects on the gain over H", gh);
-        drawEffectsOnGain(plots, gd, values, "gain_effects.png");
+        drawEffectsOnGain(plots, gd, values, kEffectsFigure);
         const Effect* largest = &gd.interactions.front();
         for (const Effect& x : gd.interactions)
             if (std::fabs(x.estimate) > std::fabs(largest->estimate)) largest = &x;
-        drawLargestInteraction(plots, cells, *largest, "gain_interaction.png");
-        md << "\n![effects](gain_effects.png)\n\n![largest interaction](gain_interaction.png)\n";
+        drawLargestInteraction(plots, cells, *largest, kInteractionFigure);
+        md << "\n![effects](" << kEffectsFigure << ")\n\n![largest interaction](" << kInteractionFigure << ")\n";
     } catch (const std::invalid_argument& e) {
         md << "\nEffects not estimated yet: " << e.what() << ".\n";
         summary = std::string("effects not estimated yet: ") + e.what();
     }
     std::vector<GainCell> every = cells;
     every.insert(every.end(), in.outside.begin(), in.outside.end());
-    writeFileReplacing((out / "factorial.md").string(), md.str());
-    writeFileReplacing((out / "factorial.csv").string(), factorialCsv(every));
+    writeFileReplacing((out / kReport).string(), md.str());
+    writeFileReplacing((out / kTable).string(), factorialCsv(every));
     return summary;
 }
+
+std::vector<std::string> factorialReportFiles() { return {kReport, kTable, kEffectsFigure, kInteractionFigure}; }
 
 }  // namespace hopperlab

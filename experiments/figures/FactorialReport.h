@@ -29,4 +29,8 @@ std::string factorialCellTable(const std::vector<GainCell>& cells);
 // estimated yet: ..."). Throws std::runtime_error when a file cannot be written.
 std::string writeFactorialReport(const FactorialReportInput& input, const std::string& outDir);
 
+// The names of every file writeFactorialReport may write, relative to its
+// folder, for the command to check before it writes any.
+std::vector<std::string> factorialReportFiles();
+
 }  // namespace hopperlab

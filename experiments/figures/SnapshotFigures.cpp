@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "execution/DurableFile.h"
 #include "experiment/OutputNames.h"
 #include "figures/Figures.h"
 #include "render/RenderModule.h"
@@ -61,7 +62,7 @@ std::vector<std::string> writeSnapshotFigures(const Experiment& e, const FrameCa
     };
     std::string error;
     if (const auto& s = e.outputs.snapshots) {
-        fs::create_directories(fs::path(outDir) / "snapshots");
+        createFolder((fs::path(outDir) / "snapshots").string());
         render::SnapshotStyle style;
         style.width = s->size.width;
         style.height = s->size.height;

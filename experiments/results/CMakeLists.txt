@@ -19,6 +19,7 @@ add_library(hopperlab_results STATIC
   PointsRecord.cpp
   ResultsFile.cpp
   ResultsReader.cpp
+  RunIdentity.cpp
   Statistics.cpp
   Steadiness.cpp
   StoredResults.cpp

@@ -1,7 +1,8 @@
 #include "results/CsvFields.h"
 
-#include <cmath>
 #include <stdexcept>
+
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -27,16 +28,9 @@ std::vector<std::string> csvFields(const std::string& line, const std::string& w
 }
 
 double csvNumber(const std::string& field, const std::string& where, const std::string& column) {
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-        v = std::stod(field, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (field.empty() || used != field.size())
-        throw std::invalid_argument(where + column + ": '" + field + "' is not a number");
-    return v;
+    const ExactNumber n = readExactNumber(field);
+    if (!n.refusal.empty()) throw std::invalid_argument(where + column + ": '" + field + "' " + n.refusal);
+    return n.value;
 }
 
 }  // namespace hopperlab

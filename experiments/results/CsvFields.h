@@ -13,8 +13,10 @@ namespace hopperlab {
 // every error ("FILE: line N: ").
 std::vector<std::string> csvFields(const std::string& line, const std::string& where);
 
-// The number a whole field spells; anything else, an empty field too, is
-// refused naming `where` and the column.
+// The number a whole field spells, read exactly (readExactNumber, NumberText.h);
+// anything else, an empty field, trailing characters, an infinity or a
+// number beyond a double's range too, is refused naming `where`, the
+// column and the field.
 double csvNumber(const std::string& field, const std::string& where, const std::string& column);
 
 }  // namespace hopperlab

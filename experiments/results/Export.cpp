@@ -1,27 +1,18 @@
 #include "results/Export.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "experiment/SceneParameters.h"
+#include "results/NumberText.h"
 #include "results/Statistics.h"
 
 namespace hopperlab {
 
 namespace {
 
-// The shortest of 15, 16 or 17 significant digits that reads back as the
-// same double (0.2, not 0.20000000000000001).
-std::string number(double v) {
-    if (std::isnan(v)) return "";
-    char text[40];
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::snprintf(text, sizeof text, "%.*g", digits, v);
-        if (std::strtod(text, nullptr) == v) break;
-    }
-    return text;
-}
+// The fewest digits that read back as the same double (0.2, not
+// 0.20000000000000001); an empty field for NaN, as pandas reads a missing value.
+std::string number(double v) { return std::isnan(v) ? "" : exactNumber(v); }
 
 // A text field, quoted when it holds a comma, a quote or a line break.
 std::string field(const std::string& text) {

@@ -59,18 +59,19 @@ std::vector<std::string> splitCommas(const std::string& line, std::size_t fields
 
 std::string factorialCsv(const std::vector<GainCell>& cells) {
     std::ostringstream csv;
-    csv.precision(10);
     for (const std::string& f : verdictFactors()) csv << f << ",";
     for (const std::string& c : numberColumns()) csv << c << ",";
     csv << "source\n";
     for (GainCell c : cells) {
         for (std::size_t f = 0; f < c.values.size(); ++f) {
             const std::string word = findSceneParameter(verdictFactors()[f])->word(c.values[f]);
-            csv << (word.empty() ? plainNumber(c.values[f]) : word) << ",";
+            csv << (word.empty() ? exactNumber(c.values[f]) : word) << ",";
         }
+        // Exact, so that a recorded cell's best D and H are the scan's own
+        // (an earlier summary wrote 10 digits, which read back as well).
         for (double* v : cellNumbers(c)) {
             if (v)
-                csv << *v << ",";
+                csv << exactNumber(*v) << ",";
             else
                 csv << (c.confirmed ? 1 : 0) << ",";
         }

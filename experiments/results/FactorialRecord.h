@@ -11,7 +11,8 @@ namespace hopperlab {
 // five factor values as the YAML writes them (0.1585, same, rest, ...), the
 // scan's numbers (open flowrate, best D and best H with their flowrates),
 // whether it is confirmed, the confirmation's numbers, the gains, and last
-// the scan's results file. A table written by an earlier summary stands in
+// the scan's results file; every number with the digits that read back
+// exactly (exactNumber, NumberText.h). A table written by an earlier summary stands in
 // for results files no longer at hand (they stay out of git): `factorial
 // --recorded` reads it back (readFactorialCsv).
 std::string factorialCsv(const std::vector<GainCell>& cells);

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -122,8 +123,42 @@ struct Dim {
     std::string scale;  // the scale's path
 };
 
+// The largest chunk written: a dataset bigger than this is split along its
+// first dimension, so that a reader's chunk cache (1 MiB by default) holds one.
+constexpr hsize_t kChunkBytes = hsize_t(1) << 20;
+
+// How a dataset's raw data is stored: in chunks with HDF5's Fletcher32
+// checksum, so that a flipped bit on the disk fails the read
+// ("checksum mismatch") instead of reading as a number. The filter needs
+// chunked storage, which a scalar or an empty dataset cannot have, and
+// HDF5 refuses it on variable-length text (its chunks hold only references
+// to the strings): those (the few scalars of /analysis, tables without
+// rows, labels and failure messages) stay contiguous and unchecked.
+inline Handle checksummedLayout(const std::vector<hsize_t>& shape, hid_t type, const std::string& path) {
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset property");
+    hsize_t rowBytes = H5Tget_size(type);
+    for (std::size_t i = 1; i < shape.size(); ++i) rowBytes *= shape[i];
+    if (shape.empty() || rowBytes == 0 || shape[0] == 0 || H5Tis_variable_str(type) > 0) return dcpl;
+    std::vector<hsize_t> chunk = shape;
+    chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(shape[0], kChunkBytes / rowBytes));
+    check(H5Pset_chunk(dcpl.id, int(chunk.size()), chunk.data()), path + " (chunks)");
+    check(H5Pset_fletcher32(dcpl.id), path + " (checksum)");
+    return dcpl;
+}
+
+// The file's creation properties: the chunk index's B-tree nodes at their
+// smallest (HDF5's default sizes each for 64 chunks, 2 KiB per dataset;
+// ours hold one or a few), so the checksums cost no more than a few bytes
+// per dataset.
+inline Handle fileCreation() {
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "file property");
+    check(H5Pset_istore_k(fcpl.id, 1), "file property (chunk index)");
+    return fcpl;
+}
+
 // Creates a dataset of `type` with `dims` (none: a scalar), with
-// intermediate groups, and attaches each dimension to its scale.
+// intermediate groups and checksummed chunks (checksummedLayout), and
+// attaches each dimension to its scale.
 inline Handle createDataset(hid_t file, const std::string& path, hid_t type, const std::vector<Dim>& dims) {
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property");
     check(H5Pset_create_intermediate_group(lcpl.id, 1), path);
@@ -131,7 +166,8 @@ inline Handle createDataset(hid_t file, const std::string& path, hid_t type, con
     for (const Dim& d : dims) shape.push_back(d.size);
     Handle space(shape.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(shape.size()), shape.data(), nullptr),
                  H5Sclose, path.c_str());
-    Handle set(H5Dcreate2(file, path.c_str(), type, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+    Handle dcpl = checksummedLayout(shape, type, path);
+    Handle set(H5Dcreate2(file, path.c_str(), type, space.id, lcpl.id, dcpl.id, H5P_DEFAULT), H5Dclose,
                path.c_str());
     for (std::size_t i = 0; i < dims.size(); ++i) {
         if (dims[i].scale == path) continue;  // the scale itself

@@ -17,4 +17,24 @@ std::string plainNumber(double v);
 // Four significant digits: "2.143", "30", "1e-05".
 std::string shortNumber(double v);
 
+// What is written to be read back (factorial.csv, a confirmation's YAML,
+// the export) is written exactly and read exactly, so that a number
+// survives its round trip bit for bit.
+
+// The fewest significant digits, 15 to 17, that read back as the same
+// double, as printf's %g writes them: "0.2" (not 0.20000000000000001),
+// "1.8350000000000002", "1e-05"; "nan", "inf" or "-inf" when not finite.
+std::string exactNumber(double v);
+
+// The double a whole text spells, read exactly (std::from_chars: no
+// leading space or '+', no hex, nothing after the number) or the reason it
+// is none: "is not a number", "is out of the range of a double" (1e999,
+// which strtod would read as inf), "is not finite" (inf). "nan" is read
+// as NaN: the writers spell a missing value so.
+struct ExactNumber {
+    double value = 0.0;
+    std::string refusal;  // empty when `value` is the text's number
+};
+ExactNumber readExactNumber(const std::string& text);
+
 }  // namespace hopperlab

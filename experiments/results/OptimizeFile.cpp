@@ -22,6 +22,8 @@ void writeOptimizeFile(const std::string& path, const OptimizeStudy& st, const O
         stringAttribute(file, "command", st.commandLine);
         provenanceAttributes(file, st.provenance);
         // Format 2: counts, flags and the seed as integers (format 1: doubles).
+        // Its datasets are checksummed as results.h5's (Hdf5Writing.h), which
+        // changes no path or type, so the version stays.
         integerAttribute(file, "format_version", 2);
         stringAttribute(file, "Conventions", "CF-1.8");
         numberAttribute(file, "range_lo", st.settings.lo);

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -25,10 +24,6 @@ namespace hopperlab {
 namespace {
 
 using namespace hdf5;
-
-// What readers may rely on; bumped when a path or type changes (experiments/README.md, "Results file").
-constexpr long long kResultsFormatVersion = 2;
-
 
 // Everything but `complete`: the run's attributes, the axes, the stored
 // numbers (`stored`, built from `r` by storedResultsOf) and their analysis.
@@ -47,7 +42,8 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const 
     numberAttribute(file, "wall_seconds", r.wallSeconds);
     provenanceAttributes(file, r.provenance);
     // 2: dimension scales, integer counts and flags, UTF-8 variable-length
-    // strings, /samples/seed and /samples/refills (experiments/README.md, "Results file").
+    // strings, /samples/seed and /samples/refills; 3: every dataset's data
+    // checksummed (Fletcher32) (experiments/README.md, "Results file").
     integerAttribute(file, "format_version", kResultsFormatVersion);
     stringAttribute(file, "Conventions", "CF-1.8");
 
@@ -160,16 +156,26 @@ std::string folderOf(const std::string& path) {
     return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
 }
 
+// Frees the name `path` for a file of ours: whatever is there (an earlier
+// partial file, a symbolic link planted at the name) is unlinked, never
+// written through. Throws naming it when it cannot be (a folder).
+void freeName(const std::string& path) {
+    if (::unlink(path.c_str()) != 0 && errno != ENOENT)
+        throw std::runtime_error(path + ": cannot remove it to write there: " + std::strerror(errno));
+}
+
 }  // namespace
 
 std::string hdf5::writePartialFile(const std::string& path, const std::function<void(hid_t file)>& write) {
     const std::string partial = path + ".partial";
-    std::remove(partial.c_str());
     initHdf5();
     try {
+        freeName(partial);
+        // H5F_ACC_EXCL creates with O_CREAT | O_EXCL, which fails on anything
+        // at the name, a link planted since freeName too, instead of following it.
         // On a throw, `file` is closed while unwinding, before the handler removes it.
-        Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                    partial.c_str());
+        Handle fcpl = fileCreation();
+        Handle file(H5Fcreate(partial.c_str(), H5F_ACC_EXCL, fcpl.id, H5P_DEFAULT), H5Fclose, partial.c_str());
         write(file.id);
         check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), partial);
         closeChecked(file);
@@ -206,33 +212,6 @@ void commitResults(const std::string& partial, const std::string& path) {
 void writeResults(const std::string& path, const Experiment& e, const ExperimentResult& r) {
     const StoredResults stored = storedResultsOf(e, r);
     commitResults(writeResultsPartial(path, e, r, stored, analyzeResults(stored)), path);
-}
-
-void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis) {
-    initHdf5();
-    // Into a copy, renamed over the file when complete: a failure leaves it as it was.
-    const std::string temporary = path + ".analysis";
-    const std::string untouched = "; " + path + " is left as it was";
-    std::error_code ec;
-    std::filesystem::copy_file(path, temporary, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) {
-        std::remove(temporary.c_str());
-        throw std::runtime_error("cannot write /analysis into " + path + ": cannot copy it to " + temporary + ": " +
-                                 ec.message() + untouched);
-    }
-    try {
-        Handle file(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, temporary.c_str());
-        if (H5Lexists(file.id, "/analysis", H5P_DEFAULT) > 0)
-            check(H5Ldelete(file.id, "/analysis", H5P_DEFAULT), "/analysis");
-        writeAnalysisGroup(file.id, analysis);
-        check(H5Fflush(file.id, H5F_SCOPE_GLOBAL), temporary);
-        closeChecked(file);
-        syncFile(temporary, O_RDONLY);
-    } catch (const std::exception& ex) {
-        std::remove(temporary.c_str());
-        throw std::runtime_error("cannot write /analysis into " + path + ": " + ex.what() + untouched);
-    }
-    commitResults(temporary, path);
 }
 
 }  // namespace hopperlab

@@ -8,6 +8,12 @@
 
 namespace hopperlab {
 
+// The root attribute `format_version` of what writeResults writes: what
+// readers may rely on, bumped when a path, a type or the storage changes
+// (experiments/README.md, "Results file"). readResults reads it and every
+// earlier one (format 1 had no such attribute).
+constexpr long long kResultsFormatVersion = 3;
+
 // results.h5 (with Hdf5Writing.h, the helpers it shares with optimize.h5 in
 // OptimizeFile.cpp and the H5MD trajectories in H5mdTrajectory.cpp;
 // nothing else touches HDF5). The layout is documented in
@@ -30,12 +36,6 @@ std::string writeResultsPartial(const std::string& path, const Experiment& exper
                                 const ExperimentResult& result, const StoredResults& stored,
                                 const ResultsAnalysis& analysis);
 void commitResults(const std::string& partial, const std::string& path);
-
-// Replaces /analysis in a complete results file (`hopperlab plot`): into a
-// copy beside it, synced and renamed over it, so a failure leaves the file
-// as it was. Throws std::runtime_error naming the file and the reason.
-// writeResults writes /analysis itself, from analyzeResults of the stored data.
-void writeAnalysis(const std::string& path, const ResultsAnalysis& analysis);
 
 // Reads a complete results file back. Throws std::runtime_error naming the
 // file and what is missing (an unfinished file has no `complete` attribute).

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "experiment/ExperimentLoader.h"
+#include "experiment/ResolvedYaml.h"
 #include "experiment/SceneParameters.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -61,20 +63,16 @@ std::string cellLabel(const std::vector<double>& values) {
     return label;
 }
 
-// A name that stays the same whichever scans are given.
+// A name that stays the same whichever scans are given, with every digit
+// of a value: two cells are told apart by it (a recorded table's cell
+// twice, a confirmation file's name).
 std::string cellSlug(const std::vector<double>& values) {
     const char* prefix[] = {"rw", "wall", "", "mu", ""};
     std::string slug;
     for (std::size_t f = 0; f < values.size(); ++f) {
         const std::string word = findSceneParameter(verdictFactors()[f])->word(values[f]);
-        std::ostringstream s;
-        s << prefix[f];
-        if (word.empty())
-            s << values[f];
-        else
-            s << word;
         if (!slug.empty()) slug += '_';
-        slug += s.str();
+        slug += prefix[f] + (word.empty() ? exactNumber(values[f]) : word);
     }
     return slug;
 }
@@ -138,6 +136,43 @@ int bestOf(const StoredResults& r, const std::vector<int>& points) {
 }
 
 MeanError measured(const StoredResults& r, int point) { return meanAndError(samplesOf(r, point)); }
+
+// The scans' results files the cells come from, "a.h5, b.h5".
+std::string scanNames(const std::vector<GainCell>& cells) {
+    std::vector<std::string> names;
+    for (const GainCell& c : cells)
+        if (!c.recorded && std::find(names.begin(), names.end(), c.source) == names.end()) names.push_back(c.source);
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+    return text.empty() ? "no scan given" : text;
+}
+
+// A point's whole scene as text, to compare two files' scenes in every
+// detail, not only the five factors.
+std::string sceneText(const Experiment& e, int point) {
+    Experiment one;
+    one.scene = e.sceneAt(point);
+    return resolvedYaml(one);
+}
+
+// A confirmation re-measures its cell's scan points: the same scene without
+// obstacle (not only the same five factors: the angle, the discs, ...),
+// and the scan's best D and H. Throws naming both files otherwise.
+void refuseForeignConfirmation(const GainCell& c, const StoredResults& r, const Scan& scan, const std::string& path) {
+    if (scan.open < 0 || scan.diameter.size() != 1 || scan.height.size() != 1)
+        throw std::invalid_argument(path + ": a confirmation holds one point without obstacle, one D and one H");
+    if (sceneText(r.experiment, scan.open) != sceneText(c.scan, c.openPoint))
+        throw std::invalid_argument(path + ": cell " + c.label + ": its scene without obstacle is not that of " +
+                                    c.source + " (the same five factors, another detail): not a confirmation of it");
+    const ObstacleDef d = *r.experiment.sceneAt(scan.diameter[0]).hopper.obstacle;
+    const ObstacleDef h = *r.experiment.sceneAt(scan.height[0]).hopper.obstacle;
+    if (d.diameter != c.bestD || d.height != c.heldH || h.height != c.bestH || h.diameter != c.heldD)
+        throw std::invalid_argument(path + ": cell " + c.label + " confirms D = " + exactNumber(d.diameter) +
+                                    " (at H = " + exactNumber(d.height) + "), H = " + exactNumber(h.height) +
+                                    " (at D = " + exactNumber(h.diameter) + "), not the scan's best in " + c.source +
+                                    ": D = " + exactNumber(c.bestD) + " (at H = " + exactNumber(c.heldH) +
+                                    "), H = " + exactNumber(c.bestH) + " (at D = " + exactNumber(c.heldD) + ")");
+}
 
 }  // namespace
 
@@ -208,19 +243,14 @@ void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredRe
         for (const auto& [values, scan] : scansOf(r)) {
             auto it = std::find_if(cells.begin(), cells.end(), [&](const GainCell& c) { return sameCell(c, values); });
             if (it == cells.end())
-                throw std::invalid_argument(paths[s] + ": cell " + cellLabel(values) + " is in none of the scans");
+                throw std::invalid_argument(paths[s] + ": cell " + cellLabel(values) + " is in none of the scans (" +
+                                            scanNames(cells) + ")");
             GainCell& c = *it;
             if (c.recorded)
                 throw std::invalid_argument(paths[s] + ": cell " + c.label +
                                             " is recorded, not scanned here: give its scan's results file to "
                                             "confirm it");
-            if (scan.open < 0 || scan.diameter.size() != 1 || scan.height.size() != 1)
-                throw std::invalid_argument(paths[s] + ": a confirmation holds one point without obstacle, one D and one H");
-            const ObstacleDef d = *r.experiment.sceneAt(scan.diameter[0]).hopper.obstacle;
-            const ObstacleDef h = *r.experiment.sceneAt(scan.height[0]).hopper.obstacle;
-            if (d.diameter != c.bestD || d.height != c.heldH || h.height != c.bestH || h.diameter != c.heldD)
-                throw std::invalid_argument(paths[s] + ": cell " + c.label + " confirms D = " + std::to_string(d.diameter) +
-                                            ", H = " + std::to_string(h.height) + ", not the scan's best");
+            refuseForeignConfirmation(c, r, scan, paths[s]);
             c.confirmed = true;
             c.openFresh = measured(r, scan.open);
             c.bestDFresh = measured(r, scan.diameter[0]);
@@ -245,11 +275,16 @@ std::string confirmationYaml(const GainCell& cell, const std::string& name) {
     text << "# Confirmation of one verdict-factorial cell with fresh seeds (run.seed + 1000):\n"
          << "# " << cell.label << "\n# scan: " << cell.source << "\n"
          << resolvedYaml(e) << "\nsweep:\n  - union:\n"
-         << "      - {parameter: obstacle.diameter, values: [none, " << cell.bestD << "]}\n"
-         << "      - {parameter: obstacle.height, values: [" << cell.bestH << "]}\n";
-    // What we write must load, and hold exactly the three points.
-    if (parseExperiment(text.str(), name + ".yaml").pointCount() != 3)
+         << "      - {parameter: obstacle.diameter, values: [none, " << exactNumber(cell.bestD) << "]}\n"
+         << "      - {parameter: obstacle.height, values: [" << exactNumber(cell.bestH) << "]}\n";
+    // What we write must load, hold exactly the three points, and the best
+    // D and H to the last bit: applyConfirmations compares them exactly.
+    const Experiment written = parseExperiment(text.str(), name + ".yaml");
+    if (written.pointCount() != 3)
         throw std::logic_error("a confirmation file does not hold three points");
+    if (written.sceneAt(1).hopper.obstacle->diameter != cell.bestD ||
+        written.sceneAt(2).hopper.obstacle->height != cell.bestH)
+        throw std::logic_error("a confirmation file does not hold the scan's best D and H exactly");
     return text.str();
 }
 

@@ -82,16 +82,18 @@ std::vector<GainCell> gainCells(const std::vector<StoredResults>& scans,
 int addRecordedCells(std::vector<GainCell>& cells, const std::vector<GainCell>& recorded);
 
 // Takes each confirmation run's numbers into the cell of the same factor
-// values (a confirmation that matches no cell, or a best point that is not
-// the cell's, is an error: it was written for other scans; so is a
-// confirmation of a recorded cell, which has no scan to check it against).
+// values (a confirmation that matches no cell, whose scene without obstacle
+// differs from the scan's in any detail, or whose best points are not the
+// cell's, to the last bit, is an error naming both files: it was written
+// for other scans; so is a confirmation of a recorded cell, which has no
+// scan to check it against).
 void applyConfirmations(std::vector<GainCell>& cells, const std::vector<StoredResults>& confirmations,
                         const std::vector<std::string>& paths);
 
 // The experiment file that re-measures one cell: its scene, the scan's run
 // settings with run.seed + 1000 (fresh seeds), and one union of the
 // no-obstacle point, the best D (at the scan's H) and the best H (at the
-// scan's D).
+// scan's D), every number written exactly (exactNumber, NumberText.h).
 std::string confirmationYaml(const GainCell& cell, const std::string& name);
 
 // The main effects and two-factor interactions, on one response of every

@@ -148,7 +148,7 @@ TEST_F(Export, TheCommandWritesTheTableAndRefusesWhatWouldLoseData) {
     const std::string before = readFile(results);
     o = runHopperlab({"export", results, "--out", results});
     EXPECT_EQ(o.exitCode, 2) << o.err;
-    EXPECT_NE(o.err.find("is the results file itself"), std::string::npos) << o.err;
+    EXPECT_EQ(o.err, "error: " + results + ": is an input of this command; choose another --out\n");
     EXPECT_EQ(readFile(results), before);
 
     fs::create_symlink(results, dir / "link.csv");

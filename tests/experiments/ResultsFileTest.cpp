@@ -100,6 +100,23 @@ TEST_F(ResultsFileTest, AFailedWriteLeavesTheEarlierFileIntact) {
     EXPECT_EQ(text, "earlier results");
 }
 
+// A link planted at the writer's temporary name (results.h5.partial) is
+// replaced by the file, never written through.
+TEST_F(ResultsFileTest, NoWriteGoesThroughALinkAtItsTemporaryName) {
+    const std::string path = (dir / "results.h5").string();
+    const fs::path victim = dir / "victim.txt";
+    std::ofstream(victim) << "keep me";
+    fs::create_symlink(victim, path + ".partial");
+    writeResults(path, experiment, result);
+    std::ifstream in(victim);
+    std::string text;
+    std::getline(in, text);
+    EXPECT_EQ(text, "keep me");
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(path)));
+    EXPECT_FALSE(fs::exists(fs::symlink_status(path + ".partial")));
+    EXPECT_EQ(readResults(path).flowrateSamples[0], result.points[0].samples[0].flowrate);
+}
+
 std::vector<std::string> readStrings(hid_t file, const std::string& path) {
     const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
     EXPECT_GE(set, 0) << path;
@@ -232,31 +249,6 @@ TEST_F(AnalysisFileTest, AnalysisInTheFileIsWhatTheReportShows) {
     EXPECT_EQ(fresh.optima[0].best, best[0]);
     EXPECT_EQ(fresh.optima[1].locationError, atErr[1]);
     EXPECT_EQ(fresh.velocityDensity.fit.breakpoints[0], rhoC[0]);
-}
-
-TEST_F(AnalysisFileTest, WriteAnalysisReplacesItAndLeavesTheRest) {
-    const std::string path = (dir / "results.h5").string();
-    writeResults(path, experiment, result);
-    ResultsAnalysis changed = analyzeResults(readResults(path));
-    changed.optima.resize(1);
-    changed.optima[0].best = 123.0;
-    changed.zones.clear();
-    writeAnalysis(path, changed);
-    EXPECT_FALSE(fs::exists(path + ".analysis"));
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    ASSERT_GE(f, 0);
-    EXPECT_EQ(readDoubles(f, "/analysis/optimum/flowrate"), std::vector<double>{123.0});
-    EXPECT_LE(H5Lexists(f, "/analysis/zones", H5P_DEFAULT), 0);
-    H5Fclose(f);
-    const StoredResults back = readResults(path);  // still complete, same data
-    EXPECT_EQ(back.flowrateSamples[3], result.points[1].samples[1].flowrate);
-
-    // A copy that cannot be made: an error, and the file as it was.
-    fs::create_directories(path + ".analysis/x");
-    EXPECT_THROW(writeAnalysis(path, analyzeResults(back)), std::runtime_error);
-    const hid_t g = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    EXPECT_EQ(readDoubles(g, "/analysis/optimum/flowrate"), std::vector<double>{123.0});
-    H5Fclose(g);
 }
 
 }  // namespace

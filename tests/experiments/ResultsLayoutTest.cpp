@@ -25,6 +25,9 @@ struct Found {
     std::map<std::string, std::vector<std::string>> dimensions;  // dataset -> scale name per dimension
     std::map<std::string, H5T_class_t> types;
     std::set<std::string> scales;
+    // Datasets of numbers with at least one value, and those of them whose
+    // chunks carry HDF5's Fletcher32 checksum.
+    std::set<std::string> numbersWithData, checksummed;
     std::vector<std::string> badText;  // datasets or attributes holding text that is not vlen UTF-8
 };
 
@@ -61,7 +64,15 @@ herr_t visit(hid_t file, const char* name, const H5O_info_t* info, void* data) {
         if (H5DSis_scale(object) > 0) found.scales.insert(path);
         const hid_t space = H5Dget_space(object);
         const int rank = H5Sget_simple_extent_ndims(space);
+        if (found.types[path] != H5T_STRING && rank > 0 && H5Sget_simple_extent_npoints(space) > 0)
+            found.numbersWithData.insert(path);
         H5Sclose(space);
+        const hid_t dcpl = H5Dget_create_plist(object);
+        unsigned flags = 0;
+        std::size_t n = 0;
+        if (H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, 0, nullptr, nullptr) >= 0)
+            found.checksummed.insert(path);
+        H5Pclose(dcpl);
         std::vector<std::string> names;
         for (int i = 0; i < rank; ++i) {
             std::string scaleName = "<none>";
@@ -153,6 +164,21 @@ TEST_F(ResultsLayout, CountsAndFlagsAreIntegersAndTextIsUtf8) {
         H5Aclose(a);
     }
     H5Fclose(f);
+}
+
+// Format 3: a flipped bit in a dataset's numbers is a read error
+// (hardening/ResultsIntegrityTest.cpp), not a number.
+TEST_F(ResultsLayout, EveryDatasetOfNumbersCarriesAChecksum) {
+    ASSERT_GT(found.numbersWithData.size(), 30u);
+    for (const std::string& path : found.numbersWithData) EXPECT_TRUE(found.checksummed.count(path)) << path;
+    const hid_t f = H5Fopen((dir / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    long long version = 0;
+    const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_LLONG, &version);
+    H5Aclose(a);
+    H5Fclose(f);
+    EXPECT_EQ(version, kResultsFormatVersion);
+    EXPECT_EQ(version, 3);
 }
 
 }  // namespace

@@ -228,6 +228,72 @@ TEST(VerdictFactorial, ConfirmationsMustMatchTheScans) {
     EXPECT_THROW(gainCells({scans[0], scans[0]}, {"a.h5", "b.h5"}), std::invalid_argument);  // a cell twice
 }
 
+// A scan whose best D and H need 17 digits: the confirmation file and
+// factorial.csv hold them exactly, so the confirmation run made from the
+// file is accepted and a recorded cell is the scan's (with six digits, the
+// confirmation's D was 1.835 and was refused as "not the scan's best").
+TEST(VerdictFactorial, AConfirmationHoldsTheBestPointsToTheLastBit) {
+    const Experiment scan = parseExperiment(R"(
+name: scan
+scene:
+  obstacle: {diameter: 2, height: 3}
+  particles: {count: 100}
+run: {duration: 20, warmup: 5, samples: 4, seed: 1}
+sweep:
+  - union:
+      - {parameter: obstacle.diameter, values: [none, 1.8350000000000002, 1.9]}
+      - {parameter: obstacle.height, values: [3.5, 4.000000000000001]}
+)",
+                           "scan.yaml");
+    StoredResults r = synthetic(scan, false);
+    r.flowrateMean[1] = 99.0;  // D = 1.8350000000000002 is the best
+    r.flowrateMean[4] = 99.0;  // H = 4.000000000000001
+    std::vector<GainCell> cells = gainCells({r}, {"scan.h5"});
+    ASSERT_EQ(cells.size(), 1u);
+    ASSERT_EQ(cells[0].bestD, 1.8350000000000002);
+    ASSERT_EQ(cells[0].bestH, 4.000000000000001);
+    const std::string yaml = confirmationYaml(cells[0], "c");
+    EXPECT_NE(yaml.find("values: [none, 1.8350000000000002]"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("values: [4.000000000000001]"), std::string::npos) << yaml;
+    applyConfirmations(cells, {synthetic(parseExperiment(yaml, "c.yaml"), true)}, {"c.h5"});
+    EXPECT_TRUE(cells[0].confirmed);
+    const std::vector<GainCell> back = parseFactorialCsv(factorialCsv(cells), "factorial.csv");
+    EXPECT_EQ(back[0].bestD, 1.8350000000000002);
+    EXPECT_EQ(back[0].bestH, 4.000000000000001);
+    EXPECT_EQ(back[0].gainD, cells[0].gainD);
+    EXPECT_EQ(back[0].open.stderror, cells[0].open.stderror);
+}
+
+// A confirmation must re-measure its cell's scan: the same scene in every
+// detail, not only the five factors, and the scan's best points; otherwise
+// the error names both files.
+TEST(VerdictFactorial, AConfirmationOfAnotherSceneOrPointIsRefusedNamingBothFiles) {
+    std::vector<GainCell> cells = gainCells({synthetic(scanFile("0"), false)}, {"thin.h5"});
+    const std::string yaml = confirmationYaml(cells[0], "c");
+    const auto refusal = [&](const std::string& text) {
+        try {
+            applyConfirmations(cells, {synthetic(parseExperiment(text, "c.yaml"), true)}, {"c.h5"});
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    std::string otherAngle = yaml;
+    const std::size_t at = otherAngle.find("angle: 26");
+    ASSERT_NE(at, std::string::npos) << yaml;
+    otherAngle.replace(at, 9, "angle: 30");
+    EXPECT_EQ(refusal(otherAngle), "c.h5: cell " + cells[0].label +
+                                       ": its scene without obstacle is not that of thin.h5 (the same five factors, "
+                                       "another detail): not a confirmation of it");
+    GainCell other = cells[0];
+    other.bestD = 1.8;
+    EXPECT_EQ(refusal(confirmationYaml(other, "c")),
+              "c.h5: cell " + cells[0].label +
+                  " confirms D = 1.8 (at H = 3), H = 4 (at D = 2), not the scan's best in thin.h5: D = 1.9 (at H = "
+                  "3), H = 4 (at D = 2)");
+    EXPECT_EQ(refusal(yaml), "accepted");
+}
+
 // A summary's factorial.csv read back: the same cells, and with the thin
 // walls' scans at hand and the thick walls' cells from the table, the same
 // effects as from every scan.

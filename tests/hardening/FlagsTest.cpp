@@ -39,7 +39,8 @@ TEST(Flags, EveryNumericFlagRefusesNonFiniteNegativeAndAbsurdValuesOnOneLine) {
             const std::string what = f.command + " " + f.flag + " '" + value + "'";
             EXPECT_EQ(o.exitCode, 2) << what << "\n" << o.err;
             EXPECT_EQ(o.err.rfind("error: " + f.flag + ": expected ", 0), 0u) << what << "\n" << o.err;
-            EXPECT_NE(o.err.find(" in ["), std::string::npos) << what << "\n" << o.err;
+            EXPECT_TRUE(o.err.find(" in [") != std::string::npos || o.err.find(" more than ") != std::string::npos)
+                << what << "\n" << o.err;
             EXPECT_NE(o.err.find("got '" + value + "'"), std::string::npos) << what << "\n" << o.err;
             EXPECT_EQ(o.err.find('\n'), o.err.size() - 1) << what << ": one line\n" << o.err;
             EXPECT_TRUE(o.out.empty()) << what;
@@ -51,11 +52,16 @@ TEST(Flags, TheRangesAreReadable) {
     EXPECT_EQ(runHopperlab({"run", "x.yaml", "--jobs", "0"}).err,
               "error: --jobs: expected a whole number of threads in [1, 65536], got '0' (hopperlab run --help)\n");
     EXPECT_EQ(runHopperlab({"run", "x.yaml", "--budget", "nan"}).err,
-              "error: --budget: expected a number of hours in [1e-09, 1e+06], got 'nan' (hopperlab run --help)\n");
+              "error: --budget: expected a number of hours in [1e-9, 1000000], got 'nan' (hopperlab run --help)\n");
     const Outcome bench = runHopperlab({"bench", "--duration", "nan"});
     EXPECT_EQ(bench.exitCode, 2);
-    EXPECT_EQ(bench.err, "error: --duration: expected a number of simulated seconds in [5.001, 3600], got 'nan' "
+    EXPECT_EQ(bench.err, "error: --duration: expected a number of simulated seconds more than 5 and at most 3600, got 'nan' "
                          "(hopperlab bench --help)\n");
+    // The bound a message states is the bound applied: 5 itself is refused
+    // (the warm-up is 5 s), and the message says so in those words.
+    EXPECT_EQ(runHopperlab({"bench", "--duration", "5"}).err,
+              "error: --duration: expected a number of simulated seconds more than 5 and at most 3600, got '5' "
+              "(hopperlab bench --help)\n");
 }
 
 TEST(Flags, AnUnknownCommandOrFlagGetsTheNearestKnownOne) {

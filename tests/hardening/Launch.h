@@ -12,6 +12,9 @@ struct Launch {
     std::vector<std::pair<std::string, std::string>> env;     // added to the environment
     long long fileSizeLimit = -1;                             // RLIMIT_FSIZE in bytes; SIGXFSZ ignored
     double killAfterSeconds = -1.0;                           // SIGKILL then, if still running
+    // Run as user and group 65534 (nobody) when this process is root, so
+    // that permission bits apply (root writes into a folder chmod a-w).
+    bool unprivileged = false;
 };
 
 struct Outcome {

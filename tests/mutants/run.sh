@@ -90,8 +90,8 @@ if ((check_only)); then
   for m in "${mutants[@]}"; do
     name="$(basename "$m" .mutant)" target="$(field target "$m")"
     parse "$m"
-    if [[ "$target" != sim_tests && "$target" != experiment_tests ]]; then
-      echo "$name: target '$target' is not sim_tests or experiment_tests"; broken=1; continue
+    if [[ "$target" != sim_tests && "$target" != experiment_tests && "$target" != hardening_tests ]]; then
+      echo "$name: target '$target' is not sim_tests, experiment_tests or hardening_tests"; broken=1; continue
     fi
     [[ -n "$(field tests "$m")" ]] || { echo "$name: no tests: filter"; broken=1; continue; }
     ((${#files[@]})) || { echo "$name: no edit"; broken=1; continue; }
