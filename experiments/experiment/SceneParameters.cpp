@@ -92,6 +92,11 @@ const std::vector<SceneParameter>& sceneParameters() {
     return table;
 }
 
+std::string unitOf(const std::string& path) {
+    const SceneParameter* p = findSceneParameter(path);
+    return p && *p->unit ? p->unit : "1";
+}
+
 const SceneParameter* findSceneParameter(const std::string& path) {
     for (const SceneParameter& p : sceneParameters())
         if (path == p.path) return &p;

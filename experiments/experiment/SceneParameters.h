@@ -44,6 +44,10 @@ struct SceneParameter {
 const std::vector<SceneParameter>& sceneParameters();
 const SceneParameter* findSceneParameter(const std::string& path);
 
+// The unit a file states for a parameter's values: "m", "deg", ..., and
+// "1" (CF's dimensionless) for a count, a ratio, a choice or an unknown path.
+std::string unitOf(const std::string& path);
+
 // "D = 2 m", "θ = 30°", "N = 414", or "no obstacle" for a missing value.
 std::string captionFor(const std::string& path, const std::optional<double>& value);
 // "obstacle diameter D (m)".

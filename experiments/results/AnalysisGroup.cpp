@@ -66,7 +66,7 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
     auto sweepColumns = [&](const std::string& at, const Dim& row, const std::vector<Shared>& shared) {
         for (std::size_t i = 0; i < a.parameters.size(); ++i) {
             doubles(file, at + "/sweep/" + a.parameters[i], {row},
-                    column<double>(shared, [i](Shared s) { return (*s)[i]; }), "as in the scene",
+                    column<double>(shared, [i](Shared s) { return (*s)[i]; }), unitOf(a.parameters[i]).c_str(),
                     "the value of this swept parameter that every point of the row shares; NaN for the parameter "
                     "optimised or fitted against, one that varies, or no obstacle");
         }
@@ -76,7 +76,8 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
         Handle group(H5Gcreate2(file, "/analysis", lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "/analysis");
         stringAttribute(group.id, "description",
                         "fits and optima computed from this file's data (hopperlab's analyzeResults, the numbers "
-                        "of report.md and the plots); 'hopperlab plot' rewrites it");
+                        "of report.md and the plots), as the run wrote them; 'hopperlab plot' recomputes them for its figures "
+                        "without rewriting them");
     }
     if (!a.optima.empty()) {
         const std::string at = "/analysis/optimum";

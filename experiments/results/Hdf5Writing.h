@@ -77,8 +77,9 @@ inline void check(herr_t status, const std::string& what) {
     if (status < 0) throw std::runtime_error("HDF5: cannot write " + what + systemReason());
 }
 
-// Every text is a variable-length UTF-8 string (what h5py, pandas and
-// xarray read as str, not bytes).
+// Every text is a variable-length UTF-8 string (what xarray and pandas
+// read as str; h5py as str for an attribute, bytes for a dataset's values
+// unless read through .asstr()).
 inline Handle utf8StringType() {
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
     check(H5Tset_size(type.id, H5T_VARIABLE), "string type");
@@ -177,13 +178,34 @@ inline Handle createDataset(hid_t file, const std::string& path, hid_t type, con
     return set;
 }
 
+// CF's long_name of a dataset, for axis labels: its description's first
+// clause, up to the first "; " or ": " outside parentheses ("mean flowrate
+// over the valid samples"; "the discharge curve N(t)").
+inline std::string longNameOf(const std::string& description) {
+    int depth = 0;
+    for (std::size_t i = 0; i + 1 < description.size(); ++i) {
+        const char ch = description[i];
+        depth += ch == '(' ? 1 : ch == ')' ? -1 : 0;
+        if (depth == 0 && (ch == ';' || ch == ':') && description[i + 1] == ' ') return description.substr(0, i);
+    }
+    return description;
+}
+
+// A dataset's `description`, and its CF `long_name`: `longName`, or the
+// description's first clause.
+inline void describe(hid_t set, const std::string& description, const char* longName = nullptr) {
+    stringAttribute(set, "description", description);
+    stringAttribute(set, "long_name", longName ? std::string(longName) : longNameOf(description));
+}
+
 // A dataset of doubles (NaN where the description says what it means).
 inline void doubles(hid_t file, const std::string& path, const std::vector<Dim>& dims,
-                    const std::vector<double>& data, const char* units, const char* description) {
+                    const std::vector<double>& data, const char* units, const char* description,
+                    const char* longName = nullptr) {
     Handle set = createDataset(file, path, H5T_IEEE_F64LE, dims);
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
     stringAttribute(set.id, "units", units);
-    stringAttribute(set.id, "description", description);
+    describe(set.id, description, longName);
 }
 
 // A dataset of signed 64-bit integers (counts, indices).
@@ -192,7 +214,7 @@ inline void integers(hid_t file, const std::string& path, const std::vector<Dim>
     Handle set = createDataset(file, path, H5T_STD_I64LE, dims);
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
     stringAttribute(set.id, "units", units);
-    stringAttribute(set.id, "description", description);
+    describe(set.id, description);
 }
 
 // A dataset of yes/no flags: 8-bit integers 0 and 1, with CF's
@@ -210,7 +232,7 @@ inline void flags(hid_t file, const std::string& path, const std::vector<Dim>& d
         check(H5Awrite(attr.id, H5T_NATIVE_SCHAR, values), path + " flag_values");
     }
     stringAttribute(set.id, "flag_meanings", std::string("no ") + meaning);
-    stringAttribute(set.id, "description", description);
+    describe(set.id, description);
 }
 
 // A dataset of unsigned 64-bit integers (seeds).
@@ -218,7 +240,7 @@ inline void unsignedIntegers(hid_t file, const std::string& path, const std::vec
                              const std::vector<std::uint64_t>& data, const char* description) {
     Handle set = createDataset(file, path, H5T_STD_U64LE, dims);
     if (!data.empty()) check(H5Dwrite(set.id, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path);
-    stringAttribute(set.id, "description", description);
+    describe(set.id, description);
 }
 
 inline void strings(hid_t file, const std::string& path, const std::vector<Dim>& dims,
@@ -228,7 +250,7 @@ inline void strings(hid_t file, const std::string& path, const std::vector<Dim>&
     std::vector<const char*> ptrs;
     for (const std::string& s : values) ptrs.push_back(s.c_str());
     if (!ptrs.empty()) check(H5Dwrite(set.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), path);
-    stringAttribute(set.id, "description", description);
+    describe(set.id, description);
 }
 
 // A dimension scale of `values` at `path` (named by its last component),

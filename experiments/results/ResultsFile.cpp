@@ -25,6 +25,75 @@ namespace {
 
 using namespace hdf5;
 
+// /sweep/<parameter>: the value of a swept scene parameter at each point,
+// with its real unit ("m", "deg"; "1" for a number without one), its axis
+// label as CF long_name, and for a choice (refill: keep, rest) the index of
+// each word with CF flag_values and flag_meanings.
+void sweepAxis(hid_t file, const std::string& parameter, const Dim& point, const std::vector<double>& values) {
+    const SceneParameter* p = findSceneParameter(parameter);
+    const std::string unit = unitOf(parameter);
+    const std::string path = "/sweep/" + parameter;
+    doubles(file, path, {point}, values, unit.c_str(),
+            "value of this parameter at each point (for a union member, the base scene's at the points of the "
+            "other members); NaN means no obstacle",
+            p ? p->label : parameter.c_str());
+    if (!p || p->choices.empty()) return;
+    Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, path.c_str());
+    std::vector<double> indices;
+    std::string meanings;
+    for (std::size_t k = 0; k < p->choices.size(); ++k) {
+        indices.push_back(double(k));
+        if (k) meanings += ' ';
+        meanings += p->choices[k];
+    }
+    const hsize_t n = indices.size();
+    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, "flag values");
+    Handle attr(H5Acreate2(set.id, "flag_values", H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "flag_values");
+    check(H5Awrite(attr.id, H5T_NATIVE_DOUBLE, indices.data()), path + " flag_values");
+    stringAttribute(set.id, "flag_meanings", meanings);
+}
+
+// The groups whose datasets run over the points.
+const char* const kPointGroups[] = {"/", "/flowrate", "/band", "/samples", "/timing", "/points"};
+
+// Each swept parameter as a coordinate of every dataset over the points:
+// /sweep/<parameter> is linked (a hard link, no copy) into each group of
+// kPointGroups, and each dataset there whose first axis is the point lists
+// them in its CF `coordinates` attribute, so xarray opens any one group
+// with the swept values as coordinates (Q against D in one line).
+void sweepCoordinates(hid_t file, const std::vector<std::string>& parameters, hsize_t points) {
+    if (parameters.empty()) return;
+    std::string names;
+    for (const std::string& p : parameters) names += (names.empty() ? "" : " ") + p;
+    for (const char* group : kPointGroups) {
+        if (H5Lexists(file, group, H5P_DEFAULT) <= 0 && std::string(group) != "/") continue;
+        Handle g(H5Gopen2(file, group, H5P_DEFAULT), H5Gclose, group);
+        std::vector<std::string> datasets;
+        H5Literate(g.id, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr,
+                   [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+                       static_cast<std::vector<std::string>*>(out)->push_back(name);
+                       return 0;
+                   },
+                   &datasets);
+        for (const std::string& name : datasets) {
+            // A group (the root's /flowrate, /sweep, ...) does not open as a dataset.
+            const hid_t id = H5Dopen2(g.id, name.c_str(), H5P_DEFAULT);
+            if (id < 0) continue;
+            Handle set(id, H5Dclose, name.c_str());
+            Handle space(H5Dget_space(set.id), H5Sclose, name.c_str());
+            hsize_t first = 0;
+            if (H5DSis_scale(set.id) > 0 || H5Sget_simple_extent_ndims(space.id) < 1) continue;
+            H5Sget_simple_extent_dims(space.id, &first, nullptr);
+            if (first == points) stringAttribute(set.id, "coordinates", names);
+        }
+        for (const std::string& p : parameters)
+            if (H5Lexists(g.id, p.c_str(), H5P_DEFAULT) <= 0)
+                check(H5Lcreate_hard(file, ("/sweep/" + p).c_str(), g.id, p.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                      std::string(group) + "/" + p);
+    }
+}
+
 // Everything but `complete`: the run's attributes, the axes, the stored
 // numbers (`stored`, built from `r` by storedResultsOf) and their analysis.
 void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const StoredResults& stored,
@@ -65,9 +134,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const 
             const SweepValue x = e.parameterValue(int(k), parameter);
             v.push_back(x ? *x : NAN);
         }
-        doubles(file, "/sweep/" + parameter, {point}, v, "as in the scene",
-                "value of this parameter at each point (for a union member, the base scene's at the points of the "
-                "other members); NaN means no obstacle");
+        sweepAxis(file, parameter, point, v);
     }
     std::vector<std::string> members;
     for (hsize_t k = 0; k < P; ++k) {
@@ -133,6 +200,7 @@ void writeAll(hid_t file, const Experiment& e, const ExperimentResult& r, const 
                      "--sample S' reruns sample S of point P alone with it");
 
     writeAnalysisGroup(file, analysis);
+    sweepCoordinates(file, e.sweptParameters(), P);
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -13,8 +17,9 @@
 
 // results.h5 as netCDF-4 / xarray readers need it (experiments/README.md, "Results file"):
 // every dimension of every dataset attached to a dimension scale, counts
-// and flags as integers, every text a variable-length UTF-8 string. Checked
-// with the HDF5 C API (H5DS*), so CI needs no Python.
+// and flags as integers, every text a variable-length UTF-8 string, the
+// swept values as coordinates. Checked with the HDF5 C API (H5DS*), and
+// once with xarray itself where Debian's python3-xarray is installed.
 namespace hopperlab {
 namespace {
 
@@ -29,6 +34,7 @@ struct Found {
     // chunks carry HDF5's Fletcher32 checksum.
     std::set<std::string> numbersWithData, checksummed;
     std::vector<std::string> badText;  // datasets or attributes holding text that is not vlen UTF-8
+    std::vector<std::string> withoutLongName;  // datasets without CF's long_name
 };
 
 bool isUtf8Vlen(hid_t type) {
@@ -57,6 +63,7 @@ herr_t visit(hid_t file, const char* name, const H5O_info_t* info, void* data) {
     std::pair<Found*, std::string> where{&found, path};
     H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, checkAttribute, &where);
     if (info->type == H5O_TYPE_DATASET) {
+        if (H5Aexists(object, "long_name") <= 0) found.withoutLongName.push_back(path);
         const hid_t type = H5Dget_type(object);
         found.types[path] = H5Tget_class(type);
         if (H5Tget_class(type) == H5T_STRING && !isUtf8Vlen(type)) found.badText.push_back(path);
@@ -134,7 +141,6 @@ TEST_F(ResultsLayout, ThePointSampleAndSnapshotAxesAreNamed) {
         {"/samples/refills", {"point", "sample", "snapshot"}},
         {"/samples/seed", {"point", "sample"}},
         {"/samples/failure", {"point", "sample"}},
-        {"/sweep/obstacle.diameter", {"point"}},
         {"/aperture", {"point"}},
         {"/analysis/optimum/flowrate", {"row"}},
     };
@@ -164,6 +170,103 @@ TEST_F(ResultsLayout, CountsAndFlagsAreIntegersAndTextIsUtf8) {
         H5Aclose(a);
     }
     H5Fclose(f);
+}
+
+// A text attribute of the dataset at `path`, or "<missing>".
+std::string textAttribute(const fs::path& file, const char* path, const char* name) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(f, path, H5P_DEFAULT);
+    std::string value = "<missing>";
+    if (set >= 0 && H5Aexists(set, name) > 0) {
+        const hid_t a = H5Aopen(set, name, H5P_DEFAULT);
+        const hid_t type = H5Aget_type(a);
+        char* text = nullptr;
+        if (H5Aread(a, type, &text) >= 0 && text) value = text;
+        H5free_memory(text);
+        H5Tclose(type);
+        H5Aclose(a);
+    }
+    if (set >= 0) H5Dclose(set);
+    H5Fclose(f);
+    return value;
+}
+
+std::vector<double> doublesAt(const fs::path& file, const char* path) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(f, path, H5P_DEFAULT);
+    std::vector<double> v;
+    if (set >= 0) {
+        const hid_t space = H5Dget_space(set);
+        v.resize(std::size_t(H5Sget_simple_extent_npoints(space)));
+        H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        H5Sclose(space);
+        H5Dclose(set);
+    }
+    H5Fclose(f);
+    return v;
+}
+
+// Each swept parameter is a coordinate (CF `coordinates`) of every dataset
+// over the points, in each group, with its real unit and axis label.
+TEST_F(ResultsLayout, TheSweptValuesAreCoordinatesOfEveryDatasetOverThePoints) {
+    const fs::path file = dir / "results.h5";
+    EXPECT_EQ(textAttribute(file, "/sweep/obstacle.diameter", "units"), "m");
+    EXPECT_EQ(textAttribute(file, "/sweep/obstacle.diameter", "long_name"), "obstacle diameter D");
+    for (const char* path : {"/flowrate/mean", "/flowrate/samples", "/band/density", "/samples/seed",
+                             "/points/label", "/timing/wall_seconds", "/aperture", "/dt"})
+        EXPECT_EQ(textAttribute(file, path, "coordinates"), "obstacle.diameter") << path;
+    // Not over the points: no coordinates.
+    // (The sweep's own dimension, `point`, is checked through xarray below:
+    // H5Ovisit meets the linked dataset under one of its names only.)
+    for (const char* path : {"/point", "/snapshot", "/analysis/optimum/flowrate"})
+        EXPECT_EQ(textAttribute(file, path, "coordinates"), "<missing>") << path;
+    // The same values in each group (a link to /sweep's, NaN for no obstacle).
+    const std::vector<double> sweep = doublesAt(file, "/sweep/obstacle.diameter");
+    ASSERT_EQ(sweep.size(), 2u);
+    EXPECT_TRUE(std::isnan(sweep[0]));
+    EXPECT_EQ(sweep[1], 2.0);
+    for (const char* path : {"/obstacle.diameter", "/flowrate/obstacle.diameter", "/band/obstacle.diameter",
+                             "/samples/obstacle.diameter", "/timing/obstacle.diameter", "/points/obstacle.diameter"}) {
+        const std::vector<double> v = doublesAt(file, path);
+        ASSERT_EQ(v.size(), 2u) << path;
+        EXPECT_TRUE(std::isnan(v[0])) << path;
+        EXPECT_EQ(v[1], 2.0) << path;
+    }
+    EXPECT_TRUE(found.withoutLongName.empty()) << found.withoutLongName.size() << " without long_name, e.g. "
+                                                << found.withoutLongName[0];
+    EXPECT_EQ(textAttribute(file, "/flowrate/mean", "long_name"), "mean flowrate over the valid samples");
+}
+
+// What the documentation's xarray lines do, done by Debian's python3-xarray
+// (skipped where it or python3-h5netcdf is missing).
+TEST_F(ResultsLayout, XarrayOpensEachGroupWithTheSweptValuesAsCoordinates) {
+    if (std::system("/usr/bin/python3 -c 'import xarray, h5netcdf' >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "python3-xarray and python3-h5netcdf are not installed";
+    const fs::path script = dir / "open.py";
+    std::ofstream(script) << R"(import sys, math, xarray as xr
+f = sys.argv[1]
+q = xr.open_dataset(f, engine="h5netcdf", group="flowrate")
+assert "obstacle.diameter" in q.coords, q
+d = q["obstacle.diameter"].values
+assert math.isnan(d[0]) and d[1] == 2.0, d
+assert q["obstacle.diameter"].dims == ("point",), q["obstacle.diameter"].dims
+assert q["mean"].sel(point=q["obstacle.diameter"] == 2.0).size == 1
+assert q["mean"].attrs["units"] == "1/s" and q["obstacle.diameter"].attrs["units"] == "m"
+for group in [None, "band", "samples", "timing", "points"]:
+    g = xr.open_dataset(f, engine="h5netcdf", group=group)
+    assert "obstacle.diameter" in g.coords, (group, g)
+labels = xr.open_dataset(f, engine="h5netcdf", group="points")["label"].values
+assert all(isinstance(s, str) for s in labels), labels
+print("ok")
+)";
+    const std::string command = "/usr/bin/python3 " + script.string() + " " + (dir / "results.h5").string() + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+    EXPECT_EQ(pclose(pipe), 0) << out;
+    EXPECT_EQ(out, "ok\n");
 }
 
 // Format 3: a flipped bit in a dataset's numbers is a read error
