@@ -66,10 +66,10 @@ void removeStaleFrames(const fs::path& outDir, const std::vector<std::string>& w
         if (entry.is_regular_file() && isFrame(entry.path().filename().string(), "point") &&
             !kept.count("snapshots/" + entry.path().filename().string()))
             stale.push_back(entry.path());
-    // Trajectories: trajectories/point<P>_sample<S>.h5 or .xyz.
+    // Trajectories: trajectories/point<P>_sample<S>.h5, .xyz or .lammpstrj.
     for (const auto& entry : fs::directory_iterator(outDir / "trajectories", ec)) {
         const std::string name = entry.path().filename().string(), ext = entry.path().extension().string();
-        if (entry.is_regular_file() && name.rfind("point", 0) == 0 && (ext == ".h5" || ext == ".xyz") &&
+        if (entry.is_regular_file() && name.rfind("point", 0) == 0 && (ext == ".h5" || ext == ".xyz" || ext == ".lammpstrj") &&
             !kept.count("trajectories/" + name))
             stale.push_back(entry.path());
     }

@@ -33,7 +33,7 @@ std::string plotTypeName(PlotType type) {
 
 const std::vector<std::pair<std::string, TrajectoryFormat>>& trajectoryFormatNames() {
     static const std::vector<std::pair<std::string, TrajectoryFormat>> names = {
-        {"h5md", TrajectoryFormat::H5md}, {"extxyz", TrajectoryFormat::Extxyz}};
+        {"h5md", TrajectoryFormat::H5md}, {"extxyz", TrajectoryFormat::Extxyz}, {"lammps", TrajectoryFormat::Lammps}};
     return names;
 }
 

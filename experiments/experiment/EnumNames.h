@@ -19,7 +19,7 @@ std::string integratorTitle(Integrator integrator);
 const std::vector<std::pair<std::string, PlotType>>& plotTypeNames();
 std::string plotTypeName(PlotType type);
 
-// "h5md" or "extxyz", as outputs.trajectory.format writes it.
+// "h5md", "extxyz" or "lammps", as outputs.trajectory.format writes it.
 const std::vector<std::pair<std::string, TrajectoryFormat>>& trajectoryFormatNames();
 std::string trajectoryFormatName(TrajectoryFormat format);
 

@@ -104,12 +104,13 @@ struct PlotOutputs {
 };
 
 // Particle trajectories of chosen samples, for OVITO, ASE or one's own
-// analysis: every disc's id, position, velocity, angular velocity and radius
-// every `every` seconds from t = 0, one file per (point, sample) in
+// analysis: every disc's id, position, velocity, angular velocity, radius
+// and mass every `every` seconds from t = 0, one file per (point, sample) in
 // trajectories/ (experiments/README.md, "Trajectories").
 enum class TrajectoryFormat {
     H5md,    // H5MD 1.1 (HDF5): trajectories/point<P>_sample<S>.h5
     Extxyz,  // extended XYZ (text): trajectories/point<P>_sample<S>.xyz
+    Lammps,  // LAMMPS text dump: trajectories/point<P>_sample<S>.lammpstrj
 };
 
 struct TrajectoryOutputs {

@@ -67,9 +67,12 @@ TrajectoryOutputs readTrajectory(const FieldReader& r, const YAML::Node& node) {
     if (node["format"]) {
         const std::string name = r.text(node["format"], path + ".format");
         bool known = false;
-        for (const auto& [word, format] : trajectoryFormatNames())
+        std::string all;
+        for (const auto& [word, format] : trajectoryFormatNames()) {
+            all += (all.empty() ? "" : ", ") + word;
             if (word == name) t.format = format, known = true;
-        if (!known) r.fail(node["format"], path + ".format", "unknown format '" + name + "'; expected h5md or extxyz");
+        }
+        if (!known) r.fail(node["format"], path + ".format", "unknown format '" + name + "'; expected one of " + all);
     }
     return t;
 }

@@ -12,6 +12,7 @@ add_library(hopperlab_results STATIC
   FactorialRecord.cpp
   Fits.cpp
   H5mdTrajectory.cpp
+  LammpsDumpTrajectory.cpp
   LocalPeaks.cpp
   NumberText.cpp
   OptimizeFile.cpp

@@ -1,24 +1,22 @@
 // Extended XYZ (the libAtoms/ASE convention, which OVITO reads too): per
 // frame, the disc count, a comment line of key=value pairs, then one line
-// per disc. The discs are 2-D; the file gives them z = 0 in a 3-D cell
-// that is one largest diameter thick, centred on z = 0, periodic in y only.
+// per disc, in id order. The discs are 2-D; the file gives them z = 0 in a
+// 3-D cell that is one largest diameter thick, centred on z = 0, periodic
+// in y only. All in SI units (m, s, kg).
 //
 //   N
 //   Lattice="Lx 0 0 0 Ly 0 0 0 Lz" Origin="0 0 -Lz/2" pbc="F T F"
-//     Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:id:I:1
+//     Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:masses:R:1:omega:R:3:radius:R:1:id:I:1
 //     Time=t Step=n dt=... point=P sample=S seed=... hopperlab_version=...
-//   X x y 0 vx vy 0 0 0 omega r id
+//   X x y 0 vx vy 0 px py 0 m 0 0 omega r id
 //
-// Numbers are written with the fewest digits that read back to the same
-// double (std::to_chars), so a frame read back is the engine's state bit
-// for bit, at about half the bytes of %.17g.
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <charconv>
-#include <cstring>
-#include <stdexcept>
+// The columns carry both readers' names: ASE makes an Atoms of symbols
+// (species), positions (pos), masses and momenta (m v, so that
+// get_velocities() is momenta / masses); OVITO maps pos, velo, omega,
+// radius, masses and id to its Position, Velocity, Angular Velocity,
+// Radius, Mass and Particle Identifier. velo is the engine's velocity
+// exactly; momenta is its product with the mass, rounded once.
+#include <string>
 
 #include "results/Trajectory.h"
 
@@ -26,69 +24,52 @@ namespace hopperlab {
 
 namespace {
 
+// A real on the comment line as ASE's key=value parser reads it back: a
+// value without a '.' is read as int(float(text)), which would make
+// dt=1e-05 a 0, so the mantissa always has one ("1.0e-05", "3.0").
+std::string commentNumber(double value) {
+    std::string text = numberText(value);
+    if (text.find('.') != std::string::npos || text.find_first_of("ni") != std::string::npos) return text;
+    const std::size_t exponent = text.find('e');
+    text.insert(exponent == std::string::npos ? text.size() : exponent, ".0");
+    return text;
+}
+
 class ExtxyzWriter final : public TrajectoryWriter {
 public:
-    ExtxyzWriter(const std::string& path, const TrajectoryHeader& header) : path_(path) {
-        fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-        if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-        const double lz = header.largestDiameter > 0.0 ? header.largestDiameter : 1.0;
-        fixed_ = "Lattice=\"" + number(header.boxWidth) + " 0 0 0 " + number(header.boxHeight) + " 0 0 0 " +
-                 number(lz) + "\" Origin=\"0 0 " + number(-0.5 * lz) +
-                 "\" pbc=\"F T F\" Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:id:I:1";
-        tail_ = " dt=" + number(header.dt) + " point=" + std::to_string(header.point) +
+    ExtxyzWriter(const std::string& path, const TrajectoryHeader& header) : file_(path) {
+        const double lz = slabThickness(header);
+        fixed_ = "Lattice=\"" + commentNumber(header.boxWidth) + " 0 0 0 " + commentNumber(header.boxHeight) +
+                 " 0 0 0 " + commentNumber(lz) + "\" Origin=\"0 0 " + commentNumber(-0.5 * lz) +
+                 "\" pbc=\"F T F\" Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:masses:R:1:omega:R:3:"
+                 "radius:R:1:id:I:1";
+        tail_ = " dt=" + commentNumber(header.dt) + " point=" + std::to_string(header.point) +
                 " sample=" + std::to_string(header.sample) + " seed=" + std::to_string(header.seed) +
                 " hopperlab_version=" + header.provenance.version + " git_commit=" + header.provenance.commit;
-    }
-    ~ExtxyzWriter() override {
-        if (fd_ >= 0) ::close(fd_);
     }
 
     void write(const TrajectoryFrame& f) override {
         buffer_.clear();
-        buffer_ += std::to_string(f.size()) + "\n" + fixed_ + " Time=" + number(f.time) +
+        buffer_ += std::to_string(f.size()) + "\n" + fixed_ + " Time=" + commentNumber(f.time) +
                    " Step=" + std::to_string(f.step) + tail_ + "\n";
         for (std::size_t i = 0; i < f.size(); ++i) {
             buffer_ += "X ";
-            append(f.x[i]), append(f.y[i]), buffer_ += "0 ";
-            append(f.vx[i]), append(f.vy[i]), buffer_ += "0 0 0 ";
-            append(f.omega[i]), append(f.radius[i]);
+            appendNumber(buffer_, f.x[i]), appendNumber(buffer_, f.y[i]), buffer_ += "0 ";
+            appendNumber(buffer_, f.vx[i]), appendNumber(buffer_, f.vy[i]), buffer_ += "0 ";
+            appendNumber(buffer_, f.mass[i] * f.vx[i]), appendNumber(buffer_, f.mass[i] * f.vy[i]), buffer_ += "0 ";
+            appendNumber(buffer_, f.mass[i]);
+            buffer_ += "0 0 ";
+            appendNumber(buffer_, f.omega[i]), appendNumber(buffer_, f.radius[i]);
             buffer_ += std::to_string(f.id[i]);
             buffer_ += '\n';
         }
-        flushBuffer();
+        file_.append(buffer_);
     }
 
-    void close() override {
-        int error = ::fsync(fd_) != 0 ? errno : 0;
-        if (::close(fd_) != 0 && error == 0) error = errno;
-        fd_ = -1;
-        if (error != 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(error));
-    }
+    void close() override { file_.close(); }
 
 private:
-    static std::string number(double v) {
-        char text[32];
-        const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-        return std::string(text, end);
-    }
-    void append(double v) {
-        char text[32];
-        char* end = std::to_chars(text, text + sizeof text, v).ptr;
-        *end++ = ' ';
-        buffer_.append(text, end);
-    }
-    void flushBuffer() {
-        std::size_t done = 0;
-        while (done < buffer_.size()) {
-            const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(n < 0 ? errno : EIO));
-            done += std::size_t(n);
-        }
-    }
-
-    std::string path_;
-    int fd_ = -1;
+    TextTrajectoryFile file_;
     std::string fixed_, tail_, buffer_;
 };
 

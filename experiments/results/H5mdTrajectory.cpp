@@ -1,22 +1,35 @@
-// H5MD 1.1 (nongnu.org/h5md), the HDF5 layout LAMMPS's `dump h5md` writes
-// and OVITO, MDAnalysis and pyh5md read:
+// H5MD 1.1 (nongnu.org/h5md), laid out as LAMMPS's `dump h5md` lays it
+// out, for h5py, pyh5md and other H5MD-aware readers:
 //
-//   /h5md                  version [1, 1]; author (name), creator (name, version)
-//   /particles/all/box     dimension 2, boundary ["none", "periodic"]; edges [Lx, Ly] in m
+//   /h5md                  version [1, 1]; author (name), creator (name, version):
+//                          fixed-length strings, as the specification asks
+//   /h5md/modules/units    version [1, 0], system "SI": the units module
+//   /particles/all/box     dimension 2, boundary ["none", "periodic"] (fixed-length
+//                          strings); edges: time-dependent, value [F][2] = [Lx, Ly] (m)
 //   /particles/all/position          step [F], time [F] (s), value [F][N][2] (m)
 //   /particles/all/velocity          value [F][N][2] (m s-1)
 //   /particles/all/angular_velocity  value [F][N] (rad s-1, counter-clockwise)
-//   /particles/all/radius            value [F][N] (m)
-//   /particles/all/id                value [F][N]: the disc's identity across frames
 //   /particles/all/image             value [F][N][2]: periods crossed (x: always 0; y: net,
 //                                    so the unwrapped position is position + image * edges)
+//   /particles/all/id                [N]: 0 to N-1, the row's disc in every frame
+//   /particles/all/species           [N]: 1 for every disc (one material)
+//   /particles/all/mass              [N] (kg)
+//   /particles/all/radius            [N] (m)
 //   /parameters            point, sample, seed, point_label, dt, experiment (YAML)
 //
-// Every element shares position's step and time (hard links, as H5MD
-// allows). Rows of a frame are in the engine's order, which changes; id
-// says which disc each row is. The root carries results.h5's provenance
-// attributes. Frames are appended as the sample runs (chunks of one frame),
-// so a long trajectory never sits in memory.
+// Rows are in id order (Trajectory.h), as LAMMPS sorts them, so id,
+// species, mass and radius, which never change, are time-independent
+// elements. Every time-dependent element, the box's edges included, shares
+// position's step and time (hard links, as H5MD asks of box and image).
+// Units are the units module's: a variable-length ASCII `unit` attribute on
+// each value and time dataset. The root carries results.h5's provenance
+// attributes. Frames are appended as the sample runs (chunks of one
+// frame), so a long trajectory never sits in memory.
+//
+// The box stays 2-D (dimension 2): the discs are 2-D, H5MD allows any
+// dimension, and LAMMPS's own H5MD dump of a 2-D run says 2 as well.
+// MDAnalysis's H5MD reader refuses a dimension other than 3, and OVITO and
+// VMD have no H5MD reader: they read `format: lammps` (or extxyz) instead.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -45,6 +58,12 @@ std::mutex& hdf5Lock() {
     return lock;
 }
 
+void integerAttribute32(hid_t object, const char* name, int value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, name);
+    Handle attr(H5Acreate2(object, name, H5T_STD_I32LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, H5T_NATIVE_INT, &value), name);
+}
+
 void integerArrayAttribute(hid_t object, const char* name, const std::vector<int>& values) {
     const hsize_t n = values.size();
     Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
@@ -52,14 +71,37 @@ void integerArrayAttribute(hid_t object, const char* name, const std::vector<int
     check(H5Awrite(attr.id, H5T_NATIVE_INT, values.data()), name);
 }
 
-void stringArrayAttribute(hid_t object, const char* name, const std::vector<std::string>& values) {
-    Handle type = hdf5::utf8StringType();
+// A fixed-length ASCII string type of `size` bytes, the terminating null included.
+Handle fixedStringType(std::size_t size) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.id, std::max<std::size_t>(size, 1)), "string type");
+    check(H5Tset_strpad(type.id, H5T_STR_NULLTERM), "string type");
+    check(H5Tset_cset(type.id, H5T_CSET_ASCII), "string type");
+    return type;
+}
+
+// H5MD's author, creator and boundary attributes: fixed-length strings
+// (scalar for one value, rank 1 for several).
+void fixedStringAttribute(hid_t object, const char* name, const std::vector<std::string>& values, bool scalar) {
+    std::size_t size = 1;
+    for (const std::string& v : values) size = std::max(size, v.size() + 1);
+    Handle type = fixedStringType(size);
     const hsize_t n = values.size();
-    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, name);
+    Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose, name);
     Handle attr(H5Acreate2(object, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-    std::vector<const char*> text;
-    for (const std::string& v : values) text.push_back(v.c_str());
+    std::vector<char> text(size * values.size(), '\0');
+    for (std::size_t k = 0; k < values.size(); ++k) std::copy(values[k].begin(), values[k].end(), &text[k * size]);
     check(H5Awrite(attr.id, type.id, text.data()), name);
+}
+
+// The units module's attributes (`unit`, `system`): scalar, variable-length, ASCII.
+void unitsModuleString(hid_t object, const char* name, const char* value) {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.id, H5T_VARIABLE), "string type");
+    check(H5Tset_cset(type.id, H5T_CSET_ASCII), "string type");
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, name);
+    Handle attr(H5Acreate2(object, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+    check(H5Awrite(attr.id, type.id, &value), name);
 }
 
 Handle group(hid_t parent, const char* path) {
@@ -82,6 +124,17 @@ Handle growing(hid_t file, const std::string& path, hid_t type, const std::vecto
                   path.c_str());
 }
 
+// A time-independent element: one value per disc, written once.
+void perDisc(hid_t file, const std::string& path, hid_t type, hid_t memoryType, const void* data, std::size_t n,
+             const char* unit) {
+    const hsize_t size = n;
+    Handle space(H5Screate_simple(1, &size, nullptr), H5Sclose, path.c_str());
+    Handle set(H5Dcreate2(file, path.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               path.c_str());
+    check(H5Dwrite(set.id, memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path);
+    if (unit) unitsModuleString(set.id, "unit", unit);
+}
+
 // Appends one frame (`data`, frame-shaped) at index `at` of a growing dataset.
 void append(hid_t set, const std::string& what, hsize_t at, hid_t memoryType, const void* data) {
     Handle file(H5Dget_space(set), H5Sclose, what.c_str());
@@ -101,35 +154,19 @@ void append(hid_t set, const std::string& what, hsize_t at, hid_t memoryType, co
 
 class H5mdWriter final : public TrajectoryWriter {
 public:
-    H5mdWriter(const std::string& path, const TrajectoryHeader& h) : path_(path) {
+    H5mdWriter(const std::string& path, const TrajectoryHeader& h)
+        : path_(path), edges_{h.boxWidth, h.boxHeight} {
         std::lock_guard<std::mutex> lock(hdf5Lock());
         hdf5::initHdf5();
         try {
             file_.emplace(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path.c_str());
             const hid_t f = file_->id;
             hdf5::provenanceAttributes(f, h.provenance);
-            {
-                Handle h5md = group(f, "h5md");
-                integerArrayAttribute(h5md.id, "version", {1, 1});
-                Handle author = group(h5md.id, "author");
-                const char* user = std::getenv("USER");
-                hdf5::stringAttribute(author.id, "name", user && *user ? user : "unknown");
-                Handle creator = group(h5md.id, "creator");
-                hdf5::stringAttribute(creator.id, "name", "hopperlab");
-                hdf5::stringAttribute(creator.id, "version", h.provenance.version);
-            }
+            metadata(f, h.provenance.version);
             {
                 Handle box = group(f, "particles/all/box");
                 integerAttribute32(box.id, "dimension", 2);
-                stringArrayAttribute(box.id, "boundary", {"none", "periodic"});
-                const hsize_t two = 2;
-                Handle space(H5Screate_simple(1, &two, nullptr), H5Sclose, "box edges");
-                Handle edges(H5Dcreate2(box.id, "edges", H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT,
-                                        H5P_DEFAULT),
-                             H5Dclose, "box edges");
-                const double lengths[2] = {h.boxWidth, h.boxHeight};
-                check(H5Dwrite(edges.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, lengths), "box edges");
-                hdf5::stringAttribute(edges.id, "unit", "m");
+                fixedStringAttribute(box.id, "boundary", {"none", "periodic"}, false);
             }
             {
                 Handle parameters = group(f, "parameters");
@@ -156,25 +193,24 @@ public:
     void write(const TrajectoryFrame& f) override {
         std::lock_guard<std::mutex> lock(hdf5Lock());
         const hid_t file = file_->id;
-        if (sets_.empty()) create(file, hsize_t(f.size()));
+        if (sets_.empty()) create(file, f);
         if (f.size() != particles_)
             throw std::runtime_error("cannot write " + path_ + ": " + std::to_string(f.size()) +
                                      " discs in a frame of a trajectory of " + std::to_string(particles_));
         const std::size_t n = f.size();
         pairs_.resize(2 * n);
         for (std::size_t i = 0; i < n; ++i) pairs_[2 * i] = f.x[i], pairs_[2 * i + 1] = f.y[i];
-        append(sets_[0].id, path_ + " position", frames_, H5T_NATIVE_DOUBLE, pairs_.data());
+        append(sets_[Position].id, path_ + " position", frames_, H5T_NATIVE_DOUBLE, pairs_.data());
         for (std::size_t i = 0; i < n; ++i) pairs_[2 * i] = f.vx[i], pairs_[2 * i + 1] = f.vy[i];
-        append(sets_[1].id, path_ + " velocity", frames_, H5T_NATIVE_DOUBLE, pairs_.data());
-        append(sets_[2].id, path_ + " angular_velocity", frames_, H5T_NATIVE_DOUBLE, f.omega.data());
-        append(sets_[3].id, path_ + " radius", frames_, H5T_NATIVE_DOUBLE, f.radius.data());
-        append(sets_[4].id, path_ + " id", frames_, H5T_NATIVE_INT64, f.id.data());
+        append(sets_[Velocity].id, path_ + " velocity", frames_, H5T_NATIVE_DOUBLE, pairs_.data());
+        append(sets_[AngularVelocity].id, path_ + " angular_velocity", frames_, H5T_NATIVE_DOUBLE, f.omega.data());
         images_.assign(2 * n, 0);
         for (std::size_t i = 0; i < n; ++i) images_[2 * i + 1] = f.image[i];
-        append(sets_[5].id, path_ + " image", frames_, H5T_NATIVE_INT32, images_.data());
+        append(sets_[Image].id, path_ + " image", frames_, H5T_NATIVE_INT32, images_.data());
+        append(sets_[Edges].id, path_ + " box edges", frames_, H5T_NATIVE_DOUBLE, edges_);
         const long long step = f.step;
-        append(sets_[6].id, path_ + " step", frames_, H5T_NATIVE_LLONG, &step);
-        append(sets_[7].id, path_ + " time", frames_, H5T_NATIVE_DOUBLE, &f.time);
+        append(sets_[Step].id, path_ + " step", frames_, H5T_NATIVE_LLONG, &step);
+        append(sets_[Time].id, path_ + " time", frames_, H5T_NATIVE_DOUBLE, &f.time);
         ++frames_;
     }
 
@@ -198,51 +234,69 @@ public:
     }
 
 private:
-    static void integerAttribute32(hid_t object, const char* name, int value) {
-        Handle space(H5Screate(H5S_SCALAR), H5Sclose, name);
-        Handle attr(H5Acreate2(object, name, H5T_STD_I32LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
-        check(H5Awrite(attr.id, H5T_NATIVE_INT, &value), name);
+    // The growing datasets, in sets_.
+    enum Set { Position, Velocity, AngularVelocity, Image, Edges, Step, Time };
+
+    // /h5md: the specification's version, who ran it, what wrote it, the units module.
+    static void metadata(hid_t file, const std::string& version) {
+        Handle h5md = group(file, "h5md");
+        integerArrayAttribute(h5md.id, "version", {1, 1});
+        Handle author = group(h5md.id, "author");
+        const char* user = std::getenv("USER");
+        fixedStringAttribute(author.id, "name", {user && *user ? user : "unknown"}, true);
+        Handle creator = group(h5md.id, "creator");
+        fixedStringAttribute(creator.id, "name", {"hopperlab"}, true);
+        fixedStringAttribute(creator.id, "version", {version}, true);
+        Handle units = group(h5md.id, "modules/units");
+        integerArrayAttribute(units.id, "version", {1, 0});
+        unitsModuleString(units.id, "system", "SI");
     }
 
-    // The elements, at the first frame (which fixes N).
-    void create(hid_t file, hsize_t n) {
-        particles_ = std::size_t(n);
+    // The elements, at the first frame (which fixes N): the time-dependent
+    // ones empty, the time-independent ones written.
+    void create(hid_t file, const TrajectoryFrame& f) {
+        const hsize_t n = f.size();
+        particles_ = f.size();
         struct Element {
-            const char* name;
+            const char* path;
             hid_t type;
             std::vector<hsize_t> frame;
             const char* unit;
         };
-        const Element elements[] = {{"position", H5T_IEEE_F64LE, {n, 2}, "m"},
-                                    {"velocity", H5T_IEEE_F64LE, {n, 2}, "m s-1"},
-                                    {"angular_velocity", H5T_IEEE_F64LE, {n}, "rad s-1"},
-                                    {"radius", H5T_IEEE_F64LE, {n}, "m"},
-                                    {"id", H5T_STD_I64LE, {n}, nullptr},
-                                    {"image", H5T_STD_I32LE, {n, 2}, nullptr}};
+        const Element elements[] = {{"particles/all/position", H5T_IEEE_F64LE, {n, 2}, "m"},
+                                    {"particles/all/velocity", H5T_IEEE_F64LE, {n, 2}, "m s-1"},
+                                    {"particles/all/angular_velocity", H5T_IEEE_F64LE, {n}, "rad s-1"},
+                                    {"particles/all/image", H5T_STD_I32LE, {n, 2}, nullptr},
+                                    {"particles/all/box/edges", H5T_IEEE_F64LE, {2}, "m"}};
         for (const Element& e : elements) {
-            const std::string base = std::string("particles/all/") + e.name;
-            Handle value = growing(file, base + "/value", e.type, e.frame);
-            if (e.unit) hdf5::stringAttribute(value.id, "unit", e.unit);
+            Handle value = growing(file, std::string(e.path) + "/value", e.type, e.frame);
+            if (e.unit) unitsModuleString(value.id, "unit", e.unit);
             sets_.push_back(std::move(value));
         }
         sets_.push_back(growing(file, "particles/all/position/step", H5T_STD_I64LE, {}));
         Handle time = growing(file, "particles/all/position/time", H5T_IEEE_F64LE, {});
-        hdf5::stringAttribute(time.id, "unit", "s");
+        unitsModuleString(time.id, "unit", "s");
         sets_.push_back(std::move(time));
         for (const Element& e : elements) {
-            if (std::strcmp(e.name, "position") == 0) continue;
+            if (std::strcmp(e.path, "particles/all/position") == 0) continue;
             for (const char* shared : {"step", "time"}) {
-                const std::string to = std::string("particles/all/") + e.name + "/" + shared;
+                const std::string to = std::string(e.path) + "/" + shared;
                 check(H5Lcreate_hard(file, (std::string("particles/all/position/") + shared).c_str(), file,
                                      to.c_str(), H5P_DEFAULT, H5P_DEFAULT),
                       to);
             }
         }
+        const std::vector<std::int32_t> species(f.size(), 1);
+        perDisc(file, "particles/all/id", H5T_STD_I64LE, H5T_NATIVE_INT64, f.id.data(), f.size(), nullptr);
+        perDisc(file, "particles/all/species", H5T_STD_I32LE, H5T_NATIVE_INT32, species.data(), f.size(), nullptr);
+        perDisc(file, "particles/all/mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.mass.data(), f.size(), "kg");
+        perDisc(file, "particles/all/radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.radius.data(), f.size(), "m");
     }
 
     std::string path_;
+    double edges_[2];
     std::optional<Handle> file_;
-    std::vector<Handle> sets_;  // position, velocity, angular_velocity, radius, id, image, step, time
+    std::vector<Handle> sets_;  // indexed by Set
     std::size_t particles_ = 0;
     hsize_t frames_ = 0;
     std::vector<double> pairs_;

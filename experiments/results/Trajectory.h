@@ -12,8 +12,10 @@ namespace hopperlab {
 
 // Every disc of a running sample at one step, as a trajectory file stores
 // it (experiments/README.md, "Trajectories"). The engine renumbers its
-// discs to keep neighbours close in memory, so the order changes from frame
-// to frame; `id` (the disc's index when it was placed) does not.
+// discs to keep neighbours close in memory, so its order changes from step
+// to step; a frame's rows are in the order of `id` (the disc's index when it
+// was placed, 0 to N-1), which does not, as LAMMPS sorts its dumps: row k
+// of every frame is the same disc, in every format.
 struct TrajectoryFrame {
     long long step = 0;
     double time = 0.0;  // s, step x dt
@@ -22,12 +24,13 @@ struct TrajectoryFrame {
     std::vector<double> vx, vy;  // m/s
     std::vector<double> omega;   // rad/s, counter-clockwise
     std::vector<double> radius;  // m
+    std::vector<double> mass;    // kg
     // Periods of Ly crossed in y, net: the unwrapped height is y + image Ly.
     std::vector<std::int32_t> image;
     std::size_t size() const { return id.size(); }
 };
 
-// The world's discs as they are now, in the engine's order.
+// The world's discs as they are now, in the order of their ids.
 TrajectoryFrame trajectoryFrameOf(const World& world);
 
 // What a trajectory file says about itself and where it comes from.
@@ -35,7 +38,7 @@ struct TrajectoryHeader {
     Provenance provenance;
     double boxWidth = 0.0;   // m: side walls' box, x in [0, Lx], not periodic
     double boxHeight = 0.0;  // m: y in [0, Ly), periodic
-    double largestDiameter = 0.0;  // m: the slab thickness extended XYZ's 3-D cell is given
+    double largestDiameter = 0.0;  // m: the slab thickness the text formats' 3-D box is given
     int point = 0, sample = 0;
     std::uint64_t seed = 0;
     std::string pointLabel;       // "obstacle.diameter = 2" or "base scene"
@@ -56,13 +59,42 @@ public:
     virtual void close() = 0;
 };
 
+// The text formats' file: created new at `path` (never over an existing
+// file or through a symbolic link), appended to frame by frame, synced to
+// disk at close(). Throws std::runtime_error naming the path.
+class TextTrajectoryFile {
+public:
+    explicit TextTrajectoryFile(const std::string& path);
+    ~TextTrajectoryFile();
+    TextTrajectoryFile(const TextTrajectoryFile&) = delete;
+    TextTrajectoryFile& operator=(const TextTrajectoryFile&) = delete;
+    void append(const std::string& text);
+    void close();
+
+private:
+    std::string path_;
+    int fd_ = -1;
+};
+
+// The fewest digits that read back to the same double (std::to_chars): a
+// frame read back is the engine's state bit for bit, at about half the
+// bytes of %.17g.
+std::string numberText(double value);
+// The same, followed by a space, at the end of `out`.
+void appendNumber(std::string& out, double value);
+
 // A new file at `path` (which must not exist) in `format`.
 std::unique_ptr<TrajectoryWriter> openTrajectory(TrajectoryFormat format, const std::string& path,
                                                  const TrajectoryHeader& header);
 std::unique_ptr<TrajectoryWriter> openH5mdTrajectory(const std::string& path, const TrajectoryHeader& header);
 std::unique_ptr<TrajectoryWriter> openExtxyzTrajectory(const std::string& path, const TrajectoryHeader& header);
+std::unique_ptr<TrajectoryWriter> openLammpsDumpTrajectory(const std::string& path, const TrajectoryHeader& header);
 
-// "point003_sample001.h5" / ".xyz": the file of one sample in trajectories/.
+// The thickness of the slab the text formats put the 2-D discs in (z = 0 at
+// its middle): one largest diameter, as 3-D readers need a box.
+double slabThickness(const TrajectoryHeader& header);
+
+// "point003_sample001.h5" / ".xyz" / ".lammpstrj": the file of one sample in trajectories/.
 std::string trajectoryFileName(TrajectoryFormat format, int point, int sample);
 // The sample task (point, sample) of `experiment` writes its trajectory as:
 // itself, or for a replay (`run --point P --sample S`) the replayed sample.

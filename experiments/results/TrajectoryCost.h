@@ -22,10 +22,11 @@ struct TrajectoryCost {
     double seconds(const TrajectoryCount& c) const { return c.discFrames * secondsPerDiscFrame + c.files * secondsPerFile; }
     double bytes(const TrajectoryCount& c) const { return c.discFrames * bytesPerDiscFrame + c.files * bytesPerFile; }
 };
-// Above what either format takes: extended XYZ's 11 numbers at up to 25
-// characters each, HDF5's 56 bytes of data; a microsecond a disc-frame
-// (both write about 20-100 ns here), and a tenth of a second to create,
-// sync and close a file.
+// Above what any format takes: the text formats' at most 9 numbers that
+// are not 0 at up to 25 characters each and some 30 more bytes (extended
+// XYZ's: x, y, vx, vy, px, py, m, omega, r; the LAMMPS dump's 7), HDF5's
+// 48 bytes of data; a microsecond a disc-frame (all write about 20-100 ns
+// here), and a tenth of a second to create, sync and close a file.
 constexpr TrajectoryCost kSlowestTrajectory{1e-6, 0.1, 300.0, 65536.0};
 // Measured with the real writer: a file of one frame, then one of 20 to
 // 1000 frames (the difference in bytes is a frame's; opening and closing

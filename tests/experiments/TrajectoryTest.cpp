@@ -2,7 +2,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -60,17 +62,18 @@ std::vector<std::string> runWithTrajectories(const Experiment& e, const fs::path
     return capture.finish();
 }
 
-// One frame as read back from a file.
+// One frame as read back from a file, rows in the file's order.
 struct ReadFrame {
     long long step = 0;
     double time = 0.0;
-    std::vector<long long> id;
-    std::vector<double> x, y, vx, vy, omega, radius;
-    std::vector<long long> imageY;  // H5MD only: periods crossed in y
+    std::vector<long long> id;  // hopperlab's id (the LAMMPS dump's minus one)
+    std::vector<double> x, y, vx, vy, omega, radius, mass;
+    std::vector<long long> imageY;  // H5MD and LAMMPS: periods crossed in y
 };
 
 // The oracle: sample 1 of point 0 stepped here, frame by frame, compared
-// disc by disc (found by id) with what the file holds, exactly.
+// disc by disc (found by id) with what the file holds, exactly. Row k of
+// every frame is disc k (rows in id order), though the engine renumbers.
 void expectFramesAreTheEngineState(const Experiment& e, const std::vector<ReadFrame>& frames) {
     const SceneDef scene = e.sceneAt(0);
     const Hopper hopper(scene.hopper);
@@ -87,26 +90,43 @@ void expectFramesAreTheEngineState(const Experiment& e, const std::vector<ReadFr
         const Particles& p = world.particles();
         ASSERT_EQ(f.id.size(), std::size_t(p.size()));
         std::map<long long, int> row;
-        for (int i = 0; i < p.size(); ++i) row[p.id[i]] = i;
+        for (int i = 0; i < p.size(); ++i) {
+            row[p.id[i]] = i;
+            if (p.id[i] != i) renumbered = true;
+        }
         ASSERT_EQ(row.size(), f.id.size());
         for (std::size_t j = 0; j < f.id.size(); ++j) {
-            ASSERT_TRUE(row.count(f.id[j])) << "frame " << k << ": no disc with id " << f.id[j];
+            ASSERT_EQ(f.id[j], (long long)j) << "frame " << k << ": rows not in id order";
             const int i = row[f.id[j]];
-            if (f.id[j] != (long long)j) renumbered = true;
             EXPECT_EQ(f.x[j], p.x[i]) << "frame " << k << ", id " << f.id[j];
             EXPECT_EQ(f.y[j], p.y[i]);
             EXPECT_EQ(f.vx[j], p.vx[i]);
             EXPECT_EQ(f.vy[j], p.vy[i]);
             EXPECT_EQ(f.omega[j], p.omega[i]);
             EXPECT_EQ(f.radius[j], p.radius[i]);
+            EXPECT_EQ(f.mass[j], p.mass[i]);
             if (!f.imageY.empty()) {
                 EXPECT_EQ(double(f.imageY[j]), world.wraps()[std::size_t(i)]);
             }
         }
     }
-    // Otherwise the ids would not have been put to the test.
+    // Otherwise the id order would not have been put to the test.
     EXPECT_TRUE(renumbered) << "the engine never renumbered its discs in this sample";
 }
+
+// Discs have crossed y = 0 by the last frame, so the images are put to the test.
+void expectSomeDiscsCrossedY(const ReadFrame& last) {
+    EXPECT_NE(std::count(last.imageY.begin(), last.imageY.end(), 0LL), (std::ptrdiff_t)last.imageY.size());
+}
+
+double parsed(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
+
+std::vector<std::string> words(const std::string& line) {
+    std::istringstream in(line);
+    return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+}
+
+// ---- H5MD, read with the HDF5 C API as the H5MD 1.1 specification lays it out.
 
 std::vector<double> readDoubles(hid_t file, const char* path, std::vector<hsize_t>& dims) {
     const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);
@@ -134,20 +154,83 @@ std::vector<long long> readIntegers(hid_t file, const char* path) {
     return v;
 }
 
-std::string stringAttribute(hid_t object, const char* name) {
-    const hid_t attr = H5Aopen(object, name, H5P_DEFAULT);
-    if (attr < 0) return "<missing>";
-    const hid_t type = H5Aget_type(attr);
-    char* text = nullptr;
-    H5Aread(attr, type, &text);
-    std::string value = text ? text : "";
-    H5free_memory(text);
-    H5Tclose(type);
+std::vector<int> integerAttribute(hid_t file, const char* object, const char* name) {
+    const hid_t o = H5Oopen(file, object, H5P_DEFAULT);
+    const hid_t attr = H5Aopen(o, name, H5P_DEFAULT);
+    EXPECT_GE(attr, 0) << object << " " << name;
+    const hid_t space = H5Aget_space(attr);
+    std::vector<int> v(std::size_t(H5Sget_simple_extent_npoints(space)));
+    H5Aread(attr, H5T_NATIVE_INT, v.data());
+    H5Sclose(space);
     H5Aclose(attr);
-    return value;
+    H5Oclose(o);
+    return v;
 }
 
-TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
+// A string attribute and how it is typed.
+struct StringAttribute {
+    bool fixedLength = false, ascii = false, scalar = false;
+    std::vector<std::string> values;
+};
+
+StringAttribute stringAttribute(hid_t file, const char* object, const char* name) {
+    StringAttribute a;
+    const hid_t o = H5Oopen(file, object, H5P_DEFAULT);
+    const hid_t attr = o < 0 ? -1 : H5Aopen(o, name, H5P_DEFAULT);
+    if (attr < 0) {
+        ADD_FAILURE() << "no attribute " << object << "/" << name;
+        if (o >= 0) H5Oclose(o);
+        return a;
+    }
+    const hid_t type = H5Aget_type(attr);
+    const hid_t space = H5Aget_space(attr);
+    EXPECT_EQ(H5Tget_class(type), H5T_STRING) << object << "/" << name;
+    a.fixedLength = H5Tis_variable_str(type) == 0;
+    a.ascii = H5Tget_cset(type) == H5T_CSET_ASCII;
+    a.scalar = H5Sget_simple_extent_type(space) == H5S_SCALAR;
+    const std::size_t n = std::size_t(H5Sget_simple_extent_npoints(space));
+    if (a.fixedLength) {
+        const std::size_t size = H5Tget_size(type);
+        std::vector<char> text(n * size);
+        H5Aread(attr, type, text.data());
+        for (std::size_t k = 0; k < n; ++k) a.values.emplace_back(&text[k * size], strnlen(&text[k * size], size));
+    } else {
+        std::vector<char*> text(n, nullptr);
+        H5Aread(attr, type, text.data());
+        for (char* t : text) a.values.emplace_back(t ? t : ""), H5free_memory(t);
+    }
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Aclose(attr);
+    H5Oclose(o);
+    return a;
+}
+
+// H5MD 1.1's metadata: version, author and creator as fixed-length scalar strings.
+void expectH5mdMetadata(hid_t file) {
+    EXPECT_EQ(integerAttribute(file, "h5md", "version"), (std::vector<int>{1, 1}));
+    for (const auto& [object, name] : {std::pair{"h5md/author", "name"}, std::pair{"h5md/creator", "name"},
+                                       std::pair{"h5md/creator", "version"}}) {
+        const StringAttribute a = stringAttribute(file, object, name);
+        EXPECT_TRUE(a.fixedLength && a.scalar) << object << "/" << name << ": a fixed-length scalar string";
+    }
+    EXPECT_EQ(stringAttribute(file, "h5md/creator", "name").values, std::vector<std::string>{"hopperlab"});
+    // The units module: its version, the system, and a unit on every dimensioned dataset.
+    EXPECT_EQ(integerAttribute(file, "h5md/modules/units", "version"), (std::vector<int>{1, 0}));
+    for (const auto& [object, unit] :
+         {std::pair{"h5md/modules/units", "SI"}, std::pair{"particles/all/position/value", "m"},
+          std::pair{"particles/all/position/time", "s"}, std::pair{"particles/all/velocity/value", "m s-1"},
+          std::pair{"particles/all/angular_velocity/value", "rad s-1"}, std::pair{"particles/all/box/edges/value", "m"},
+          std::pair{"particles/all/mass", "kg"}, std::pair{"particles/all/radius", "m"}}) {
+        const StringAttribute a =
+            stringAttribute(file, object, std::string(object) == "h5md/modules/units" ? "system" : "unit");
+        // The units module's strings are variable-length ASCII scalars.
+        EXPECT_TRUE(!a.fixedLength && a.ascii && a.scalar) << object;
+        EXPECT_EQ(a.values, std::vector<std::string>{unit}) << object;
+    }
+}
+
+TEST(Trajectory, H5mdFollowsTheSpecificationAndHoldsTheEngineState) {
     const Experiment e = trajectoryExperiment("h5md");
     const fs::path dir = freshFolder("trajectory_h5md");
     const std::vector<std::string> written = runWithTrajectories(e, dir);
@@ -155,48 +238,29 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
     const std::string path = (dir / "point000_sample001.h5").string();
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(file, 0);
+    expectH5mdMetadata(file);
 
-    // H5MD 1.1's required parts.
-    const hid_t h5md = H5Gopen2(file, "h5md", H5P_DEFAULT);
-    int version[2] = {0, 0};
-    const hid_t versionAttr = H5Aopen(h5md, "version", H5P_DEFAULT);
-    H5Aread(versionAttr, H5T_NATIVE_INT, version);
-    H5Aclose(versionAttr);
-    EXPECT_EQ(version[0], 1);
-    EXPECT_EQ(version[1], 1);
-    const hid_t creator = H5Gopen2(h5md, "creator", H5P_DEFAULT);
-    EXPECT_EQ(stringAttribute(creator, "name"), "hopperlab");
-    H5Gclose(creator);
-    EXPECT_GT(H5Lexists(h5md, "author", H5P_DEFAULT), 0);
-    H5Gclose(h5md);
-    const hid_t box = H5Gopen2(file, "particles/all/box", H5P_DEFAULT);
-    int dimension = 0;
-    const hid_t dimAttr = H5Aopen(box, "dimension", H5P_DEFAULT);
-    H5Aread(dimAttr, H5T_NATIVE_INT, &dimension);
-    H5Aclose(dimAttr);
-    EXPECT_EQ(dimension, 2);
-    {
-        const hid_t attr = H5Aopen(box, "boundary", H5P_DEFAULT);
-        const hid_t type = H5Aget_type(attr);
-        char* text[2] = {nullptr, nullptr};
-        H5Aread(attr, type, text);
-        EXPECT_STREQ(text[0], "none");
-        EXPECT_STREQ(text[1], "periodic");
-        H5free_memory(text[0]);
-        H5free_memory(text[1]);
-        H5Tclose(type);
-        H5Aclose(attr);
-    }
-    H5Gclose(box);
+    // The box: dimension, boundary as fixed-length strings, edges time-dependent as LAMMPS writes them.
+    EXPECT_EQ(integerAttribute(file, "particles/all/box", "dimension"), std::vector<int>{2});
+    const StringAttribute boundary = stringAttribute(file, "particles/all/box", "boundary");
+    EXPECT_TRUE(boundary.fixedLength && !boundary.scalar);
+    EXPECT_EQ(boundary.values, (std::vector<std::string>{"none", "periodic"}));
     std::vector<hsize_t> dims;
-    const std::vector<double> edges = readDoubles(file, "particles/all/box/edges", dims);
-    EXPECT_EQ(edges, (std::vector<double>{e.scene.hopper.boxWidth, e.scene.hopper.boxHeight}));
+    const std::vector<double> edges = readDoubles(file, "particles/all/box/edges/value", dims);
+    ASSERT_EQ(dims, (std::vector<hsize_t>{4, 2}));
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(edges[2 * k], e.scene.hopper.boxWidth);
+        EXPECT_EQ(edges[2 * k + 1], e.scene.hopper.boxHeight);
+    }
 
-    // Every element's step and time are position's (hard links).
-    for (const char* element : {"velocity", "angular_velocity", "radius", "id", "image"})
-        EXPECT_EQ(readIntegers(file, (std::string("particles/all/") + element + "/step").c_str()),
-                  readIntegers(file, "particles/all/position/step"))
-            << element;
+    // Every time-dependent element's step and time are position's (hard links).
+    const std::vector<long long> step = readIntegers(file, "particles/all/position/step");
+    const std::vector<double> time = readDoubles(file, "particles/all/position/time", dims);
+    for (const char* element : {"velocity", "angular_velocity", "image", "box/edges"}) {
+        const std::string at = std::string("particles/all/") + element;
+        EXPECT_EQ(readIntegers(file, (at + "/step").c_str()), step) << element;
+        EXPECT_EQ(readDoubles(file, (at + "/time").c_str(), dims), time) << element;
+    }
 
     const std::vector<double> position = readDoubles(file, "particles/all/position/value", dims);
     ASSERT_EQ(dims.size(), 3u);
@@ -204,12 +268,16 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
     ASSERT_EQ(dims[2], 2u);
     const std::vector<double> velocity = readDoubles(file, "particles/all/velocity/value", dims);
     const std::vector<double> omega = readDoubles(file, "particles/all/angular_velocity/value", dims);
-    const std::vector<double> radius = readDoubles(file, "particles/all/radius/value", dims);
-    const std::vector<double> time = readDoubles(file, "particles/all/position/time", dims);
-    const std::vector<long long> id = readIntegers(file, "particles/all/id/value");
     const std::vector<long long> image = readIntegers(file, "particles/all/image/value");
     ASSERT_EQ(image.size(), 2 * F * N);
-    const std::vector<long long> step = readIntegers(file, "particles/all/position/step");
+    // id, species, mass and radius never change: time-independent, one per row.
+    const std::vector<long long> id = readIntegers(file, "particles/all/id");
+    const std::vector<long long> species = readIntegers(file, "particles/all/species");
+    const std::vector<double> mass = readDoubles(file, "particles/all/mass", dims);
+    ASSERT_EQ(dims, std::vector<hsize_t>{N});
+    const std::vector<double> radius = readDoubles(file, "particles/all/radius", dims);
+    ASSERT_EQ(id.size(), N);
+    EXPECT_EQ(species, std::vector<long long>(N, 1));
     H5Fclose(file);
 
     std::vector<ReadFrame> frames(F);
@@ -217,26 +285,79 @@ TEST(Trajectory, H5mdFramesAreTheEngineStateIdsIncluded) {
         ReadFrame& f = frames[k];
         f.step = step[k];
         f.time = time[k];
+        f.id = id;
+        f.mass = mass;
+        f.radius = radius;
         for (std::size_t j = 0; j < N; ++j) {
             const std::size_t at = k * N + j;
-            f.id.push_back(id[at]);
             f.x.push_back(position[2 * at]);
             f.y.push_back(position[2 * at + 1]);
             f.vx.push_back(velocity[2 * at]);
             f.vy.push_back(velocity[2 * at + 1]);
             f.omega.push_back(omega[at]);
-            f.radius.push_back(radius[at]);
             EXPECT_EQ(image[2 * at], 0);  // x is not periodic
             f.imageY.push_back(image[2 * at + 1]);
         }
     }
-    // Discs have crossed y = 0 by the last frame, so the images are put to the test.
-    EXPECT_NE(std::count(frames.back().imageY.begin(), frames.back().imageY.end(), 0LL),
-              (std::ptrdiff_t)frames.back().imageY.size());
+    expectSomeDiscsCrossedY(frames.back());
     expectFramesAreTheEngineState(e, frames);
 }
 
-TEST(Trajectory, ExtendedXyzFramesAreTheEngineStateIdsIncluded) {
+// ---- Extended XYZ, read as ASE 3.22's ase.io.extxyz reads it.
+
+// The comment line as ASE's key_val_str_to_dict splits it: key=value or
+// key="value with spaces", separated by spaces.
+std::map<std::string, std::string> extxyzInfo(const std::string& line) {
+    std::map<std::string, std::string> info;
+    std::size_t at = 0;
+    while (at < line.size()) {
+        if (line[at] == ' ') {
+            ++at;
+            continue;
+        }
+        const std::size_t equals = line.find('=', at);
+        EXPECT_NE(equals, std::string::npos) << line.substr(at);
+        if (equals == std::string::npos) break;
+        const std::string key = line.substr(at, equals - at);
+        std::size_t end;
+        if (line[equals + 1] == '"') {
+            end = line.find('"', equals + 2);
+            info[key] = line.substr(equals + 2, end - equals - 2);
+            ++end;
+        } else {
+            end = std::min(line.find(' ', equals), line.size());
+            info[key] = line.substr(equals + 1, end - equals - 1);
+        }
+        at = end;
+    }
+    return info;
+}
+
+// ASE's reading of a number on the comment line: a value without a '.' is int(float(text)).
+double aseInfoNumber(const std::string& text) {
+    const double value = parsed(text);
+    return text.find('.') == std::string::npos ? std::trunc(value) : value;
+}
+
+// Properties=name:type:columns:... as ASE's parse_properties reads it: the
+// first column of each property and its width.
+std::map<std::string, std::pair<std::size_t, std::size_t>> extxyzColumns(const std::string& properties) {
+    std::vector<std::string> fields;
+    std::istringstream in(properties);
+    for (std::string field; std::getline(in, field, ':');) fields.push_back(field);
+    EXPECT_EQ(fields.size() % 3, 0u) << properties;
+    std::map<std::string, std::pair<std::size_t, std::size_t>> columns;
+    std::size_t next = 0;
+    for (std::size_t k = 0; k + 2 < fields.size(); k += 3) {
+        EXPECT_NE(std::string("RISL").find(fields[k + 1]), std::string::npos) << fields[k + 1];
+        const std::size_t width = std::stoul(fields[k + 2]);
+        columns[fields[k]] = {next, width};
+        next += width;
+    }
+    return columns;
+}
+
+TEST(Trajectory, ExtendedXyzReadsAsAseReadsItAndHoldsTheEngineState) {
     const Experiment e = trajectoryExperiment("extxyz");
     const fs::path dir = freshFolder("trajectory_extxyz");
     const std::vector<std::string> written = runWithTrajectories(e, dir);
@@ -246,37 +367,144 @@ TEST(Trajectory, ExtendedXyzFramesAreTheEngineStateIdsIncluded) {
     std::string line;
     while (std::getline(in, line)) {
         const std::size_t n = std::stoul(line);
-        std::string comment;
-        std::getline(in, comment);
-        // The keys OVITO and ASE need, and the frame's own time and step.
-        EXPECT_NE(comment.find("pbc=\"F T F\""), std::string::npos) << comment;
-        EXPECT_NE(comment.find("Properties=species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:id:I:1"),
-                  std::string::npos);
-        std::ostringstream lattice;
-        lattice << "Lattice=\"" << e.scene.hopper.boxWidth << " 0 0 0 " << e.scene.hopper.boxHeight << " 0 0 0 ";
-        EXPECT_NE(comment.find(lattice.str()), std::string::npos) << comment;
+        std::getline(in, line);
+        std::map<std::string, std::string> info = extxyzInfo(line);
+        EXPECT_EQ(info["pbc"], "F T F");
+        // ASE's cell: the Lattice's three vectors, here the box and the slab.
+        const std::vector<std::string> lattice = words(info["Lattice"]);
+        ASSERT_EQ(lattice.size(), 9u) << line;
+        EXPECT_EQ(aseInfoNumber(lattice[0]), e.scene.hopper.boxWidth);
+        EXPECT_EQ(aseInfoNumber(lattice[4]), e.scene.hopper.boxHeight);
+        EXPECT_GT(aseInfoNumber(lattice[8]), 0.0);
+        // ASE reads the comment line's numbers as the writer meant them (dt is not truncated to 0).
+        EXPECT_EQ(aseInfoNumber(info["dt"]), resolveTimeStep(e.sceneAt(0), e.run)) << info["dt"];
+        // ASE's names where ASE has them (species, pos, momenta, masses), OVITO's for the rest.
+        EXPECT_EQ(info["Properties"],
+                  "species:S:1:pos:R:3:velo:R:3:momenta:R:3:masses:R:1:omega:R:3:radius:R:1:id:I:1");
+        const auto columns = extxyzColumns(info["Properties"]);
         ReadFrame& f = frames.emplace_back();
-        f.step = std::stoll(comment.substr(comment.find(" Step=") + 6));
-        f.time = std::strtod(comment.c_str() + comment.find(" Time=") + 6, nullptr);
+        f.step = std::stoll(info["Step"]);
+        f.time = aseInfoNumber(info["Time"]);
         for (std::size_t j = 0; j < n; ++j) {
             ASSERT_TRUE(std::getline(in, line));
-            std::istringstream row(line);
-            std::string species, x, y, z, vx, vy, vz, wx, wy, wz, r;
-            long long id = -1;
-            row >> species >> x >> y >> z >> vx >> vy >> vz >> wx >> wy >> wz >> r >> id;
-            ASSERT_TRUE(bool(row)) << line;
-            EXPECT_EQ(species, "X");
-            EXPECT_EQ(z + vz + wx + wy, "0000");
-            // strtod reads the shortest round-trip text back to the same double.
-            f.x.push_back(std::strtod(x.c_str(), nullptr));
-            f.y.push_back(std::strtod(y.c_str(), nullptr));
-            f.vx.push_back(std::strtod(vx.c_str(), nullptr));
-            f.vy.push_back(std::strtod(vy.c_str(), nullptr));
-            f.omega.push_back(std::strtod(wz.c_str(), nullptr));
-            f.radius.push_back(std::strtod(r.c_str(), nullptr));
-            f.id.push_back(id);
+            const std::vector<std::string> row = words(line);
+            ASSERT_EQ(row.size(), 16u) << line;
+            auto column = [&](const char* name, std::size_t k = 0) {
+                return parsed(row[columns.at(name).first + k]);
+            };
+            EXPECT_EQ(row[columns.at("species").first], "X");
+            EXPECT_EQ(column("pos", 2) + column("velo", 2) + column("momenta", 2), 0.0);
+            EXPECT_EQ(column("omega", 0) + column("omega", 1), 0.0);
+            const double m = column("masses");
+            // ASE's momenta are mass x velocity; its get_velocities(), momenta / masses.
+            EXPECT_EQ(column("momenta", 0), m * column("velo", 0));
+            EXPECT_EQ(column("momenta", 1), m * column("velo", 1));
+            EXPECT_NEAR(column("momenta", 0) / m, column("velo", 0), 1e-15 * std::abs(column("velo", 0)));
+            f.x.push_back(column("pos", 0));
+            f.y.push_back(column("pos", 1));
+            f.vx.push_back(column("velo", 0));
+            f.vy.push_back(column("velo", 1));
+            f.omega.push_back(column("omega", 2));
+            f.radius.push_back(column("radius"));
+            f.mass.push_back(m);
+            f.id.push_back(std::stoll(row[columns.at("id").first]));
         }
     }
+    expectFramesAreTheEngineState(e, frames);
+}
+
+// ---- The LAMMPS text dump, read as MDAnalysis's DumpReader and OVITO read it.
+
+// One frame: the four ITEMs in LAMMPS's order, the columns by name.
+struct DumpFrame {
+    long long step = 0;
+    std::vector<std::string> boundary;  // BOX BOUNDS' flags
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    std::map<std::string, std::vector<double>> columns;
+};
+
+std::vector<DumpFrame> readLammpsDump(std::istream& in) {
+    std::vector<DumpFrame> frames;
+    std::string line;
+    auto item = [&](const std::string& name) {
+        EXPECT_TRUE(std::getline(in, line));
+        EXPECT_EQ(line.rfind("ITEM: " + name, 0), 0u) << "expected ITEM: " << name << ", read " << line;
+        return words(line.substr(6 + name.size()));
+    };
+    while (in.peek() != EOF) {
+        DumpFrame& f = frames.emplace_back();
+        item("TIMESTEP");
+        std::getline(in, line);
+        f.step = std::stoll(line);
+        item("NUMBER OF ATOMS");
+        std::getline(in, line);
+        const std::size_t n = std::stoul(line);
+        f.boundary = item("BOX BOUNDS");
+        // Three flags: an orthogonal box (a triclinic one adds xy xz yz).
+        EXPECT_EQ(f.boundary.size(), 3u);
+        for (int d = 0; d < 3; ++d) {
+            std::getline(in, line);
+            const std::vector<std::string> bounds = words(line);
+            EXPECT_EQ(bounds.size(), 2u) << line;
+            f.lo[d] = parsed(bounds.at(0)), f.hi[d] = parsed(bounds.at(1));
+        }
+        const std::vector<std::string> names = item("ATOMS");
+        for (std::size_t j = 0; j < n; ++j) {
+            std::getline(in, line);
+            const std::vector<std::string> row = words(line);
+            EXPECT_EQ(row.size(), names.size()) << line;
+            for (std::size_t c = 0; c < names.size() && c < row.size(); ++c)
+                f.columns[names[c]].push_back(parsed(row[c]));
+        }
+    }
+    return frames;
+}
+
+TEST(Trajectory, LammpsDumpReadsAsItsReadersReadItAndHoldsTheEngineState) {
+    const Experiment e = trajectoryExperiment("lammps");
+    const fs::path dir = freshFolder("trajectory_lammps");
+    const std::vector<std::string> written = runWithTrajectories(e, dir);
+    ASSERT_EQ(written, std::vector<std::string>{"trajectories/point000_sample001.lammpstrj"});
+    std::ifstream in(dir / "point000_sample001.lammpstrj");
+    const std::vector<DumpFrame> dump = readLammpsDump(in);
+    const double dt = resolveTimeStep(e.sceneAt(0), e.run);
+    std::vector<ReadFrame> frames;
+    for (const DumpFrame& d : dump) {
+        // x walled, y periodic, z the 2-D discs' periodic slab around z = 0.
+        EXPECT_EQ(d.boundary, (std::vector<std::string>{"ff", "pp", "pp"}));
+        EXPECT_EQ(d.lo[0], 0.0);
+        EXPECT_EQ(d.hi[0], e.scene.hopper.boxWidth);
+        EXPECT_EQ(d.lo[1], 0.0);
+        EXPECT_EQ(d.hi[1], e.scene.hopper.boxHeight);
+        EXPECT_GT(d.hi[2], 0.0);
+        EXPECT_EQ(d.lo[2], -d.hi[2]);
+        for (const char* name : {"id", "type", "x", "y", "z", "vx", "vy", "vz", "radius", "mass", "omegax", "omegay",
+                                 "omegaz", "ix", "iy", "iz"})
+            ASSERT_EQ(d.columns.count(name), 1u) << name;
+        const std::size_t n = d.columns.at("id").size();
+        ReadFrame& f = frames.emplace_back();
+        f.step = d.step;
+        f.time = double(d.step) * dt;
+        for (std::size_t j = 0; j < n; ++j) {
+            auto column = [&](const char* name) { return d.columns.at(name)[j]; };
+            // Sorted by id, LAMMPS's ids from 1.
+            EXPECT_EQ(column("id"), double(j + 1));
+            EXPECT_EQ(column("type"), 1.0);
+            EXPECT_EQ(column("z") + column("vz") + column("omegax") + column("omegay") + column("ix") + column("iz"),
+                      0.0);
+            f.id.push_back((long long)column("id") - 1);
+            f.x.push_back(column("x"));
+            f.y.push_back(column("y"));
+            f.vx.push_back(column("vx"));
+            f.vy.push_back(column("vy"));
+            f.omega.push_back(column("omegaz"));
+            f.radius.push_back(column("radius"));
+            f.mass.push_back(column("mass"));
+            f.imageY.push_back((long long)column("iy"));
+        }
+    }
+    ASSERT_FALSE(frames.empty());
+    expectSomeDiscsCrossedY(frames.back());
     expectFramesAreTheEngineState(e, frames);
 }
 
@@ -288,16 +516,23 @@ TEST(Trajectory, CountAndMeasuredCostFollowTheOutputs) {
     EXPECT_EQ(c.frames, 4.0);
     EXPECT_EQ(c.discFrames, 4000.0);
     const TrajectoryCost h5md = measureTrajectoryCost(e);
-    // position, velocity (2 doubles each), omega, radius, id: 56 bytes of data per disc-frame, plus chunk indexing.
-    EXPECT_GE(h5md.bytesPerDiscFrame, 56.0);
-    EXPECT_LT(h5md.bytesPerDiscFrame, 70.0);
+    // position, velocity (2 doubles each), omega, image (2 int32): 48 bytes of data per disc-frame,
+    // plus chunk indexing; id, species, mass and radius are the file's, once.
+    EXPECT_GE(h5md.bytesPerDiscFrame, 48.0);
+    EXPECT_LT(h5md.bytesPerDiscFrame, 60.0);
+    EXPECT_GT(h5md.bytesPerFile, 28.0 * 1000.0);
     EXPECT_GT(h5md.secondsPerDiscFrame, 0.0);
     EXPECT_LT(h5md.bytesPerDiscFrame, kSlowestTrajectory.bytesPerDiscFrame);
     e.outputs.trajectory->format = TrajectoryFormat::Extxyz;
     const TrajectoryCost xyz = measureTrajectoryCost(e);
-    // 11 numbers a disc, most with 16-17 significant digits.
-    EXPECT_GT(xyz.bytesPerDiscFrame, 100.0);
+    // 16 columns a disc, 9 of them numbers with 16-17 significant digits.
+    EXPECT_GT(xyz.bytesPerDiscFrame, 150.0);
     EXPECT_LT(xyz.bytesPerDiscFrame, kSlowestTrajectory.bytesPerDiscFrame);
+    e.outputs.trajectory->format = TrajectoryFormat::Lammps;
+    const TrajectoryCost dump = measureTrajectoryCost(e);
+    // 16 columns a disc, 7 of them numbers with 16-17 significant digits.
+    EXPECT_GT(dump.bytesPerDiscFrame, 100.0);
+    EXPECT_LT(dump.bytesPerDiscFrame, kSlowestTrajectory.bytesPerDiscFrame);
     e.outputs.trajectory->points = {0};
     e.outputs.trajectory->samples = {0, 1};
     c = countTrajectories(e);
@@ -344,7 +579,7 @@ TEST(Trajectory, RunWritesThemBesideTheResultsAndReplacesAnEarlierRunsSet) {
     };
     const std::string out = (dir / "out").string();
     writeYaml("[0, 1]");
-    testing::Outcome r = testing::runHopperlab({"run", yaml.string(), "--out", out, "--quiet", "--jobs", "2"});
+    testing::Outcome r = testing::runHopperlab({"run", yaml.string(), "--out", out, "--jobs", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("trajectory: " + out + "/trajectories/point000_sample000.h5"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::is_regular_file(fs::path(out) / "trajectories/point000_sample001.h5"));
@@ -356,7 +591,7 @@ TEST(Trajectory, RunWritesThemBesideTheResultsAndReplacesAnEarlierRunsSet) {
     EXPECT_NE(report.find("(trajectories/point000_sample001.h5)"), std::string::npos) << report;
 
     writeYaml("[1]");
-    r = testing::runHopperlab({"run", yaml.string(), "--out", out, "--quiet", "--jobs", "2"});
+    r = testing::runHopperlab({"run", yaml.string(), "--out", out, "--jobs", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_FALSE(fs::exists(fs::path(out) / "trajectories/point000_sample000.h5"));
     EXPECT_TRUE(fs::is_regular_file(fs::path(out) / "trajectories/point000_sample001.h5"));
