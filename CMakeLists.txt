@@ -45,6 +45,23 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(experiments)
 
+# `cmake --install build --prefix P`: P/bin/hopperlab, the renderer module
+# and its assets (render/CMakeLists.txt), and the man page and bash
+# completion, which the installed program prints from its own command
+# definitions (so neither can fall behind a flag). The program finds the
+# rest relative to itself: P can be anywhere, and the source tree gone.
+include(GNUInstallDirs)
+install(TARGETS hopperlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(generated IN ITEMS "--man;hopperlab.1" "--bash-completion;hopperlab.bash")
+  list(GET generated 0 flag)
+  list(GET generated 1 file)
+  install(CODE "execute_process(COMMAND \"$<TARGET_FILE:hopperlab>\" ${flag}
+                  OUTPUT_FILE \"${CMAKE_CURRENT_BINARY_DIR}/${file}\" COMMAND_ERROR_IS_FATAL ANY)")
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hopperlab.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hopperlab.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME hopperlab)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

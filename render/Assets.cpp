@@ -28,10 +28,12 @@ std::string assetPath(const std::string& relative) {
         fromEnvironment != nullptr && *fromEnvironment != '\0') {
         folders.push_back(fromEnvironment);
     }
-    folders.push_back(HOPPERLAB_ASSETS_DIR);
+    // An installed module's own copy first, so that it never draws with the
+    // fonts of a source tree that happens to be where it was built.
     if (const std::string folder = moduleFolder(); !folder.empty()) {
-        folders.push_back(folder + "/../share/hopperlab/assets");
+        folders.push_back(folder + "/" HOPPERLAB_ASSETS_FROM_MODULE);
     }
+    folders.push_back(HOPPERLAB_ASSETS_DIR);
     std::string tried;
     for (const std::string& folder : folders) {
         const std::string path = folder + "/" + relative;

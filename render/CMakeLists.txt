@@ -17,6 +17,18 @@ if(NOT DEFINED HOPPERLAB_ASSETS_DIR)
   set(HOPPERLAB_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../assets")
 endif()
 
+# Installed, the module goes to lib/hopperlab and the assets to
+# share/hopperlab/assets. The program finds them relative to itself (and the
+# module its assets relative to itself), so the installed tree runs from any
+# prefix `cmake --install --prefix` chooses, and moved as a whole.
+include(GNUInstallDirs)
+set(HOPPERLAB_MODULE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/hopperlab")
+set(HOPPERLAB_ASSETS_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/hopperlab/assets")
+file(RELATIVE_PATH HOPPERLAB_MODULE_FROM_PROGRAM "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${HOPPERLAB_MODULE_INSTALL_DIR}")
+file(RELATIVE_PATH HOPPERLAB_ASSETS_FROM_MODULE "${CMAKE_INSTALL_PREFIX}/${HOPPERLAB_MODULE_INSTALL_DIR}"
+     "${CMAKE_INSTALL_PREFIX}/${HOPPERLAB_ASSETS_INSTALL_DIR}")
+
 add_library(hopperlab_render_ticks STATIC Ticks.cpp)
 target_include_directories(hopperlab_render_ticks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Hidden so that the module, which links it, still exports only its entry point.
@@ -40,7 +52,8 @@ add_library(hopperlab_render MODULE
   SnapshotRenderer.cpp
 )
 target_include_directories(hopperlab_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OSMESA_INCLUDE_DIR})
-target_compile_definitions(hopperlab_render PRIVATE HOPPERLAB_ASSETS_DIR="${HOPPERLAB_ASSETS_DIR}")
+target_compile_definitions(hopperlab_render PRIVATE HOPPERLAB_ASSETS_DIR="${HOPPERLAB_ASSETS_DIR}"
+                           HOPPERLAB_ASSETS_FROM_MODULE="${HOPPERLAB_ASSETS_FROM_MODULE}")
 target_link_libraries(hopperlab_render PRIVATE hopperlab_render_ticks ${OSMESA_LIBRARY} Freetype::Freetype PNG::PNG ZLIB::ZLIB
                       ${CMAKE_DL_LIBS})
 # Next to the hopperlab executable, where the loader looks first. Only the
@@ -57,12 +70,12 @@ add_library(hopperlab_render_loader STATIC RenderModule.cpp)
 target_include_directories(hopperlab_render_loader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(hopperlab_render_loader PRIVATE
   HOPPERLAB_RENDER_MODULE_NAME="$<TARGET_FILE_NAME:hopperlab_render>"
+  HOPPERLAB_MODULE_FROM_PROGRAM="${HOPPERLAB_MODULE_FROM_PROGRAM}"
   HOPPERLAB_RENDER_MODULE_BUILD_PATH="$<TARGET_FILE:hopperlab_render>")
 target_link_libraries(hopperlab_render_loader PUBLIC ${CMAKE_DL_LIBS})
 # Building anything that can load the module builds the module too.
 add_dependencies(hopperlab_render_loader hopperlab_render)
 
-include(GNUInstallDirs)
-install(TARGETS hopperlab_render LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hopperlab_render LIBRARY DESTINATION ${HOPPERLAB_MODULE_INSTALL_DIR})
 install(DIRECTORY ${HOPPERLAB_ASSETS_DIR}/fonts ${HOPPERLAB_ASSETS_DIR}/colormaps
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/hopperlab/assets)
+        DESTINATION ${HOPPERLAB_ASSETS_INSTALL_DIR})

@@ -23,7 +23,11 @@ std::string executableFolder() {
 std::vector<std::string> candidatePaths() {
     std::vector<std::string> paths;
     const std::string folder = executableFolder();
-    if (!folder.empty()) paths.push_back(folder + "/" HOPPERLAB_RENDER_MODULE_NAME);
+    // Beside the program in the build tree, in lib/hopperlab installed.
+    if (!folder.empty()) {
+        paths.push_back(folder + "/" HOPPERLAB_RENDER_MODULE_NAME);
+        paths.push_back(folder + "/" HOPPERLAB_MODULE_FROM_PROGRAM "/" HOPPERLAB_RENDER_MODULE_NAME);
+    }
     paths.push_back(HOPPERLAB_RENDER_MODULE_BUILD_PATH);
     if (const char* fromEnvironment = std::getenv("HOPPERLAB_RENDER_MODULE");
         fromEnvironment != nullptr && *fromEnvironment != '\0') {

@@ -12,8 +12,8 @@ namespace hopperlab::render {
 // Loads libhopperlab_render.so the first time it is called and returns its
 // function table; later calls return the same table. Looks, in order:
 //   1. in the folder of the running executable (/proc/self/exe), where the
-//      build puts the module next to the hopperlab binary and where an
-//      install copies it;
+//      build puts the module next to the hopperlab binary, then in
+//      <that folder>/../lib/hopperlab, where `cmake --install` copies it;
 //   2. at the module's path in the build tree (compiled in), so test and
 //      tool executables elsewhere in the build find it too;
 //   3. at the path in the environment variable HOPPERLAB_RENDER_MODULE.

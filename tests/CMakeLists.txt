@@ -88,6 +88,7 @@ add_executable(hardening_tests
   hardening/AnglesCommandTest.cpp
   hardening/BadInputTest.cpp
   hardening/BudgetTest.cpp
+  hardening/CommandLineInstallTest.cpp
   hardening/CrashSafeTest.cpp
   hardening/FailedSamplesTest.cpp
   hardening/FinishedWorkTest.cpp
@@ -110,7 +111,9 @@ target_link_libraries(hardening_tests PRIVATE hopperlab_experiments GTest::gtest
 target_include_directories(hardening_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hardening_tests PRIVATE
   HOPPERLAB_EXE="$<TARGET_FILE:hopperlab>"
-  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  HOPPERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HOPPERLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  HOPPERLAB_CMAKE="${CMAKE_COMMAND}")
 add_dependencies(hardening_tests hopperlab)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

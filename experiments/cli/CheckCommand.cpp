@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli/Commands.h"
+#include "cli/ExperimentInput.h"
 #include "cli/RunOutputs.h"
 #include "execution/CostEstimate.h"
 #include "experiment/ExperimentLoader.h"
@@ -180,7 +181,7 @@ int checkCommand(const CheckCommandArgs& args) {
     Experiment e;
     double budget = 0.0;
     try {
-        e = loadExperiment(args.experimentFile);
+        e = loadExperimentArgument(args.experimentFile);
         applyOverrides(e, args.overrides);
         validateOutputNames(e);
         budget = budgetHours(args.budgetHours);

@@ -103,6 +103,14 @@ CLI::Validator numberAbove(double lo, double hi, const std::string& what) {
                               boundText(hi));
 }
 
+CLI::Validator notStandardInput(const std::string& what) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            return text == "-" ? "expected " + what + "; it cannot be read from standard input ('-')" : "";
+        },
+        "", "notStandardInput");
+}
+
 std::string unknownWord(CLI::App& app, int argc, char** argv) {
     std::vector<std::string> commands;
     for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());

@@ -18,8 +18,14 @@ CLI::Validator numberIn(double lo, double hi, const std::string& what, bool whol
 // The same for a range open at `lo`: "more than 5 and at most 3600".
 CLI::Validator numberAbove(double lo, double hi, const std::string& what);
 
+// Refuses "-" for an argument that cannot come from standard input (an
+// HDF5 file is read by seeking), naming what it expects instead.
+CLI::Validator notStandardInput(const std::string& what);
+
 // An unknown command, or an unknown flag of a known one, named with the
 // nearest known one ("did you mean"); "" when the command line has neither.
+// Asked even when --help stopped the parse: `hopperlab study --help` names
+// the unknown command rather than printing the main help.
 std::string unknownWord(CLI::App& app, int argc, char** argv);
 
 }  // namespace hopperlab

@@ -9,6 +9,8 @@
 #include <set>
 
 #include "cli/Commands.h"
+#include "cli/ExperimentInput.h"
+#include "cli/FigureLines.h"
 #include "cli/RunOutputs.h"
 #include "execution/CostEstimate.h"
 #include "execution/DurableFile.h"
@@ -65,7 +67,7 @@ static void reportLoadedLibraries() {
 // whole run (every rank replays the same one). Returns what is wrong, or "".
 static std::string loadRun(const RunCommandArgs& args, Experiment& experiment) {
     try {
-        experiment = loadExperiment(args.experimentFile);
+        experiment = loadExperimentArgument(args.experimentFile);
         applyOverrides(experiment, args.overrides);
         validateOutputNames(experiment);
     } catch (const InputError& e) {
@@ -126,7 +128,7 @@ static void writeRunOutputs(const Experiment& experiment, const ExperimentResult
                          "first by %+.2f +- %.2f 1/s (%.2f against %.2f); a longer run.warmup may help\n",
                          experiment.pointLabel(c.point).c_str(), c.difference, c.stderror, c.secondHalf,
                          c.firstHalf);
-    for (const std::string& name : figures) std::printf("figure: %s\n", (fs::path(outDir) / name).string().c_str());
+    printFigureLines(stdout, outDir, figures);
     for (const std::string& name : trajectoryFiles)
         std::printf("trajectory: %s\n", (fs::path(outDir) / name).string().c_str());
 }

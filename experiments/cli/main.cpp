@@ -7,6 +7,8 @@
 
 #include "cli/CommandLineChecks.h"
 #include "cli/Commands.h"
+#include "cli/ManPage.h"
+#include "cli/QuietOutput.h"
 
 namespace {
 
@@ -52,12 +54,13 @@ int main(int argc, char** argv) {
 
     RunCommandArgs run;
     auto* runCmd = app.add_subcommand("run", "Run an experiment and write results.h5 and its table");
-    runCmd->add_option("file", run.experimentFile, "Experiment YAML file")->required();
-    runCmd->add_option("--out", run.outDir, "Output folder (default: out/<experiment name>)");
+    runCmd->add_option("file", run.experimentFile, "Experiment YAML file, or - to read it from standard input")
+        ->required();
+    runCmd->add_option("--out,-o", run.outDir, "Output folder (default: out/<experiment name>)");
     runCmd->add_option("--jobs,-j", run.jobs, "Threads (default: all cores); results do not depend on it")
         ->check(jobsRange);
     addOverrideOptions(runCmd, run.overrides);
-    runCmd->add_flag("--quiet,-q", run.quiet, "No progress line");
+    runCmd->add_flag("--quiet,-q", run.quiet, "Print nothing unless the run fails");
     runCmd->add_option("--budget", run.budgetHours,
                        "Refuse a run estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
         ->check(hoursRange);
@@ -79,12 +82,13 @@ int main(int argc, char** argv) {
     CheckCommandArgs check;
     auto* checkCmd = app.add_subcommand(
         "check", "Validate an experiment; print the resolved scene, A, A/d, t_c, dt, steps and cost");
-    checkCmd->add_option("file", check.experimentFile, "Experiment YAML file")->required();
+    checkCmd->add_option("file", check.experimentFile, "Experiment YAML file, or - to read it from standard input")
+        ->required();
     addOverrideOptions(checkCmd, check.overrides);
     checkCmd->add_option("--jobs,-j", check.jobs, "Threads the estimate assumes")->check(jobsRange);
     checkCmd->add_option("--budget", check.budgetHours, "Time budget to compare with (hours), as for run")
         ->check(hoursRange);
-    checkCmd->add_option("--out", check.outDir,
+    checkCmd->add_option("--out,-o", check.outDir,
                          "Output folder whose free disk space the estimate compares with (default: out/<experiment "
                          "name>); nothing is written there");
     checkCmd->add_option("--probe", check.probes,
@@ -94,8 +98,11 @@ int main(int argc, char** argv) {
 
     PlotCommandArgs plot;
     auto* plotCmd = app.add_subcommand("plot", "Redraw every plot of a results file, without simulating");
-    plotCmd->add_option("results", plot.resultsFile, "results.h5 written by hopperlab run")->required();
-    plotCmd->add_option("--out", plot.outDir, "Output folder (default: the results file's folder)");
+    plotCmd->add_option("results", plot.resultsFile,
+                       "results.h5 written by hopperlab run (a file: HDF5 is not read from standard input)")
+        ->required()
+        ->check(notStandardInput("a results.h5 file"));
+    plotCmd->add_option("--out,-o", plot.outDir, "Output folder (default: the results file's folder)");
     plotCmd->add_option("--plots-from", plot.plotsFrom,
                         "An experiment file of the same run whose outputs.plots to draw instead of the stored ones "
                         "(e.g. with reference flowrates added after the run)");
@@ -105,10 +112,10 @@ int main(int argc, char** argv) {
         "accuracy", "Flowrate and collision error against dt, integrator and cost (the file's accuracy: section)");
     accuracyCmd->add_option("file", accuracy.experimentFile, "Experiment YAML file with an accuracy: section")
         ->required();
-    accuracyCmd->add_option("--out", accuracy.outDir, "Output folder (default: out/<experiment name>)");
+    accuracyCmd->add_option("--out,-o", accuracy.outDir, "Output folder (default: out/<experiment name>)");
     accuracyCmd->add_option("--jobs,-j", accuracy.jobs, "Threads (default: all cores)")->check(jobsRange);
     addOverrideOptions(accuracyCmd, accuracy.overrides);
-    accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "No progress line");
+    accuracyCmd->add_flag("--quiet,-q", accuracy.quiet, "Print nothing unless the study fails");
 
     OptimizeCommandArgs optimize;
     auto* optimizeCmd = app.add_subcommand(
@@ -131,8 +138,8 @@ int main(int argc, char** argv) {
         ->check(numberIn(0, 90, "an angle in degrees from the vertical"));
     optimizeCmd->add_option("--jobs,-j", optimize.jobs, "Threads (default: all cores); results do not depend on it")
         ->check(jobsRange);
-    optimizeCmd->add_option("--out", optimize.outDir, "Output folder (default: out/<experiment name>/optimize-<over>)");
-    optimizeCmd->add_flag("--quiet,-q", optimize.quiet, "No progress lines");
+    optimizeCmd->add_option("--out,-o", optimize.outDir, "Output folder (default: out/<experiment name>/optimize-<over>)");
+    optimizeCmd->add_flag("--quiet,-q", optimize.quiet, "Print nothing unless the search fails");
     optimizeCmd->add_option("--max-hours", optimize.maxHours,
                             "Refuse a search estimated to take longer (hours; default $HOPPERLAB_BUDGET_HOURS or 24)")
         ->check(hoursRange);
@@ -152,7 +159,10 @@ int main(int argc, char** argv) {
     ExportCommandArgs exportArgs;
     auto* exportCmd = app.add_subcommand(
         "export", "A results file as a CSV table: one row per (point, sample), or per point with --per-point");
-    exportCmd->add_option("results", exportArgs.resultsFile, "results.h5 written by hopperlab run")->required();
+    exportCmd->add_option("results", exportArgs.resultsFile,
+                          "results.h5 written by hopperlab run (a file: HDF5 is not read from standard input)")
+        ->required()
+        ->check(notStandardInput("a results.h5 file"));
     exportCmd->add_flag("--csv")->description("The format (CSV, the only one; the default)");
     exportCmd->add_flag("--per-point", exportArgs.perPoint,
                         "One row per point: mean, standard error and band averages, as results.h5 stores them");
@@ -161,7 +171,9 @@ int main(int argc, char** argv) {
     MovieCommandArgs movie;
     auto* movieCmd = app.add_subcommand(
         "movie", "A run's snapshot series of one point and sample as a film: MP4 through ffmpeg, or an animated PNG");
-    movieCmd->add_option("dir", movie.runDir, "The run's output folder (it holds snapshots/)")->required();
+    movieCmd->add_option("dir", movie.runDir, "The run's output folder (it holds snapshots/)")
+        ->required()
+        ->check(notStandardInput("a run's output folder"));
     movieCmd->add_option("--point", movie.point, "The point (default 0)")
         ->check(numberIn(0, 1e9, "a point index from 0", true));
     movieCmd->add_option("--sample", movie.sample, "The sample (default 0)")
@@ -183,7 +195,7 @@ int main(int argc, char** argv) {
     factorialCmd->add_option("--recorded", factorial.recorded,
                              "factorial.csv of an earlier summary: its cells stand in for scans not at hand (a scan "
                              "given replaces its cell's row)");
-    factorialCmd->add_option("--out", factorial.outDir, "Output folder (default: out/verdict_factorial)");
+    factorialCmd->add_option("--out,-o", factorial.outDir, "Output folder (default: out/verdict_factorial)");
     factorialCmd
         ->add_option("--half-fraction", factorial.halfFraction,
                      "Estimate the effects from the half fraction I = -ABCDE (minus) or +ABCDE (plus) alone, A..E the "
@@ -201,35 +213,46 @@ int main(int argc, char** argv) {
                           "(default: record/ beside each part's file)");
     anglesCmd->add_option("--references", angles.referencesFile,
                           "A YAML file of published values to mark on the figures (lists optimum, gain, aperture)");
-    anglesCmd->add_option("--out", angles.outDir, "Output folder (default: out/angles)");
+    anglesCmd->add_option("--out,-o", angles.outDir, "Output folder (default: out/angles)");
 
     const Provenance provenance = provenanceOfThisRun({argv, argv + argc}, kBuiltWithMpi);
     run.provenance = optimize.provenance = provenance;
+    // Outside the command set, as --version is: the man page and the bash
+    // completion, which `cmake --install` writes from these two.
     if (argc == 2 && std::string(argv[1]) == "--version") {
         std::fputs(versionText(provenance).c_str(), stdout);
+        return kExitDone;
+    }
+    if (argc == 2 && std::string(argv[1]) == "--man") {
+        std::fputs(manPage(app, provenance.version).c_str(), stdout);
+        return kExitDone;
+    }
+    if (argc == 2 && std::string(argv[1]) == "--bash-completion") {
+        std::fputs(bashCompletion(app).c_str(), stdout);
         return kExitDone;
     }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() != 0) {
-            const std::string word = unknownWord(app, argc, argv);
-            if (!word.empty()) {
-                std::fprintf(stderr, "error: %s\n", word.c_str());
-                return kExitBadInput;
-            }
+        if (const std::string word = unknownWord(app, argc, argv); !word.empty()) {
+            std::fprintf(stderr, "error: %s\n", word.c_str());
+            return kExitBadInput;
         }
         const int code = app.exit(e);
         return code == 0 ? kExitDone : kExitBadInput;
     }
-    if (*runCmd) return runCommand(run);
-    if (*checkCmd) return checkCommand(check);
-    if (*plotCmd) return plotCommand(plot);
-    if (*accuracyCmd) return accuracyCommand(accuracy);
-    if (*optimizeCmd) return optimizeCommand(optimize);
-    if (*factorialCmd) return factorialCommand(factorial);
-    if (*anglesCmd) return anglesCommand(angles);
-    if (*exportCmd) return exportCommand(exportArgs);
-    if (*movieCmd) return movieCommand(movie);
-    return benchCommand(bench);
+    auto chosenCommand = [&] {
+        if (*runCmd) return runCommand(run);
+        if (*checkCmd) return checkCommand(check);
+        if (*plotCmd) return plotCommand(plot);
+        if (*accuracyCmd) return accuracyCommand(accuracy);
+        if (*optimizeCmd) return optimizeCommand(optimize);
+        if (*factorialCmd) return factorialCommand(factorial);
+        if (*anglesCmd) return anglesCommand(angles);
+        if (*exportCmd) return exportCommand(exportArgs);
+        if (*movieCmd) return movieCommand(movie);
+        return benchCommand(bench);
+    };
+    QuietOutput output((*runCmd && run.quiet) || (*accuracyCmd && accuracy.quiet) || (*optimizeCmd && optimize.quiet));
+    return output.finish(chosenCommand());
 }

@@ -286,7 +286,7 @@ for part in "${parts[@]}"; do
       run="$root/out/readme/default"
       log="$(mktemp)"
       start=$(date +%s)
-      "$bin" run "$root/experiments/default.yaml" --out "$run" --fresh --yes --quiet > "$log"
+      "$bin" run "$root/experiments/default.yaml" --out "$run" --fresh --yes > "$log"
       seconds=$(( $(date +%s) - start ))
       {
         echo '```'

@@ -108,8 +108,9 @@ TEST_F(CommandLine, RunWithoutFiguresLoadsNoGraphicsLibrary) {
     const std::string file = write("tiny.yaml", testing::kTinyExperimentYaml);
     const Outcome o = hopperlab("run " + file + " --quiet --out " + (dir / "out").string());
     ASSERT_EQ(o.exitCode, 0) << o.output;
+    // Not --quiet: the report is printed on success.
     const std::string command = "HOPPERLAB_REPORT_LIBRARIES=1 " + std::string(HOPPERLAB_EXE) + " run " + file +
-                                " --quiet --out " + (dir / "out").string() + " 2>&1";
+                                " --out " + (dir / "out").string() + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     std::string out;
     char buf[4096];
@@ -129,8 +130,17 @@ TEST_F(CommandLine, RunWithoutFiguresLoadsNoGraphicsLibrary) {
 TEST_F(CommandLine, RunWithFiguresWritesThemAndPlotRedrawsThePlotsFromTheFile) {
     const std::string file = write("fig.yaml", kFigureYaml);
     const fs::path out = dir / "out";
-    const Outcome o = hopperlab("run " + file + " --quiet --out " + out.string());
+    const Outcome o = hopperlab("run " + file + " -o " + out.string());
     ASSERT_EQ(o.exitCode, 0) << o.output;
+    // The snapshot series is one line; the panel and plots one line each.
+    EXPECT_NE(o.output.find("\nfigures: 3 snapshots in " + out.string() +
+                            "/snapshots/ (point001_sample000_t0000.000.png ... point001_sample000_t0002.000.png)\n"
+                            "figure: " + (out / "panel_sample001_t0002.000.png").string() + "\n"),
+              std::string::npos)
+        << o.output;
+    EXPECT_NE(o.output.find("\nfigure: " + (out / "velocity_density.png").string() + "\n"), std::string::npos)
+        << o.output;
+    EXPECT_EQ(o.output.find("figure: " + out.string() + "/snapshots/"), std::string::npos) << o.output;
     for (const char* name : {"snapshots/point001_sample000_t0000.000.png", "snapshots/point001_sample000_t0001.000.png",
                              "snapshots/point001_sample000_t0002.000.png", "panel_sample001_t0002.000.png",
                              "flowrate_vs_obstacle_diameter.png", "velocity_density.png"})

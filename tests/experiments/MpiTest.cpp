@@ -265,7 +265,7 @@ protected:
         std::ofstream(yaml) << testing::kTinyExperimentYaml;
     }
     std::vector<std::string> runArgs(const std::string& out) const {
-        return {"run", yaml, "--quiet", "--jobs", "1", "--out", (dir / out).string()};
+        return {"run", yaml, "--jobs", "1", "--out", (dir / out).string()};
     }
     static std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
         a.insert(a.end(), b.begin(), b.end());
@@ -362,7 +362,7 @@ TEST_F(Mpi, ResumeHandsOutOnlyTheMissingSamples) {
 TEST_F(Mpi, TwoRanksShareAnOptimizeSearchAndWriteTheSameNumbers) {
     auto search = [&](const std::string& out) {
         return std::vector<std::string>{"optimize", yaml, "--budget", "12", "--samples-per-point", "2", "--duration",
-                                        "2", "--quiet", "--jobs", "1", "--out", (dir / out).string()};
+                                        "2", "--jobs", "1", "--out", (dir / out).string()};
     };
     const Outcome single = shell(join({HOPPERLAB_EXE}, search("single")), dir);
     ASSERT_EQ(single.exitCode, 0) << single.err;
@@ -388,7 +388,7 @@ TEST_F(Mpi, TwoRanksShareAnOptimizeSearchAndWriteTheSameNumbers) {
 TEST_F(Mpi, AnOptimizeSearchResumesOnTwoRanks) {
     auto search = [&](const std::string& out) {
         return std::vector<std::string>{"optimize", yaml, "--budget", "12", "--samples-per-point", "2", "--duration",
-                                        "2", "--quiet", "--jobs", "1", "--out", (dir / out).string()};
+                                        "2", "--jobs", "1", "--out", (dir / out).string()};
     };
     const Outcome single = shell(join({HOPPERLAB_EXE}, search("single")), dir);
     ASSERT_EQ(single.exitCode, 0) << single.err;

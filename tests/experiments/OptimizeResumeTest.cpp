@@ -74,7 +74,7 @@ protected:
     }
     std::vector<std::string> search(const fs::path& out, std::vector<std::string> more = {}) const {
         std::vector<std::string> v = {"optimize", tiny, "--budget", "12", "--samples-per-point", "2", "--duration",
-                                      "2",        "--jobs", "1",  "--quiet", "--out", out.string()};
+                                      "2",        "--jobs", "1",  "--out", out.string()};
         v.insert(v.end(), more.begin(), more.end());
         return v;
     }

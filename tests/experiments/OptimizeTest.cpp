@@ -261,7 +261,7 @@ protected:
 };
 
 TEST_F(OptimizeCommand, WritesResultsReportAndVerdictAndRepeatsEveryNumber) {
-    const std::string common = tiny + " --budget 10 --samples-per-point 2 --duration 2 --quiet";
+    const std::string common = tiny + " --budget 10 --samples-per-point 2 --duration 2";
     const Outcome a = hopperlab("optimize " + common + " --jobs 2 --out " + (dir / "a").string());
     ASSERT_EQ(a.exitCode, 0) << a.output;
     for (const char* s : {"verdict: the best obstacle (D = ", "no obstacle:", "samples used:   10 of a budget of 10",

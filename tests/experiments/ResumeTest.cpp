@@ -60,7 +60,7 @@ TEST(Resume, AKilledRunResumesToTheSameNumbers) {
     const std::string yaml = (dir / "tiny.yaml").string();
     std::ofstream(yaml) << testing::kTinyExperimentYaml;
     const std::string exe = HOPPERLAB_EXE;
-    const std::vector<std::string> common = {exe, "run", yaml, "--quiet", "--jobs", "1", "--samples", "6"};
+    const std::vector<std::string> common = {exe, "run", yaml, "--jobs", "1", "--samples", "6"};
 
     auto with = [&](std::vector<std::string> v, const fs::path& out, bool resume) {
         v.push_back("--out");

@@ -107,7 +107,7 @@ TEST_F(FailedSamples, PlotOfAFileWithNoValidFlowrateDrawsAndSaysSo) {
 }
 
 TEST_F(FailedSamples, AnyThreadCountRunsCappedAtFourPerCore) {
-    const Outcome o = runHopperlab({"run", write(kHalfFail), "--out", out.string(), "--quiet", "--jobs", "65536"});
+    const Outcome o = runHopperlab({"run", write(kHalfFail), "--out", out.string(), "--jobs", "65536"});
     EXPECT_EQ(o.exitCode, 0) << o.err;
     EXPECT_NE(o.err.find("note: --jobs 65536: running "), std::string::npos) << o.err;
     EXPECT_NE(o.err.find(" per core on the "), std::string::npos) << o.err;

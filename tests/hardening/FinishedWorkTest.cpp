@@ -38,7 +38,7 @@ protected:
     }
     Outcome run(std::vector<std::string> extra = {}, const char* yaml = nullptr) {
         if (yaml) std::ofstream(file) << yaml;
-        std::vector<std::string> args = {"run", file, "--out", out.string(), "--quiet", "--jobs", "2"};
+        std::vector<std::string> args = {"run", file, "--out", out.string(), "--jobs", "2"};
         args.insert(args.end(), extra.begin(), extra.end());
         return runHopperlab(args);
     }

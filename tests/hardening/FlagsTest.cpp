@@ -85,6 +85,30 @@ TEST(Flags, AnUnknownCommandOrFlagGetsTheNearestKnownOne) {
     EXPECT_EQ(missing.err.find('\n'), missing.err.size() - 1) << missing.err;
 }
 
+// --help does not hide a typo in the command: it is named, with exit 2,
+// instead of the main help and exit 0.
+TEST(Flags, AnUnknownCommandIsAnErrorEvenWithHelp) {
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"study", "--help"},
+                                                 std::vector<std::string>{"--help", "study"},
+                                                 std::vector<std::string>{"study", "-h"}}) {
+        const Outcome o = runHopperlab(args);
+        EXPECT_EQ(o.exitCode, 2) << args[0];
+        EXPECT_EQ(o.err.rfind("error: unknown command 'study' (commands: run, ", 0), 0u) << o.err;
+        EXPECT_EQ(o.err.find('\n'), o.err.size() - 1) << o.err;
+        EXPECT_EQ(o.out, "");
+    }
+    const Outcome known = runHopperlab({"run", "--help"});
+    EXPECT_EQ(known.exitCode, 0) << known.err;
+    EXPECT_NE(known.out.find("Usage"), std::string::npos) << known.out;
+}
+
+TEST(Flags, EveryCommandThatWritesTakesDashO) {
+    for (const char* command : {"run", "check", "plot", "accuracy", "optimize", "factorial", "angles", "export", "movie"}) {
+        const Outcome help = runHopperlab({command, "--help"});
+        EXPECT_NE(help.out.find("-o,--out "), std::string::npos) << command << "\n" << help.out;
+    }
+}
+
 TEST(Flags, VersionNamesTheBuild) {
     const Outcome o = runHopperlab({"--version"});
     EXPECT_EQ(o.exitCode, 0) << o.err;

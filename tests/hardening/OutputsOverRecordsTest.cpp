@@ -136,7 +136,7 @@ TEST_F(OutputsOverRecords, AnotherExperimentsResultsOrJournalAreNeverTakenOver) 
     }
     EXPECT_EQ(folderContents(killed), journalled);
     // The run the journal belongs to resumes it.
-    const Outcome resumed = runHopperlab({"run", whole, "--out", killed.string(), "--quiet", "--resume"});
+    const Outcome resumed = runHopperlab({"run", whole, "--out", killed.string(), "--resume"});
     EXPECT_EQ(resumed.exitCode, 0) << resumed.err;
     EXPECT_NE(resumed.err.find("resuming: 4 sample(s) already finished"), std::string::npos) << resumed.err;
 }
