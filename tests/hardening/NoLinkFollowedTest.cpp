@@ -149,5 +149,26 @@ TEST_F(NoLinkFollowed, PlotExportFactorialAndAnglesRefuseALinkAtEveryNameTheyWri
     EXPECT_EQ(runHopperlab(angles).exitCode, 0);
 }
 
+// accuracy and optimize plan their files as every command does: a link at
+// any of them stops the command before its study or search starts.
+TEST_F(NoLinkFollowed, AccuracyAndOptimizeRefuseALinkAtEveryNameTheyWrite) {
+    const std::string accuracy = write("accuracy.yaml", finishedRunYaml("accuracy") +
+                                                            "accuracy: {dt_fractions: [0.1], sample_counts: [2], "
+                                                            "durations: [2.5]}\n");
+    for (const char* name : {"accuracy.md", "accuracy.csv", "error_vs_wall_time.png", "sampling_error.png"}) {
+        const Outcome o = withLinkAt(dir / "acc" / name, {"accuracy", accuracy, "-o", (dir / "acc").string()});
+        EXPECT_EQ(o.exitCode, 2) << name << "\n" << o.err;
+        EXPECT_NE(o.err.find("is a symbolic link"), std::string::npos) << name << "\n" << o.err;
+        fs::remove(dir / "acc" / name);
+    }
+    const std::string search = write("search.yaml", finishedRunYaml("search"));
+    for (const char* name : {"optimize.h5", "optimize.h5.journal", "optimize.md", "flowrate_vs_obstacle_diameter.png"}) {
+        const Outcome o = withLinkAt(dir / "opt" / name, {"optimize", search, "-o", (dir / "opt").string(), "--yes"});
+        EXPECT_EQ(o.exitCode, 2) << name << "\n" << o.err;
+        EXPECT_NE(o.err.find("is a symbolic link"), std::string::npos) << name << "\n" << o.err;
+        fs::remove(dir / "opt" / name);
+    }
+}
+
 }  // namespace
 }  // namespace hopperlab::testing
