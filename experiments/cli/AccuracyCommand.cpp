@@ -6,6 +6,7 @@
 #include "figures/AccuracyReport.h"
 #include "studies/Accuracy.h"
 #include "cli/Commands.h"
+#include "cli/ExperimentInput.h"
 #include "experiment/ExperimentLoader.h"
 #include "execution/OutputLock.h"
 #include "execution/OutputPlan.h"
@@ -19,7 +20,7 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
     Experiment e;
     std::string outDir;
     try {
-        e = loadExperiment(args.experimentFile);
+        e = loadExperimentArgument(args.experimentFile);
         applyOverrides(e, args.overrides);
         if (!e.accuracy)
             throw InputError(e.sourcePath, {}, "accuracy", "missing: this command needs an 'accuracy:' section");

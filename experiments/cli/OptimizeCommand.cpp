@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cli/Commands.h"
+#include "cli/ExperimentInput.h"
 #include "execution/DurableFile.h"
 #include "execution/MpiRunner.h"
 #include "execution/OutputPlan.h"
@@ -66,7 +67,7 @@ std::pair<double, double> parseRange(const std::string& text) {
 void prepareSearch(const OptimizeCommandArgs& args, OptimizeStudy& st, bool speak) {
     st.over = args.over;
     Experiment& e = st.experiment;
-    e = loadExperiment(args.experimentFile);
+    e = loadExperimentArgument(args.experimentFile);
     applyOverrides(e, {std::nullopt, args.duration});
     if (args.angle) {
         const std::string expected = checkValue(ValueRule::Angle, *args.angle);

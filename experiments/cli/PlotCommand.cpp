@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/Commands.h"
+#include "cli/ExperimentInput.h"
 #include "experiment/ExperimentLoader.h"
 #include "experiment/ResolvedYaml.h"
 #include "figures/Figures.h"
@@ -41,7 +42,7 @@ int plotCommand(const PlotCommandArgs& args) {
     try {
         results = readResults(args.resultsFile);
         if (!args.plotsFrom.empty()) {
-            const Experiment other = loadExperiment(args.plotsFrom);
+            const Experiment other = loadExperimentArgument(args.plotsFrom);
             if (withoutOutputs(other) != withoutOutputs(results.experiment))
                 throw std::invalid_argument(args.plotsFrom + ": describes another run than " + args.resultsFile +
                                             " (its scene, run settings, sweep or name differ; only outputs may)");

@@ -105,12 +105,13 @@ int main(int argc, char** argv) {
     plotCmd->add_option("--out,-o", plot.outDir, "Output folder (default: the results file's folder)");
     plotCmd->add_option("--plots-from", plot.plotsFrom,
                         "An experiment file of the same run whose outputs.plots to draw instead of the stored ones "
-                        "(e.g. with reference flowrates added after the run)");
+                        "(e.g. with reference flowrates added after the run; '-': standard input)");
 
     AccuracyCommandArgs accuracy;
     auto* accuracyCmd = app.add_subcommand(
         "accuracy", "Flowrate and collision error against dt, integrator and cost (the file's accuracy: section)");
-    accuracyCmd->add_option("file", accuracy.experimentFile, "Experiment YAML file with an accuracy: section")
+    accuracyCmd->add_option("file", accuracy.experimentFile,
+                            "Experiment YAML file with an accuracy: section ('-': standard input)")
         ->required();
     accuracyCmd->add_option("--out,-o", accuracy.outDir, "Output folder (default: out/<experiment name>)");
     accuracyCmd->add_option("--jobs,-j", accuracy.jobs, "Threads (default: all cores)")->check(jobsRange);
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
     auto* optimizeCmd = app.add_subcommand(
         "optimize", "Search the obstacle diameter or height for the highest flowrate within a budget of samples, "
                     "and compare the best with no obstacle");
-    optimizeCmd->add_option("file", optimize.experimentFile, "Experiment YAML file (its scene; an obstacle sweep is ignored)")
+    optimizeCmd->add_option("file", optimize.experimentFile,
+                            "Experiment YAML file (its scene; an obstacle sweep is ignored; '-': standard input)")
         ->required();
     optimizeCmd->add_option("--over", optimize.over, "The parameter searched (default: diameter)")
         ->check(CLI::IsMember({"diameter", "height"}));

@@ -167,8 +167,10 @@ TEST(CommandLineInstall, RunAndCheckReadTheExperimentFromStandardInput) {
     // The default folder is out/<name>, as for a file.
     EXPECT_TRUE(fs::is_regular_file(dir.path() / "out/tiny-piped/results.h5"));
 
+    // accuracy and optimize take their experiment the same way: its errors
+    // name <stdin> too.
     write(yaml, "name: broken\nrun: {duration: -1}\n");
-    for (const char* command : {"check -", "run -", "run - --quiet"}) {
+    for (const char* command : {"check -", "run -", "run - --quiet", "accuracy -", "optimize -"}) {
         const Outcome bad = runWithInput(HOPPERLAB_EXE, command, yaml, dir.path());
         EXPECT_EQ(bad.exitCode, 2) << command;
         EXPECT_EQ(bad.err.rfind("error: <stdin>:2:", 0), 0u) << command << "\n" << bad.err;
