@@ -20,6 +20,10 @@ Outcome runHopperlab(const std::vector<std::string>& args, const Launch& launch)
     if (pipe(outPipe) != 0 || pipe(errPipe) != 0) return {};
     const pid_t pid = fork();
     if (pid == 0) {
+        // The user first, so that the working folder is entered as that user.
+        if (launch.unprivileged && geteuid() == 0 && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 ||
+                                                      setuid(65534) != 0))
+            _exit(126);
         if (!launch.workingDir.empty() && chdir(launch.workingDir.c_str()) != 0) _exit(127);
         for (const auto& [name, value] : launch.env) setenv(name.c_str(), value.c_str(), 1);
         if (launch.fileSizeLimit >= 0) {
@@ -28,9 +32,6 @@ Outcome runHopperlab(const std::vector<std::string>& args, const Launch& launch)
             const rlimit limit{rlim_t(launch.fileSizeLimit), rlim_t(launch.fileSizeLimit)};
             setrlimit(RLIMIT_FSIZE, &limit);
         }
-        if (launch.unprivileged && geteuid() == 0 && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 ||
-                                                      setuid(65534) != 0))
-            _exit(126);
         const int devNull = open("/dev/null", O_RDONLY);
         dup2(devNull, STDIN_FILENO);
         dup2(outPipe[1], STDOUT_FILENO);
@@ -86,6 +87,13 @@ std::string readFile(const std::string& path) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+bool unprivilegedCanRun(const std::string& folder) {
+    Launch asUser;
+    asUser.unprivileged = true;
+    asUser.workingDir = folder;
+    return runHopperlab({"--version"}, asUser).exitCode == 0;
 }
 
 }  // namespace hopperlab::testing

@@ -24,6 +24,11 @@ struct Outcome {
 
 Outcome runHopperlab(const std::vector<std::string>& args, const Launch& launch = {});
 
+// Whether user nobody (Launch::unprivileged) can start the binary and read
+// `folder`: not where a folder above either is closed to other users (a
+// clone under /root); the tests that need it skip then, saying why.
+bool unprivilegedCanRun(const std::string& folder);
+
 // The whole file, or "" when missing.
 std::string readFile(const std::string& path);
 

@@ -181,6 +181,9 @@ TEST_F(MovieOutputs, NoFileIsCreatedThroughALink) {
 // A read-only run folder: the film goes elsewhere, and nothing in the run
 // folder changes, not its lock file, not its listing.
 TEST_F(MovieOutputs, AReadOnlyRunFolderIsReadAndLeftAsItWas) {
+    if (!unprivilegedCanRun(dir.string()))
+        GTEST_SKIP() << "user nobody cannot start " HOPPERLAB_EXE " in " << dir.string()
+                     << " (a folder above one of them is closed to other users)";
     fakeFfmpeg("exit 0");
     ASSERT_TRUE(fs::exists(run / ".hopperlab.lock"));
     ASSERT_EQ(std::system(("chmod -R a-w '" + run.string() + "'").c_str()), 0);
@@ -197,6 +200,9 @@ TEST_F(MovieOutputs, AReadOnlyRunFolderIsReadAndLeftAsItWas) {
 }
 
 TEST_F(MovieOutputs, WithoutOutTheRunFolderMustBeWritable) {
+    if (!unprivilegedCanRun(dir.string()))
+        GTEST_SKIP() << "user nobody cannot start " HOPPERLAB_EXE " in " << dir.string()
+                     << " (a folder above one of them is closed to other users)";
     ASSERT_EQ(std::system(("chmod -R a-w '" + run.string() + "'").c_str()), 0);
     const Outcome o = movie({"--format", "apng"}, "", true);
     EXPECT_EQ(o.exitCode, 2) << o.err;

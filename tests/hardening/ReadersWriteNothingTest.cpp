@@ -89,6 +89,9 @@ TEST_F(ReadersWriteNothing, ExportFactorialAndAnglesLeaveTheirInputsByteIdentica
 }
 
 TEST_F(ReadersWriteNothing, AReadOnlyRunFolderIsReadByEveryCommandThatWritesElsewhere) {
+    if (!unprivilegedCanRun(dir.string()))
+        GTEST_SKIP() << "user nobody cannot start " HOPPERLAB_EXE " in " << dir.string()
+                     << " (a folder above one of them is closed to other users)";
     makeReadOnly(run);
     const auto before = folderContents(run);
     Launch asUser;

@@ -22,13 +22,18 @@ protected:
     void SetUp() override {
         file = (dir / "run.yaml").string();
         std::ofstream(file) << finishedRunYaml("run");
+        // Readable by the unprivileged user of the read-only test, whatever the umask.
         ::chmod(dir.path().c_str(), 0755);
+        ::chmod(file.c_str(), 0644);
     }
     ScratchFolder dir{"true-messages"};
     std::string file;
 };
 
 TEST_F(TrueMessages, CheckSaysARunIntoAReadOnlyFolderWillNotStart) {
+    if (!unprivilegedCanRun(dir.string()))
+        GTEST_SKIP() << "user nobody cannot start " HOPPERLAB_EXE " in " << dir.string()
+                     << " (a folder above one of them is closed to other users)";
     const fs::path out = dir / "readonly";
     fs::create_directories(out);
     ::chmod(out.c_str(), 0555);
