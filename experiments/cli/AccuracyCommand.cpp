@@ -31,14 +31,11 @@ int accuracyCommand(const AccuracyCommandArgs& args) {
     }
     std::unique_ptr<OutputLock> lock;  // held to the end
     try {
-        // Every file it writes, checked before the folder is made or locked
-        // and again under the lock.
+        // Every file it writes, checked before and under the lock.
         OutputPlan plan("--out");
         plan.input(args.experimentFile);
         for (const std::string& name : accuracyReportFiles()) plan.file((fs::path(outDir) / name).string());
-        plan.check();
-        lock = prepareOutputFolder(outDir, "accuracy");
-        plan.check();
+        lock = prepareOutputFolder(outDir, "accuracy", plan);
     } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;

@@ -48,9 +48,7 @@ int anglesCommand(const AnglesCommandArgs& args) {
         }
         if (!args.referencesFile.empty()) plan.input(args.referencesFile);
         for (const std::string& name : angleReportFiles(parts)) plan.file((fs::path(args.outDir) / name).string());
-        plan.check();
-        lock = prepareOutputFolder(args.outDir, "angles");
-        plan.check();  // again under the lock, for what changed meanwhile
+        lock = prepareOutputFolder(args.outDir, "angles", plan);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;

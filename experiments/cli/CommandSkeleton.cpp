@@ -62,6 +62,14 @@ std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const st
     return lock;
 }
 
+std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const std::string& command,
+                                                const OutputPlan& plan) {
+    plan.check();
+    std::unique_ptr<OutputLock> lock = prepareOutputFolder(dir, command);
+    plan.check();
+    return lock;
+}
+
 std::unique_ptr<SampleJournal> openSampleJournal(const std::string& path, const std::string& header, bool resume,
                                                  bool fresh) {
     if (!resume && !fresh)

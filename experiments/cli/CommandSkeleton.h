@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "execution/OutputLock.h"
+#include "execution/OutputPlan.h"
 #include "execution/SampleJournal.h"
 #include "experiment/Experiment.h"
 
@@ -62,6 +63,12 @@ std::optional<int> checkBudget(const Experiment& work, int jobs, int threads, co
 // lock is dropped) and write-tested before anything else is written there.
 // Throws InputError naming --out, or OutputInUse when another command holds it.
 std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const std::string& command);
+// The same, for a command that has planned every file it will write
+// (OutputPlan.h): the plan is checked before the folder is made or locked,
+// so a refusal leaves no trace, and again under the lock, for what another
+// command changed meanwhile. Throws the plan's InputError.
+std::unique_ptr<OutputLock> prepareOutputFolder(const std::string& dir, const std::string& command,
+                                                const OutputPlan& plan);
 
 // The journal at `path` (SampleJournal.h) for work described by `header`:
 // with `resume` its samples are kept, with `fresh` discarded; without

@@ -61,9 +61,7 @@ int factorialCommand(const FactorialCommandArgs& args) {
         plan.folder((out / "confirm").string());
         for (const GainCell& c : report.cells)
             if (!c.confirmed && !c.recorded) plan.file((out / "confirm" / (c.slug + ".yaml")).string());
-        plan.check();
-        lock = prepareOutputFolder(args.outDir, "factorial");
-        plan.check();  // again under the lock, for what changed meanwhile
+        lock = prepareOutputFolder(args.outDir, "factorial", plan);
         createFolder((out / "confirm").string());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

@@ -232,9 +232,9 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
     const std::string h5 = (fs::path(outDir) / "optimize.h5").string();
     const std::string md = (fs::path(outDir) / "optimize.md").string();
     try {
-        // Every file it writes, checked before the folder is made or locked
-        // and again under the lock: no link, folder or device where a file
-        // belongs, no input, and no record of another run or search.
+        // Every file it writes, checked before and under the lock: no link,
+        // folder or device where a file belongs, no input, and no record of
+        // another run or search.
         OutputPlan plan("--out");
         plan.input(args.experimentFile);
         const std::string parameter = st.parameter->path;
@@ -248,9 +248,7 @@ static int optimizeOnThisRank(const OptimizeCommandArgs& args, mpi::Session* ses
         });
         plan.file(md);
         plan.file((fs::path(outDir) / optimizePlotName(st)).string());
-        plan.check();
-        lock = prepareOutputFolder(outDir, "optimize");
-        plan.check();
+        lock = prepareOutputFolder(outDir, "optimize", plan);
     } catch (const std::exception& err) {
         std::fprintf(stderr, "error: %s\n", err.what());
         return kExitBadInput;

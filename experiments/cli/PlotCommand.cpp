@@ -69,9 +69,7 @@ int plotCommand(const PlotCommandArgs& args) {
         for (const PlotOutputs& p : results.experiment.outputs.plots)
             for (const std::string& name : plotFiles(p)) plan.file((fs::path(dir) / name).string());
         plan.file((fs::path(dir) / "report.md").string());
-        plan.check();
-        writing = prepareOutputFolder(dir, "plot");
-        plan.check();  // again under the lock, for what changed meanwhile
+        writing = prepareOutputFolder(dir, "plot", plan);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return kExitBadInput;

@@ -181,12 +181,7 @@ static int runOnThisRank(const RunCommandArgs& args, mpi::Session* session) {
     if (const std::optional<int> code = checkBudget(experiment, jobs, threads, outDir, gate)) return stop(*code);
     std::unique_ptr<OutputLock> lock;
     try {
-        // Checked before the folder is made or locked, so a refusal leaves
-        // no trace, and again under the lock, for what changed meanwhile.
-        const OutputPlan plan = runOutputPlan(args.experimentFile, outDir, experiment);
-        plan.check();
-        lock = prepareOutputFolder(outDir, "run");
-        plan.check();
+        lock = prepareOutputFolder(outDir, "run", runOutputPlan(args.experimentFile, outDir, experiment));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return stop(kExitBadInput);
