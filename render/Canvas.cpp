@@ -187,7 +187,7 @@ void Canvas::text(std::string_view text, int pixelSize, Point anchor, HAlign hAl
             atlas_.reset();
             slot = atlas_.place(glyph);
         }
-        const double u0 = startU + placed.penX + glyph.left, v0 = baselineV - glyph.top;
+        const double u0 = startU + placed.penX + glyph.left, v0 = baselineV + placed.drop - glyph.top;
         const double u1 = u0 + glyph.width, v1 = v0 + glyph.height;
         const auto corner = [&](double u, double v, float s, float t) {
             const Point p = toCanvas(u, v);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "RenderError.h"
+#include "Subscripts.h"
 #include "Utf8.h"
 
 namespace hopperlab::render {
@@ -63,29 +64,44 @@ const Glyph& Font::glyph(std::uint32_t codePoint, int pixelSize) {
     return cache_.emplace(key, std::move(glyph)).first->second;
 }
 
+int subscriptSize(int pixelSize) { return std::max(4, static_cast<int>(std::lround(0.7 * pixelSize))); }
+
+int subscriptDrop(int pixelSize) { return static_cast<int>(std::lround(0.25 * pixelSize)); }
+
 TextRun Font::layout(std::string_view utf8, int pixelSize) {
     TextRun run;
-    const std::vector<std::uint32_t> codePoints = decodeUtf8(utf8);
     const bool kerning = FT_HAS_KERNING(face_);
+    const int smallSize = subscriptSize(pixelSize), drop = subscriptDrop(pixelSize);
+    selectSize(pixelSize);
+    run.fontDescender = -wholePixels(face_->size->metrics.descender);
+    run.descender = run.fontDescender;
     int pen = 0;
-    FT_UInt previous = 0;
-    for (std::uint32_t codePoint : codePoints) {
-        const Glyph& placed = glyph(codePoint, pixelSize);
-        selectSize(pixelSize);
-        const FT_UInt index = FT_Get_Char_Index(face_, codePoint);
-        if (kerning && previous != 0 && index != 0) {
-            FT_Vector delta{};
-            FT_Get_Kerning(face_, previous, index, FT_KERNING_DEFAULT, &delta);
-            pen += wholePixels(delta.x);
+    for (const TextSpan& span : splitSubscripts(decodeUtf8(utf8))) {
+        const int size = span.subscript ? smallSize : pixelSize;
+        const int spanDrop = span.subscript ? drop : 0;
+        // Kerning pairs belong to one size: none across a change of size.
+        FT_UInt previous = 0;
+        for (std::uint32_t codePoint : span.codePoints) {
+            const Glyph& placed = glyph(codePoint, size);
+            selectSize(size);
+            const FT_UInt index = FT_Get_Char_Index(face_, codePoint);
+            if (kerning && previous != 0 && index != 0) {
+                FT_Vector delta{};
+                FT_Get_Kerning(face_, previous, index, FT_KERNING_DEFAULT, &delta);
+                pen += wholePixels(delta.x);
+            }
+            run.glyphs.push_back({&placed, pen, spanDrop});
+            pen += placed.advance;
+            previous = index;
         }
-        run.glyphs.push_back({&placed, pen});
-        pen += placed.advance;
-        previous = index;
+        if (span.subscript && !span.codePoints.empty()) {
+            selectSize(smallSize);
+            run.descender = std::max(run.descender, drop - wholePixels(face_->size->metrics.descender));
+        }
     }
     run.width = pen;
     selectSize(pixelSize);
     run.ascender = wholePixels(face_->size->metrics.ascender);
-    run.descender = -wholePixels(face_->size->metrics.descender);
     run.capHeight = glyph('H', pixelSize).top;
     return run;
 }

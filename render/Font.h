@@ -26,16 +26,27 @@ struct Glyph {
 struct PlacedGlyph {
     const Glyph* glyph;
     int penX;                    // from the start of the run, whole pixels
+    int drop = 0;                // pixels the glyph's baseline lies below the run's (subscripts)
 };
 
-// A line of text laid out at one size, ready to draw.
+// A line of text laid out, ready to draw: base text at the size asked for,
+// subscripts (Subscripts.h) smaller and lowered.
 struct TextRun {
     std::vector<PlacedGlyph> glyphs;
-    int width = 0;               // advance of the whole run
+    int width = 0;               // advance of the whole run, subscripts included
     int ascender = 0;            // of the font at this size, pixels above the baseline
-    int descender = 0;           // pixels below the baseline (positive)
+    int descender = 0;           // pixels below the baseline (positive), down to the lowest subscript's descender
+    int fontDescender = 0;       // the font's own descender at this size
     int capHeight = 0;           // height of "H", for centring labels on a point
+    // How far subscripts reach below the font's descender: what a line of
+    // this text needs beyond the font's line height.
+    int extraDescent() const { return descender - fontDescender; }
 };
+
+// A subscript's size and how far its baseline is lowered, for base text of
+// pixelSize: about 70 % of the size, a quarter of the em down.
+int subscriptSize(int pixelSize);
+int subscriptDrop(int pixelSize);
 
 class Font {
 public:
@@ -44,8 +55,9 @@ public:
     Font(const Font&) = delete;
     Font& operator=(const Font&) = delete;
 
-    // Lays out UTF-8 text (kerning applied); glyph pointers stay valid for
-    // the life of the Font.
+    // Lays out UTF-8 text, its subscripts marked as RenderApi.h describes
+    // (kerning applied within each stretch of one size); glyph pointers stay
+    // valid for the life of the Font.
     TextRun layout(std::string_view utf8, int pixelSize);
 
     // Line spacing at this size, pixels.

@@ -66,7 +66,8 @@ bool text(const TextSpec& spec, Image* image, std::string* error) {
         double baseline = margin;
         for (const std::string& line : spec.lines) {
             canvas.text(line, spec.pixelSize, {margin, baseline}, HAlign::Left, VAlign::Top, kInk);
-            baseline += canvas.lineHeight(spec.pixelSize);
+            // A line whose subscripts reach below the font's descender pushes the next one down.
+            baseline += canvas.lineHeight(spec.pixelSize) + canvas.measure(line, spec.pixelSize).extraDescent();
         }
         *image = canvas.finish();
     });

@@ -12,7 +12,17 @@ PlotLegend::PlotLegend(Canvas& canvas, std::vector<LegendEntry> entries, int fon
       rowHeight_(std::round(1.35 * fontSize)), swatchWidth_(std::round(2.4 * fontSize)),
       gap_(std::round(0.5 * fontSize)) {
     if (entries_.empty()) return;
-    for (const LegendEntry& entry : entries_) labelWidths_.push_back(canvas.measure(entry.label, fontSize_).width);
+    // Labels are centred on their row by the capital height; a subscript
+    // reaching below the font's descender would run into the next row or
+    // the frame, so every row grows by twice that reach (keeping labels on
+    // the row's middle).
+    int extraDescent = 0;
+    for (const LegendEntry& entry : entries_) {
+        const TextRun run = canvas.measure(entry.label, fontSize_);
+        labelWidths_.push_back(run.width);
+        extraDescent = std::max(extraDescent, run.extraDescent());
+    }
+    rowHeight_ += 2 * extraDescent;
     setRows(entries_.size());
 }
 
@@ -138,6 +148,12 @@ void PlotLegend::draw(Canvas& canvas, Point topLeft) const {
         case SwatchKind::Dashes:
             canvas.dashedPolyline({from, to}, stroke_.lineWidth, entry.color, entry.dashPattern);
             break;
+        case SwatchKind::DashesOverBand: {
+            const double half = std::round(0.3 * fontSize_);
+            canvas.fillRect({x0, rowMiddle - half, x1, rowMiddle + half}, withAlpha(entry.color, kReferenceBandAlpha));
+            canvas.dashedPolyline({from, to}, stroke_.lineWidth, entry.color, entry.dashPattern);
+            break;
+        }
         }
         canvas.text(entry.label, fontSize_, {x1 + gap_, rowMiddle}, HAlign::Left, VAlign::Middle, kInk);
     }

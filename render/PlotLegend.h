@@ -8,8 +8,13 @@ namespace hopperlab::render {
 
 // How an entry's sample (the swatch left of its label) is drawn. Reference
 // and marker lines both get a horizontal swatch with their dash pattern:
-// dashes for a reference level, dash-dots for a vertical marker.
-enum class SwatchKind { Line, MarkerOnLine, Marker, Dots, Dashes };
+// dashes for a reference level, dash-dots for a vertical marker. A
+// reference level with a band gets its dashes over a patch of the band.
+enum class SwatchKind { Line, MarkerOnLine, Marker, Dots, Dashes, DashesOverBand };
+
+// How opaque a reference line's band is, in the plot and in its swatch:
+// light enough that the data drawn over it keep their colours.
+inline constexpr double kReferenceBandAlpha = 0.18;
 
 struct LegendEntry {
     SwatchKind swatch = SwatchKind::Line;

@@ -104,13 +104,18 @@ void validate(const PlotSpec& spec) {
     checkLogLimit(spec.xLog, spec.xMax, "xMax");
     checkLogLimit(spec.yLog, spec.yMin, "yMin");
     checkLogLimit(spec.yLog, spec.yMax, "yMax");
-    for (size_t i = 0; i < spec.xTicks.size(); ++i) {
-        const double v = spec.xTicks[i].value;
-        if (!onAxis(v, spec.xLog) || (i > 0 && !(v > spec.xTicks[i - 1].value))) {
-            throw RenderError("plot: x tick " + std::to_string(i) + " ('" + spec.xTicks[i].label +
-                              "') must be finite, " + (spec.xLog ? "positive, " : "") + "and above the tick before it");
+    const auto checkTicks = [](const std::vector<AxisTick>& ticks, bool log, const char* axis) {
+        for (size_t i = 0; i < ticks.size(); ++i) {
+            const double v = ticks[i].value;
+            if (!onAxis(v, log) || (i > 0 && !(v > ticks[i - 1].value))) {
+                throw RenderError(std::string("plot: ") + axis + " tick " + std::to_string(i) + " ('" +
+                                  ticks[i].label + "') must be finite, " + (log ? "positive, " : "") +
+                                  "and above the tick before it");
+            }
         }
-    }
+    };
+    checkTicks(spec.xTicks, spec.xLog, "x");
+    checkTicks(spec.yTicks, spec.yLog, "y");
 }
 
 // Explicit indices are honoured; the others take the first curve colours
@@ -197,6 +202,17 @@ bool labelsKeepApart(const AxisTicks& ticks, double length, double gap, Fraction
     return true;
 }
 
+// Ticks given by hand, those inside [lo, hi], drawn where given.
+AxisTicks handTicks(const std::vector<AxisTick>& given, double lo, double hi) {
+    AxisTicks ticks;
+    for (const AxisTick& tick : given) {
+        if (tick.value < lo || tick.value > hi) continue;
+        ticks.values.push_back(tick.value);
+        ticks.labels.push_back(tick.label);
+    }
+    return ticks;
+}
+
 // Lays out the axes inside the image, leaving `reserveRight` pixels for an
 // outside legend. Tick labels decide the left margin, and the x tick count
 // drops until its labels no longer touch.
@@ -207,11 +223,26 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
     std::tie(axes.y0, axes.y1) = yLimits;
     axes.xLog = spec.xLog;
     axes.yLog = spec.yLog;
-    const double top = t.margin + (spec.title.empty() ? 0.0 : canvas.lineHeight(t.title) + t.pad);
-    const double bottom = spec.height - t.margin - (spec.xLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) -
-                          canvas.lineHeight(t.tick) - t.pad - t.frame;
+    // Each text band is a line high, plus however far subscripts in it reach
+    // below the font's descender.
+    const auto extraDescent = [&](const std::string& text, int size) {
+        return static_cast<double>(canvas.measure(text, size).extraDescent());
+    };
+    double xTickDescent = 0.0;
+    for (const AxisTick& tick : spec.xTicks) {
+        if (tick.value >= axes.x0 && tick.value <= axes.x1)
+            xTickDescent = std::max(xTickDescent, extraDescent(tick.label, t.tick));
+    }
+    const double top =
+        t.margin + (spec.title.empty() ? 0.0 : canvas.lineHeight(t.title) + extraDescent(spec.title, t.title) + t.pad);
+    const double bottom =
+        spec.height - t.margin -
+        (spec.xLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + extraDescent(spec.xLabel, t.label) + 0.5 * t.pad) -
+        canvas.lineHeight(t.tick) - xTickDescent - t.pad - t.frame;
     const int maxYTicks = std::max(3, static_cast<int>((bottom - top) / (2.8 * t.tick)));
-    if (spec.yLog) {
+    if (!spec.yTicks.empty()) {
+        axes.yTicks = handTicks(spec.yTicks, axes.y0, axes.y1);
+    } else if (spec.yLog) {
         // Log ticks at 1, 2, 5 x 10^k are unevenly spaced: keep a line and a half between labels.
         for (int maxTicks = maxYTicks;; --maxTicks) {
             axes.yTicks = logTicks(axes.y0, axes.y1, maxTicks);
@@ -229,8 +260,11 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
     for (const std::string& label : axes.yTicks.labels) {
         yLabelWidth = std::max<double>(yLabelWidth, canvas.measure(label, t.tick).width);
     }
-    const double left = t.margin + (spec.yLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + 0.5 * t.pad) +
-                        yLabelWidth + t.pad + t.frame;
+    // The y label, turned, reaches right by its line height and subscripts.
+    const double left =
+        t.margin +
+        (spec.yLabel.empty() ? 0.0 : canvas.lineHeight(t.label) + extraDescent(spec.yLabel, t.label) + 0.5 * t.pad) +
+        yLabelWidth + t.pad + t.frame;
     double right = spec.width - t.margin - reserveRight - 0.5 * t.tick;
     for (int pass = 0; pass < 2; ++pass) {
         const double plotWidth = right - left;
@@ -238,12 +272,7 @@ Axes layoutAxes(Canvas& canvas, const PlotSpec& spec, const Typography& t, std::
         // Ticks given by hand are drawn where given; otherwise the tick
         // count drops until the labels keep apart.
         if (!spec.xTicks.empty()) {
-            axes.xTicks = {};
-            for (const AxisTick& tick : spec.xTicks) {
-                if (tick.value < axes.x0 || tick.value > axes.x1) continue;
-                axes.xTicks.values.push_back(tick.value);
-                axes.xTicks.labels.push_back(tick.label);
-            }
+            axes.xTicks = handTicks(spec.xTicks, axes.x0, axes.x1);
         } else {
             for (;; --maxXTicks) {
                 if (spec.xLog) {
@@ -342,6 +371,13 @@ std::vector<Point> occupiedPixels(const PlotSpec& spec, const Axes& axes) {
     return points;
 }
 
+Rgba referenceColor(const ReferenceLine& line) {
+    return line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey;
+}
+
+// A band needs a positive, finite half-width; anything else draws none.
+bool hasBand(const ReferenceLine& line) { return std::isfinite(line.halfWidth) && line.halfWidth > 0.0; }
+
 std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<ResolvedSeries>& styles,
                                        const Typography& t) {
     std::vector<LegendEntry> entries;
@@ -366,9 +402,8 @@ std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<R
     }
     for (const ReferenceLine& line : spec.referenceLines) {
         if (line.label.empty() || !(spec.yLog ? line.y > 0.0 : true)) continue;
-        entries.push_back({SwatchKind::Dashes, line.label,
-                           line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey, MarkerShape::Circle,
-                           false, t.referenceDash(line.dashIndex)});
+        entries.push_back({hasBand(line) ? SwatchKind::DashesOverBand : SwatchKind::Dashes, line.label,
+                           referenceColor(line), MarkerShape::Circle, false, t.referenceDash(line.dashIndex)});
     }
     for (const VerticalMarker& marker : spec.verticalMarkers) {
         if (marker.label.empty() || !(spec.xLog ? marker.x > 0.0 : true)) continue;
@@ -382,9 +417,22 @@ std::vector<LegendEntry> legendEntries(const PlotSpec& spec, const std::vector<R
 void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSeries>& styles, const Axes& axes,
               const Typography& t) {
     const PlotStroke& st = t.stroke;
+    // Bands behind everything, across the whole axes; on a log axis a lower
+    // edge at or below zero runs out through the bottom.
+    for (const ReferenceLine& line : spec.referenceLines) {
+        if (!hasBand(line) || !onAxis(line.y, axes.yLog)) continue;
+        const double upper = std::round(axes.map(axes.x0, line.y + line.halfWidth).y);
+        const double lower = onAxis(line.y - line.halfWidth, axes.yLog)
+                                 ? std::round(axes.map(axes.x0, line.y - line.halfWidth).y)
+                                 : axes.area.bottom;
+        const double top = std::max(upper, axes.area.top), bottom = std::min(lower, axes.area.bottom);
+        if (top < bottom)
+            canvas.fillRect({axes.area.left, top, axes.area.right, bottom},
+                            withAlpha(referenceColor(line), kReferenceBandAlpha));
+    }
     for (const ReferenceLine& line : spec.referenceLines) {
         if (!onAxis(line.y, axes.yLog)) continue;
-        const Rgba color = line.colorIndex >= 0 ? paletteColor(line.colorIndex) : kDarkGrey;
+        const Rgba color = referenceColor(line);
         canvas.dashedPolyline({axes.map(axes.x0, line.y), axes.map(axes.x1, line.y)}, st.lineWidth, color,
                               t.referenceDash(line.dashIndex));
     }
@@ -411,7 +459,18 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
             else canvas.polyline(run, st.lineWidth, r.color);
         }
     }
-    const double capHalf = 0.7 * st.markerRadius;
+    for (const ResolvedSeries& r : styles) {
+        const Series& s = *r.series;
+        if (s.kind != SeriesKind::MarkersWithLine && s.kind != SeriesKind::Markers) continue;
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!drawable(s, i, axes)) continue;
+            canvas.marker(r.marker, axes.map(s.x[i], s.y[i]), st.markerRadius, s.fill == MarkerFill::Open,
+                          st.markerStroke, r.color);
+        }
+    }
+    // Error bars over the markers, caps wider than a marker: an error
+    // smaller than the marker still shows as a cap sticking out each side.
+    const double capHalf = st.markerRadius + 2.0;
     const double errorWidth = std::max(1.2, 0.75 * st.lineWidth);
     for (const ResolvedSeries& r : styles) {
         const Series& s = *r.series;
@@ -423,15 +482,6 @@ void drawData(Canvas& canvas, const PlotSpec& spec, const std::vector<ResolvedSe
             canvas.line(low, high, errorWidth, r.color, Cap::Butt);
             if (!lowClipped) canvas.line({low.x - capHalf, low.y}, {low.x + capHalf, low.y}, errorWidth, r.color, Cap::Butt);
             canvas.line({high.x - capHalf, high.y}, {high.x + capHalf, high.y}, errorWidth, r.color, Cap::Butt);
-        }
-    }
-    for (const ResolvedSeries& r : styles) {
-        const Series& s = *r.series;
-        if (s.kind != SeriesKind::MarkersWithLine && s.kind != SeriesKind::Markers) continue;
-        for (size_t i = 0; i < s.x.size(); ++i) {
-            if (!drawable(s, i, axes)) continue;
-            canvas.marker(r.marker, axes.map(s.x[i], s.y[i]), st.markerRadius, s.fill == MarkerFill::Open,
-                          st.markerStroke, r.color);
         }
     }
 }
@@ -495,7 +545,14 @@ Image renderPlot(Renderer& renderer, const PlotSpec& spec) {
             includeY(s.y[i] + e);
         }
     }
-    for (const ReferenceLine& line : spec.referenceLines) includeY(line.y);
+    for (const ReferenceLine& line : spec.referenceLines) {
+        if (!onAxis(line.y, spec.yLog)) continue;
+        includeY(line.y);
+        if (hasBand(line)) {
+            includeY(line.y - line.halfWidth);
+            includeY(line.y + line.halfWidth);
+        }
+    }
     for (const VerticalMarker& marker : spec.verticalMarkers) includeX(marker.x);
     const auto xLimits = spec.xLog ? logAxisLimits(xRange, spec.xMin, spec.xMax) : axisLimits(xRange, spec.xMin, spec.xMax);
     const auto yLimits = spec.yLog ? logAxisLimits(yRange, spec.yMin, spec.yMax) : axisLimits(yRange, spec.yMin, spec.yMax);

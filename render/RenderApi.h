@@ -23,7 +23,7 @@ namespace hopperlab::render {
 
 // Bumped whenever a struct below or the Api table changes layout; the loader
 // refuses a module built against another version.
-inline constexpr std::uint32_t kRenderApiVersion = 4;
+inline constexpr std::uint32_t kRenderApiVersion = 5;
 
 // Scenes are in SI units (metres, m/s, seconds) with y pointing up.
 
@@ -135,6 +135,10 @@ struct ReferenceLine {
     std::string label;
     int colorIndex = -1;        // -1: dark grey
     int dashIndex = 0;
+    // > 0: a translucent band y ± halfWidth in the line's colour behind the
+    // data (e.g. the no-obstacle flowrate's standard error); the legend
+    // entry shows the dash over a patch of the band.
+    double halfWidth = 0.0;
 };
 
 // A vertical dash-dotted line, e.g. a fitted breakpoint (critical density).
@@ -153,6 +157,17 @@ struct AxisTick {
 // Axis limits default to the data (error bars and reference lines included)
 // plus a small margin; ticks sit at round numbers (1, 2, 2.5, 5 x 10^k).
 // Text is UTF-8 and may use Greek letters, superscripts, ± etc.
+// Error bars are drawn over the markers, and their caps are wider than a
+// marker, so an error smaller than the marker still shows as two caps.
+//
+// Subscripts (every text: titles, axis labels, ticks, legend): "_{...}"
+// sets what the braces hold as a subscript ("ρ_{c}", "Q_{open}"); so does
+// "_" followed by one letter or digit when a letter stands before the "_"
+// and no letter, digit or "_" after that character ("G_D", "r_w = 0.16 m",
+// "μ_w"), as TeX reads a one-character subscript. Any other "_" is printed
+// as it stands, so identifiers such as "mu0.3_theta26" or "thin_wall" read
+// as written; so does "a_b_c": a word that follows a "_" takes no
+// one-character subscript.
 //
 // xLog / yLog make an axis logarithmic (base 10):
 //  - a point whose value on that axis is not finite or not positive is
@@ -183,6 +198,10 @@ struct PlotSpec {
     // the limits; ascending, finite), instead of at round numbers: for an
     // axis of categories, e.g. a factor's low and high level.
     std::vector<AxisTick> xTicks;
+    // The same for the y axis: named categories up the axis (e.g. a
+    // factorial's effects, one per row, the effect along x). The left margin
+    // grows to hold the longest label.
+    std::vector<AxisTick> yTicks;
     bool xLog = false;          // logarithmic x axis (see above)
     bool yLog = false;          // logarithmic y axis
 };

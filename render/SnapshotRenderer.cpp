@@ -174,7 +174,12 @@ Image renderScenes(Renderer& renderer, const std::vector<SnapshotFrame>& frames,
     const double margin = std::round(0.025 * std::min(style.width, style.height));
     const bool anyCaption = std::any_of(frames.begin(), frames.end(), [](const auto& f) { return !f.caption.empty(); });
     const bool sameTime = std::all_of(frames.begin(), frames.end(), [&](const auto& f) { return f.time == frames[0].time; });
-    const double captionBand = anyCaption ? canvas.lineHeight(captionSize) + 0.4 * fontSize : 0.0;
+    // Captions sit on their descender line, so a subscript lifts its caption:
+    // the band above the scenes holds the lowest-reaching one.
+    int captionDescent = 0;
+    for (const SnapshotFrame& frame : frames)
+        captionDescent = std::max(captionDescent, canvas.measure(frame.caption, captionSize).extraDescent());
+    const double captionBand = anyCaption ? canvas.lineHeight(captionSize) + captionDescent + 0.4 * fontSize : 0.0;
     const double timeBand = canvas.lineHeight(fontSize) + 0.4 * fontSize;
     const double sceneGap = std::round(1.5 * fontSize);
     const double barGap = std::round(1.5 * fontSize);

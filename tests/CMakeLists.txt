@@ -53,6 +53,7 @@ add_executable(experiment_tests
   experiments/ProvenanceTest.cpp
   experiments/ExportTest.cpp
   experiments/SteadinessTest.cpp
+  experiments/BandWindowsTest.cpp
   experiments/ResultsLayoutTest.cpp
   experiments/MovieTest.cpp
   experiments/TrajectoryTest.cpp

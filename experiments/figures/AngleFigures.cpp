@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "figures/ReferenceFlowrates.h"
 #include "results/NumberText.h"
@@ -45,6 +46,9 @@ Series curve(SeriesKind kind, int index, const std::string& label) {
     return s;
 }
 
+// A no-obstacle line's band: its standard error (none where unknown).
+double bandOf(const MeanError& m) { return std::isfinite(m.stderror) && m.stderror > 0.0 ? m.stderror : 0.0; }
+
 void add(Series& s, double x, const MeanError& m) {
     s.x.push_back(x);
     s.y.push_back(m.mean);
@@ -65,13 +69,16 @@ Series inOrderOfX(Series s) {
     return sorted;
 }
 
-// Two degrees beyond the angles drawn, so a marker at an end stays clear of the axes.
+// Two degrees beyond the angles drawn, so a marker at an end stays clear of
+// the axes, and ticked at the measured angles only: a study of a few angles
+// shows where it has data rather than a scale that suggests more.
 void angleAxis(PlotSpec& spec, const std::vector<AngleReading>& readings) {
-    double lo = INFINITY, hi = -INFINITY;
+    std::set<double> angles;
     for (const AngleReading& r : readings)
-        for (const AnglePart* p : r.parts) lo = std::min(lo, p->angle), hi = std::max(hi, p->angle);
-    spec.xMin = lo - 2.0;
-    spec.xMax = hi + 2.0;
+        for (const AnglePart* p : r.parts) angles.insert(p->angle);
+    spec.xMin = *angles.begin() - 2.0;
+    spec.xMax = *angles.rbegin() + 2.0;
+    for (double angle : angles) spec.xTicks.push_back({angle, plainNumber(angle)});
 }
 
 PlotSpec figure(const std::string& title, const std::string& xLabel, const std::string& yLabel) {
@@ -156,14 +163,18 @@ void drawFlowrateVsAperture(PlotWriter& plots, const AngleReading& r, const Refe
         Series h = curve(SeriesKind::MarkersWithLine, index, "");
         h.fill = render::MarkerFill::Open;
         ++index;
-        // The open hopper of each angle, dashed in its colour (out of the legend).
-        spec.referenceLines.push_back({p->cell.openFresh.mean, "", d.colorIndex});
+        // The open hopper of each angle, dashed in its colour with its error
+        // as a band (out of the legend: the axis label says what dashes are).
+        spec.referenceLines.push_back({p->cell.openFresh.mean, "", d.colorIndex, 0, bandOf(p->cell.openFresh)});
         for (const ScanPoint& s : p->diameterScan) add(d, s.apertureOverD, {s.flowrate, s.error, 0});
         for (const ScanPoint& s : p->heightScan) add(h, s.apertureOverD, {s.flowrate, s.error, 0});
         spec.series.push_back(inOrderOfX(d));
         spec.series.push_back(inOrderOfX(h));
     }
     addReferenceFlowrates(spec, refs.aperture);
+    // From zero: the jammed scans at the smallest apertures read against
+    // no flow, and the legend finds room under the curves.
+    spec.yMin = 0.0;
     plots.save(spec, name);
 }
 
@@ -190,7 +201,7 @@ bool drawScansAtAngle(PlotWriter& plots, const std::vector<AngleReading>& readin
             s.label += std::string(overDiameter ? ", H = " : ", D = ") + plainNumber(held) + " m";
         for (const ScanPoint& point : overDiameter ? p.diameterScan : p.heightScan)
             add(s, point.value, {point.flowrate, point.error, 0});
-        spec.referenceLines.push_back({p.cell.openFresh.mean, "", s.colorIndex});
+        spec.referenceLines.push_back({p.cell.openFresh.mean, "", s.colorIndex, 0, bandOf(p.cell.openFresh)});
         spec.series.push_back(s);
     }
     if (spec.series.empty()) return false;

@@ -1,38 +1,61 @@
 #include "figures/FactorialFigures.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "experiment/SceneParameters.h"
 
 namespace hopperlab {
 
+// A forest plot: one row per effect, named on the y axis, the estimate a
+// marker and its standard error a bar along x, so every name reads where
+// its number is and the bars compare against zero (dash-dotted) at a
+// glance. Main effects come first (circles), then the interactions that
+// stand out of their errors (diamonds).
 void drawEffectsOnGain(PlotWriter& plots, const FactorialEffects& e, const std::string& held, const std::string& name) {
     using namespace render;
     PlotSpec spec;
     spec.width = 1200;
     spec.height = 760;
-    spec.title = "Effect of each detail, low to high, on the obstacle's gain over D" +
+    spec.title = "Effect of each detail, low to high, on the gain over D" +
                  (held.empty() ? std::string() : " (" + held + ")");
-    spec.xLabel = "effect number (legend; interactions within 2 standard errors of 0 left out)";
-    spec.yLabel = "effect on G_D (s⁻¹)";
-    int k = 0;  // the effects drawn, numbered 1, 2, ...
-    for (const std::vector<Effect>* list : {&e.main, &e.interactions})
-        for (const Effect& x : *list) {
-            if (list == &e.interactions && std::fabs(x.estimate) < 2.0 * x.stderror) continue;
-            ++k;
-            Series s;
-            s.kind = SeriesKind::Markers;
-            s.label = std::to_string(k) + ": " + effectName(x);
-            s.x = {double(k)};
-            s.y = {x.estimate};
-            s.yerr = {x.stderror};
-            spec.series.push_back(s);
-        }
-    spec.referenceLines.push_back({0.0, "no effect", -1});
-    // A unit of margin on each side, and a tick at every effect number.
-    spec.xMin = 0.0;
-    spec.xMax = k + 1.0;
-    for (int i = 1; i <= k; ++i) spec.xTicks.push_back({double(i), std::to_string(i)});
+    spec.xLabel = "effect on G_D (s⁻¹), ± 1 standard error";
+    std::vector<std::pair<const Effect*, bool>> drawn;  // the effect, and whether it is an interaction
+    for (const Effect& x : e.main) drawn.push_back({&x, false});
+    int hidden = 0;
+    for (const Effect& x : e.interactions) {
+        if (std::fabs(x.estimate) < 2.0 * x.stderror) ++hidden;
+        else drawn.push_back({&x, true});
+    }
+    const int rows = int(drawn.size());
+    for (int k = 0; k < rows; ++k) {
+        const auto [x, interaction] = drawn[k];
+        const double row = rows - k;  // the first effect on top
+        const int colour = interaction ? 1 : 0;
+        Series bar;
+        bar.kind = SeriesKind::Line;
+        bar.colorIndex = colour;
+        bar.x = {x->estimate - x->stderror, x->estimate + x->stderror};
+        bar.y = {row, row};
+        spec.series.push_back(bar);
+        Series dot;
+        dot.kind = SeriesKind::Markers;
+        dot.colorIndex = colour;
+        dot.markerIndex = interaction ? 3 : 0;
+        dot.x = {x->estimate};
+        dot.y = {row};
+        spec.series.push_back(dot);
+        spec.yTicks.insert(spec.yTicks.begin(), AxisTick{row, effectName(*x)});
+    }
+    // No legend: the names say which rows are interactions ("a x b"), and
+    // the axes keep the width.
+    if (hidden > 0)
+        spec.xLabel += " (" + std::to_string(hidden) + (hidden == 1 ? " interaction" : " interactions") +
+                       " within 2 standard errors of 0 not shown)";
+    spec.verticalMarkers.push_back({0.0, "", -1});
+    spec.yMin = 0.4;
+    spec.yMax = rows + 0.6;
     plots.save(spec, name);
 }
 

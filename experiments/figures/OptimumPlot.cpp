@@ -116,6 +116,7 @@ void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::stri
         q.series.push_back(std::move(none));
     }
     addReferenceFlowrates(q, p.references);
+    tickSweptValues(q);
     out.save(q, plotFileWithSuffix(file, "_flowrate"));
 
     PlotSpec where = plotSpecOf(p);
@@ -127,6 +128,7 @@ void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::stri
     where.yLabel = "optimal " + symbols + " (m)";
     for (std::size_t c = 0; c < curves.size(); ++c)
         addOptimumSeries(where, curves[c].location, "optimal " + curves[c].symbol + held(curves[c]), int(c));
+    tickSweptValues(where);
     out.save(where, plotFileWithSuffix(file, "_location"));
 
     PlotSpec aperture = plotSpecOf(p);
@@ -135,6 +137,7 @@ void drawOptimum(const PlotOutputs& p, const ResultsAnalysis& a, const std::stri
     aperture.yLabel = "aperture A/d at the best flowrate";
     for (std::size_t c = 0; c < curves.size(); ++c)
         addOptimumSeries(aperture, curves[c].aperture, "at the optimal " + curves[c].symbol + held(curves[c]), int(c));
+    tickSweptValues(aperture);
     out.save(aperture, plotFileWithSuffix(file, "_aperture"));
 }
 }  // namespace hopperlab

@@ -109,10 +109,11 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGr
             const MeanError m = q.at(point);
             const double x = xOf(point);
             if (!e.sceneAt(point).hopper.obstacle && hasObstacleAxis(e) && !std::isfinite(x)) {
+                // Dashed, with its standard error as a band, as the curves carry theirs as bars.
                 if (referenceLines && std::isfinite(m.mean))
                     spec.referenceLines.push_back(
                         {m.mean, "no obstacle" + (groups[g].reference.empty() ? "" : ", " + groups[g].reference) + suffix,
-                         s.colorIndex});
+                         s.colorIndex, 0, std::isfinite(m.stderror) ? m.stderror : 0.0});
                 continue;
             }
             if (std::isfinite(x) && std::isfinite(m.mean)) xy.emplace_back(x, m.mean, m.stderror);
@@ -128,8 +129,9 @@ void addCurves(PlotSpec& spec, const StoredResults& r, const std::vector<PointGr
 }
 
 // The analysis's zone fit of each series (one per group that has points,
-// in order), drawn as a dashed line, with its breakpoints as vertical
-// markers for the first group. Zones: the study's three.
+// in order), drawn as a solid line in the curve's colour (dashes are the
+// no-obstacle lines'), with its breakpoints as dash-dotted vertical markers
+// for the first group. Zones: the study's three.
 void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::string& unit) {
     const std::size_t count = spec.series.size();
     if (fits.size() != count) return;  // not the analysis of these curves
@@ -140,11 +142,10 @@ void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::st
         Series line;
         line.kind = SeriesKind::Line;
         line.colorIndex = s.colorIndex;
-        line.lineStyle = render::LineStyle::Dashed;
         char label[128];
         std::snprintf(label, sizeof label, "zone fit, breaks at %.2f and %.2f %s", fit.breakpoints[0],
                       fit.breakpoints[1], unit.c_str());
-        line.label = count == 1 ? label : "";
+        line.label = count == 1 ? label : k == 0 ? "zone fits (solid lines)" : "";
         const double lo = s.x.front(), hi = s.x.back();
         for (int i = 0; i <= 200; ++i) {
             line.x.push_back(lo + (hi - lo) * i / 200.0);
@@ -152,7 +153,9 @@ void addZoneFits(PlotSpec& spec, const std::vector<ZoneFit>& fits, const std::st
         }
         spec.series.push_back(std::move(line));
         if (k == 0)
-            for (double b : fit.breakpoints) spec.verticalMarkers.push_back({b, "", s.colorIndex});
+            for (std::size_t b = 0; b < fit.breakpoints.size(); ++b)
+                spec.verticalMarkers.push_back(
+                    {fit.breakpoints[b], b == 0 && count > 1 ? "breakpoints of " + s.label : "", s.colorIndex});
     }
 }
 
@@ -181,8 +184,9 @@ std::string plotCaption(const Experiment& e, const std::string& name) {
                     return "Time-averaged density rho in the neck band against " + x + ", with three-zone fits.";
                 return "Counted flowrate Q beside the hydrodynamic J = rho V W against " + x + ".";
             case PlotType::VelocityDensity:
-                return "V against rho in the neck band: one dot per snapshot, time averages as circles, the "
-                       "bilinear fit and its breakpoint, the critical density.";
+                return "V against rho in the neck band: one dot per second of a sample (windowed averages of the "
+                       "band snapshots), each scene's time average as a marker, and, with 4 scenes or more, the "
+                       "bilinear fit through the time averages and its breakpoint, the critical density.";
             case PlotType::OptimumVsParameter:
                 if (part == 0)
                     return "Best flowrate over D (H held) and over H (D held), and the flowrate without obstacle, "
@@ -227,6 +231,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                           render::MarkerFill::Filled, 0, "");
                 addSignificantPeaks(spec, analysis, p.x);
                 addReferenceFlowrates(spec, p.references);
+                tickSweptValues(spec);
                 out.save(spec, file);
                 break;
             }
@@ -262,6 +267,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                     addCurves(spec, r, groups, sweptX, quantity, SeriesKind::Markers, render::MarkerFill::Filled, 0,
                               "");
                     if (fits) addZoneFits(spec, *fits, parameterUnit(p.x));
+                    tickSweptValues(spec);
                     out.save(spec, plotFileWithSuffix(file, suffix));
                 };
                 bandPlot("Mean velocity in the neck band", "band velocity V (m/s, downward)", velocity,
@@ -279,6 +285,7 @@ std::vector<std::string> writePlots(const StoredResults& r, const ResultsAnalysi
                 addCurves(q, r, groups, sweptX, hydrodynamic, SeriesKind::Markers, render::MarkerFill::Open,
                           groups.size() > 1 ? 0 : 1, groups.size() > 1 ? " (J)" : "", false);
                 if (groups.size() == 1 && q.series.size() > before) q.series.back().label = "J = ρVW";
+                tickSweptValues(q);
                 out.save(q, plotFileWithSuffix(file, "_flowrate"));
                 break;
             }

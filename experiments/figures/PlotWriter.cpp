@@ -1,11 +1,15 @@
 #include "figures/PlotWriter.h"
 
+#include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
 #include "experiment/SceneParameters.h"
 #include "figures/Figures.h"
+#include "results/NumberText.h"
 
 namespace hopperlab {
 
@@ -21,6 +25,20 @@ void PlotWriter::save(render::PlotSpec spec, const std::string& name) {
     if (!api.writePng((std::filesystem::path(outDir_) / name).string(), image, &error))
         throw std::runtime_error(error);
     written_.push_back(name);
+}
+
+void tickSweptValues(render::PlotSpec& spec) {
+    constexpr std::size_t kFew = 4;
+    if (!spec.xTicks.empty() || spec.xLog) return;
+    std::set<double> xs;
+    for (const render::Series& s : spec.series)
+        for (double x : s.x)
+            if (std::isfinite(x)) xs.insert(x);
+    if (xs.empty() || xs.size() > kFew) return;
+    const double span = *xs.rbegin() - *xs.begin();
+    for (auto a = xs.begin(), b = std::next(a); b != xs.end(); ++a, ++b)
+        if (*b - *a < 0.1 * span) return;
+    for (double x : xs) spec.xTicks.push_back({x, plainNumber(x)});
 }
 
 render::PlotSpec plotSpecOf(const PlotOutputs& p) {

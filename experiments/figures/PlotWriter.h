@@ -23,6 +23,14 @@ private:
     std::vector<std::string> written_;
 };
 
+// For a plot against a swept parameter: data at a few x values only (one to
+// four) tick the x axis at those values, so it shows what was measured
+// instead of a scale that suggests a range (one point drawn on 1.8-2.2 m) or
+// ticks between the points (30, 32.5, ..., 50 deg for three angles). Values
+// closer than a tenth of their span keep the round ticks, whose labels
+// cannot collide; given xTicks or a log axis are left alone.
+void tickSweptValues(render::PlotSpec& spec);
+
 // An empty plot spec of the plot entry's size.
 render::PlotSpec plotSpecOf(const PlotOutputs& plot);
 // The unit of a scene parameter as an axis label shows it ("m", "°"); "" if none.

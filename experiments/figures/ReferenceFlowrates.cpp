@@ -37,11 +37,14 @@ std::array<int, render::kMarkerCount> referenceShapes(const render::PlotSpec& sp
 void addReferenceFlowrates(render::PlotSpec& spec, const std::vector<ReferenceFlowrate>& references) {
     const std::array<int, render::kMarkerCount> shapes = referenceShapes(spec);
     // Every published value is black: the k-th line gets the k-th dash
-    // pattern, the k-th marker the k-th of `shapes`, so no two share one.
+    // pattern from the second on (the first, plain dashes, is the measured
+    // no-obstacle lines'), the k-th marker the k-th of `shapes`, so no two
+    // share one. A line's stated error is its band.
     int lines = 0, markers = 0;
     for (const ReferenceFlowrate& r : references) {
         if (!r.x) {
-            spec.referenceLines.push_back({r.flowrate, r.label, render::kBlackColor, lines++});
+            const int dash = (1 + lines++) % render::kReferenceDashCount;
+            spec.referenceLines.push_back({r.flowrate, r.label, render::kBlackColor, dash, r.error > 0.0 ? r.error : 0.0});
             continue;
         }
         render::Series s;

@@ -80,8 +80,11 @@ void writeOptima(std::ostream& md, const std::vector<OptimumSummary>& optima) {
     for (const OptimumSummary& s : optima) {
         md << "| " << s.group << " | " << symbolOf(s.parameter) << " | " << (s.held.empty() ? "-" : s.held) << " | "
            << s.points << " | " << withError(s.noObstacle, s.noObstacleError) << " | "
-           << withError(s.best, s.bestError) << " | " << withError(s.location, s.locationError, "%.3f") << " "
-           << unitOf(s.parameter) << (s.interior || !std::isfinite(s.best) ? "" : " (edge)") << " | "
+           << withError(s.best, s.bestError) << " | "
+           << (s.points < 2 ? "- (one value scanned)"
+                            : withError(s.location, s.locationError, "%.3f") + " " + unitOf(s.parameter) +
+                                  (s.interior || !std::isfinite(s.best) ? "" : " (edge)"))
+           << " | "
            << withError(s.apertureOverD, s.apertureOverDError) << " | " << (s.beatsNoObstacle() ? "yes" : "no")
            << " |\n";
     }
@@ -158,18 +161,32 @@ void writeZones(std::ostream& md, const std::vector<ZoneAnalysis>& zones) {
 }
 
 void writeCriticalDensity(std::ostream& md, const VelocityDensityFit& vd) {
+    const BandWindows& w = vd.windows;
+    if (w.snapshots == 0) return;
     const PiecewiseLinearFit& f = vd.fit;
-    if (!f.ok) return;
-    md << "\n## Critical density\n\nBilinear V(rho) over " << vd.snapshots << " band snapshots (every point pooled, rho from "
-       << format("%.4g", vd.densityMin) << " to " << format("%.4g", vd.densityMax) << " 1/m^2): ";
-    if (f.breakpointResolved[0])
-        md << "rho_c = " << withError(f.breakpoints[0], f.breakpointErrors[0], "%.3f")
-           << " 1/m^2 (error from the profile of the residuals, snapshots taken as independent)";
-    else
-        md << "rho_c is not resolved. The best break, at " << format("%.3f", f.breakpoints[0])
-           << " 1/m^2, is not bounded on both sides: on one side the residuals stay within the threshold of their "
-              "minimum up to the end of the data, so the data pin no break down";
-    md << ", slopes " << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.\n";
+    md << "\n## Critical density\n\n";
+    if (f.ok) {
+        md << "Bilinear V(rho) through the " << vd.points << " points' time averages of the band (weighted by "
+           << "their standard errors, rho from " << format("%.4g", vd.densityMin) << " to "
+           << format("%.4g", vd.densityMax) << " 1/m^2): ";
+        if (f.breakpointResolved[0])
+            md << "rho_c = " << withError(f.breakpoints[0], f.breakpointErrors[0], "%.3f")
+               << " 1/m^2 (error from the profile of the residuals)";
+        else
+            md << "rho_c is not resolved. The best break, at " << format("%.3f", f.breakpoints[0])
+               << " 1/m^2, is not bounded on both sides: on one side the residuals stay within the threshold of "
+                  "their minimum up to the end of the data, so the data pin no break down";
+        md << ", slopes " << format("%.4g", f.slopes[0]) << " and " << format("%.4g", f.slopes[1]) << " m^3/s.";
+    } else {
+        md << "No critical density: the bilinear V(rho) is fitted through the points' time averages, as a scan "
+              "over D traces it (the published Fig. 4(d)), and needs "
+           << kVelocityDensityMinPoints << " points with band data; this run has " << vd.points << ".";
+    }
+    md << " The figure's cloud is of " << w.windows.size() << " windowed averages (" << format("%.2g", w.seconds)
+       << " s of one sample each): a single snapshot counts whole discs, so its density takes only multiples "
+          "of 1/(band area), and the windows average that counting away. Of "
+       << w.snapshots << " band snapshots, " << w.emptySnapshots
+       << " found no disc in the band: they count as density 0 in their window and give it no velocity.\n";
 }
 
 // Points whose flowrate drifted over the window, first: their numbers

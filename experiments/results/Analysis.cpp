@@ -149,7 +149,8 @@ std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
                                    r.flowrateSamples.begin() + std::size_t(k + 1) * r.samples);
                 }
                 s.localPeaks = findLocalPeaks(x, q, kOptimumResamples);
-                const PeakEstimate peak = estimatePeak(x, q, kOptimumResamples);
+                // One value scanned locates no optimum: best, where and A/d stay NaN.
+                const PeakEstimate peak = x.size() >= 2 ? estimatePeak(x, q, kOptimumResamples) : PeakEstimate{};
                 if (peak.ok) {
                     s.best = peak.value;
                     s.bestError = peak.valueError;
@@ -174,20 +175,23 @@ std::vector<OptimumSummary> summarizeOptima(const StoredResults& r) {
 }
 
 VelocityDensityFit fitVelocityDensity(const StoredResults& r) {
-    std::vector<double> rho, v;
-    for (std::size_t at = 0; at < r.bandVelocity.size(); ++at)
-        if (std::isfinite(r.bandVelocity[at])) {
-            rho.push_back(r.bandDensity[at]);
-            v.push_back(r.bandVelocity[at]);
-        }
     VelocityDensityFit out;
-    out.fit = fitPiecewiseLinear(rho, v, {}, 1);
-    out.snapshots = rho.size();
-    if (!rho.empty()) {
-        const auto [lo, hi] = std::minmax_element(rho.begin(), rho.end());
-        out.densityMin = *lo;
-        out.densityMax = *hi;
+    out.windows = bandWindows(r);
+    std::vector<std::tuple<double, double, double>> points;  // rho, V, weight
+    for (int k = 0; k < r.points && std::size_t(k) < r.bandDensityMean.size(); ++k) {
+        const double rho = r.bandDensityMean[k], v = r.bandVelocityMean[k];
+        if (!std::isfinite(rho) || !std::isfinite(v)) continue;
+        const double se = bandAverage(r, r.bandVelocity, k).stderror;
+        points.emplace_back(rho, v, std::isfinite(se) && se > 0.0 ? 1.0 / (se * se) : 1.0);
     }
+    out.points = int(points.size());
+    if (out.points < kVelocityDensityMinPoints) return out;
+    std::sort(points.begin(), points.end());
+    std::vector<double> rho, v, w;
+    for (const auto& [x, y, weight] : points) rho.push_back(x), v.push_back(y), w.push_back(weight);
+    out.fit = fitPiecewiseLinear(rho, v, w, 1);
+    out.densityMin = rho.front();
+    out.densityMax = rho.back();
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "results/BandWindows.h"
 #include "results/Fits.h"
 #include "results/LocalPeaks.h"
 #include "results/Statistics.h"
@@ -78,12 +79,20 @@ struct ZoneAnalysis {
     std::vector<ZoneFit> velocity, density;
 };
 
-// The bilinear V(rho) over every band snapshot with a velocity (a
-// non-empty band); its breakpoint is the critical density.
+// The bilinear V(rho) over the points' time averages of the band (one per
+// scene, weighted by 1 / stderr^2 of V), as the published Fig. 4(d) traces
+// V(rho) along a scan over D; its breakpoint is the critical density. It
+// needs kVelocityDensityMinPoints points with band data (fit.ok is false
+// with fewer). Within one scene the windowed averages (BandWindows.h) show
+// the flow's fluctuations around its point, which the figure draws; pooled
+// over scenes whose mean V differs they would fit the difference between
+// the scenes, not a V(rho).
+constexpr int kVelocityDensityMinPoints = 4;
 struct VelocityDensityFit {
     PiecewiseLinearFit fit;
-    std::size_t snapshots = 0;
-    double densityMin = 0.0, densityMax = 0.0;  // the range of rho it was fitted over
+    int points = 0;                             // time averages fitted
+    BandWindows windows;                        // the cloud the figure draws, and the snapshots behind it
+    double densityMin = 0.0, densityMax = 0.0;  // the range of rho fitted over
 };
 
 struct ResultsAnalysis {

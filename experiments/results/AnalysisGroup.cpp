@@ -178,24 +178,37 @@ void writeAnalysisGroup(hid_t file, const ResultsAnalysis& a) {
         groupDescription(file, at, "whether each point flowed steadily: the flowrate of the window's two halves "
                                    "from the discharge curve /samples/refills, paired per sample");
     }
+    const BandWindows& w = a.velocityDensity.windows;
+    if (w.snapshots > 0) {
+        const std::string at = "/analysis/velocity_density";
+        integers(file, at + "/snapshots", {}, {(long long)w.snapshots}, "1", "band snapshots taken (all points)");
+        integers(file, at + "/empty_snapshots", {}, {(long long)w.emptySnapshots}, "1",
+                 "of them, with no disc in the band: density 0 in a window's mean, no velocity");
+        integers(file, at + "/windows", {}, {(long long)w.windows.size()}, "1",
+                 "windowed averages of the band drawn in velocity_density.png (all points)");
+        doubles(file, at + "/window_seconds", {}, {w.seconds}, "s",
+                "length of a window: this many seconds of consecutive band snapshots of one sample");
+        integers(file, at + "/points", {}, {(long long)a.velocityDensity.points}, "1",
+                 "points' time averages the bilinear V(rho) is fitted to (it needs 4)");
+        groupDescription(file, at, "the band's V against rho: the bilinear V(rho) through the points' time "
+                                   "averages and its breakpoint, the critical density (present where 4 or more "
+                                   "points have band data); the windowed averages behind the figure's cloud");
+    }
     const PiecewiseLinearFit& vd = a.velocityDensity.fit;
     if (vd.ok) {
         const std::string at = "/analysis/velocity_density";
         doubles(file, at + "/critical_density", {}, {vd.breakpoints[0]}, "1/m^2", "breakpoint of the bilinear V(rho)");
         doubles(file, at + "/critical_density_stderr", {}, {vd.breakpointErrors[0]}, "1/m^2",
-                "half-width of the interval where the residual sum of squares rises by RSS/dof (snapshots taken as independent)");
+                "half-width of the interval where the weighted residuals rise by their value per degree of freedom");
         flags(file, at + "/critical_density_resolved", {}, {bool(vd.breakpointResolved[0])}, "resolved",
-              "1: the residuals rise by RSS/dof on both sides within the data; 0: on one side they do not, and the "
-              "breakpoint is not a measured critical density");
+              "1: the residuals rise by that threshold on both sides within the data; 0: on one side they do not, "
+              "and the breakpoint is not a measured critical density");
         const Dim side = indexScale(file, at + "/side", 2, "0: below the critical density, 1: above it");
         const Dim bound = indexScale(file, at + "/bound", 2, "0: the lower end, 1: the upper end");
         doubles(file, at + "/slopes", {side}, vd.slopes, "m^3/s", "slope of V against rho below and above the critical density");
         doubles(file, at + "/intercept", {}, {vd.intercept}, "m/s", "V at rho = 0 on the first line");
-        integers(file, at + "/snapshots", {}, {(long long)a.velocityDensity.snapshots}, "1",
-                 "band snapshots fitted (all points pooled)");
         doubles(file, at + "/density_range", {bound}, {a.velocityDensity.densityMin, a.velocityDensity.densityMax}, "1/m^2",
-                "the range of rho fitted over");
-        groupDescription(file, at, "bilinear V(rho) over every band snapshot with a velocity");
+                "the range of the points' rho fitted over");
     }
 }
 

@@ -5,6 +5,7 @@ add_library(hopperlab_results STATIC
   Analysis.cpp
   AnalysisGroup.cpp
   AngleStudy.cpp
+  BandWindows.cpp
   CsvFields.cpp
   Export.cpp
   ExtxyzTrajectory.cpp

@@ -40,6 +40,8 @@ outputs:
     r.points = e.pointCount();
     r.samples = 4;
     r.snapshots = 30;
+    // 0.25 s apart: the velocity-density cloud averages windows of four.
+    for (int b = 0; b < r.snapshots; ++b) r.snapshotTimes.push_back(10.0 + 0.25 * b);
     for (int k = 0; k < r.points; ++k) {
         const SceneDef s = e.sceneAt(k);
         const double base = s.hopper.angleDeg == 30 ? 110.0 : 95.0;
@@ -211,15 +213,19 @@ TEST(Figures, ReferenceFlowratesAreAMarkerAtTheirXOrALineAcross) {
 }
 
 // Several published lines, all black, stay apart by their dash patterns,
-// and several published markers by their shapes, none a curve's first three.
+// none the plain dashes (0) of the measured no-obstacle lines, and carry
+// their stated error as a band; several published markers stay apart by
+// their shapes, none a curve's first three.
 TEST(Figures, ReferenceLinesTakeOneDashPatternEach) {
     render::PlotSpec spec;
     addReferenceFlowrates(spec, {{"published: no obstacle", 74.2, 0.1, std::nullopt},
                                  {"published: best over D", 77.8, 0.3, 1.9},
-                                 {"published: best over H", 85.7, 0.1, std::nullopt}});
+                                 {"published: best over H", 85.7, 0.0, std::nullopt}});
     ASSERT_EQ(spec.referenceLines.size(), 2u);
-    EXPECT_EQ(spec.referenceLines[0].dashIndex, 0);
-    EXPECT_EQ(spec.referenceLines[1].dashIndex, 1);
+    EXPECT_EQ(spec.referenceLines[0].dashIndex, 1);
+    EXPECT_EQ(spec.referenceLines[1].dashIndex, 2);
+    EXPECT_DOUBLE_EQ(spec.referenceLines[0].halfWidth, 0.1);
+    EXPECT_DOUBLE_EQ(spec.referenceLines[1].halfWidth, 0.0);
 }
 
 TEST(Figures, ReferenceMarkersTakeOneShapeEach) {

@@ -11,6 +11,7 @@
 #include "sim/Random.h"
 #include "experiment/ExperimentLoader.h"
 #include "figures/RunReport.h"
+#include "results/Analysis.h"
 #include "results/ResultsFile.h"
 #include "results/Statistics.h"
 #include "sim/TimeStep.h"
@@ -175,6 +176,33 @@ TEST(ResultsRoundTrip, TheReportShowsWhatTheRunCost) {
     std::snprintf(expected, sizeof expected, "%.1f s of sample time on one thread in all, %.2f s per %g s sample",
                   sampleSeconds, sampleSeconds / (kP * kS), e.run.duration);
     EXPECT_NE(text.str().find(expected), std::string::npos) << text.str();
+}
+
+// The tiny experiment scans one obstacle (D = 2 m): one value locates no
+// optimum, so report.md says so instead of calling the lone point an
+// "optimum at the edge" with no error, and the empty-band snapshots of the
+// made-up data (every 7th from the 4th, NaN velocity) are counted.
+TEST(ResultsRoundTrip, TheReportNamesNoOptimumForOneValueScanned) {
+    const testing::ScratchFolder dir("one_value");
+    const Experiment e = testing::tinyExperiment();
+    const std::string path = (dir / "results.h5").string();
+    writeResults(path, e, madeUpResult(e));
+    const StoredResults r = readResults(path);
+    const std::vector<OptimumSummary> optima = summarizeOptima(r);
+    ASSERT_EQ(optima.size(), 1u);
+    EXPECT_EQ(optima[0].points, 1);
+    EXPECT_TRUE(std::isnan(optima[0].best));
+    EXPECT_TRUE(std::isnan(optima[0].location));
+    writeRunReport(r, {}, dir.string());
+    std::ifstream in(dir / "report.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("- (one value scanned)"), std::string::npos) << text.str();
+    EXPECT_EQ(text.str().find("(edge)"), std::string::npos) << text.str();
+    // Snapshots b = 3, 10, 17 of each of the 5 samples that ran (2 points x
+    // 3 samples, one failed): 15 of 100 found the band empty.
+    EXPECT_NE(text.str().find("Of 100 band snapshots, 15 found no disc in the band"), std::string::npos)
+        << text.str();
 }
 
 // J = <rho> <V> W: the product of the time (and sample) averages, rho over

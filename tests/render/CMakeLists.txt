@@ -13,6 +13,7 @@ target_include_directories(hopperlab_render_testdata PUBLIC ${CMAKE_CURRENT_SOUR
 
 add_executable(render_tests
   AxisTickTest.cpp
+  ErrorBarTest.cpp
   GoldenImage.cpp
   GoldenSensitivityTest.cpp
   ImageCompare.cpp
@@ -20,8 +21,10 @@ add_executable(render_tests
   InputValidationTest.cpp
   LegendLayoutTest.cpp
   PngTest.cpp
+  ReferenceBandTest.cpp
   ReferenceLineTest.cpp
   SnapshotPixelTest.cpp
+  SubscriptTest.cpp
   TicksTest.cpp
 )
 target_link_libraries(render_tests PRIVATE hopperlab_render_testdata hopperlab_render_ticks ZLIB::ZLIB GTest::gtest_main)

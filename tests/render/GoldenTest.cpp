@@ -105,5 +105,54 @@ TEST(Golden, TextWithGreekAndSuperscripts) {
     EXPECT_TRUE(matchesGolden(api, "text_unicode", image));
 }
 
+TEST(Golden, TextWithSubscripts) {
+    const Api& api = renderApi();
+    TextSpec spec;
+    spec.width = 900;
+    spec.height = 180;
+    spec.pixelSize = 28;
+    spec.lines = {"G_D, G_{H}, r_w = 0.1585 m, ρ_{c}, μ_w, mu0.3_theta26",
+                  "Q_{open} = 21.4 s⁻¹, t_c = 2.5 s, A/d − r_w/d, θ_{1}",
+                  "thin_wall, rw0.1585_wallsame_rest_mu0.3_particle, a_b_c"};
+    Image image;
+    std::string error;
+    ASSERT_TRUE(api.text(spec, &image, &error)) << error;
+    EXPECT_TRUE(matchesGolden(api, "text_subscripts", image));
+}
+
+// Every plot text with subscripts (title, both axis labels, y ticks given by
+// hand, legend), a reference line with its band, and error bars smaller
+// than the markers.
+TEST(Golden, SubscriptsBandAndHandTickedYAxisPlot) {
+    const Api& api = renderApi();
+    PlotSpec spec;
+    spec.width = 1000;
+    spec.height = 700;
+    spec.title = "Flowrate against wall radius r_w (μ_w = 0.5, ρ_{c} = 6.0 m⁻²)";
+    spec.xLabel = "wall radius r_w (m)";
+    spec.yLabel = "flowrate Q_{open} (s⁻¹)";
+    const double q0 = 22.0;
+    for (int k = 0; k < 2; ++k) {
+        Series s;
+        s.kind = SeriesKind::MarkersWithLine;
+        s.label = k == 0 ? "G_D = 1.2, μ_w = 0.3" : "thin_wall, mu0.3_theta26";
+        s.colorIndex = k;
+        for (int i = 0; i <= 6; ++i) {
+            const double rw = 0.05 + 0.025 * i;
+            s.x.push_back(rw);
+            s.y.push_back(q0 - (k == 0 ? 8.0 : 14.0) * rw + (k == 0 ? 0.6 : -1.4));
+            // Below the markers' size for the first curve, above for the second.
+            s.yerr.push_back(k == 0 ? 0.04 : 0.25 + 0.05 * i);
+        }
+        spec.series.push_back(s);
+    }
+    spec.referenceLines.push_back({q0, "no obstacle Q_{0} ± s.e.", kBlackColor, 0, 0.35});
+    spec.yTicks = {{18.0, "18"}, {20.0, "20"}, {q0, "Q_{0}"}, {24.0, "24"}};
+    Image image;
+    std::string error;
+    ASSERT_TRUE(api.plot(spec, &image, &error)) << error;
+    EXPECT_TRUE(matchesGolden(api, "plot_subscripts_band", image));
+}
+
 }  // namespace
 }  // namespace hopperlab::render::testing

@@ -209,7 +209,7 @@ PlotSpec errorVersusCostLogLogPlot() {
     spec.yLog = true;
     spec.title = "Flowrate error against cost (D = 2 m, H = 3 m)";
     spec.xLabel = "wall time per sample (s)";
-    spec.yLabel = "|Q − Q_ref| (s⁻¹)";
+    spec.yLabel = "|Q − Q_{ref}| (s⁻¹)";
     const double floor = 2.8e-4;  // standard error of the reference run
     struct Integrator {
         const char* name;
