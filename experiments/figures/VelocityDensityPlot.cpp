@@ -99,7 +99,12 @@ void drawVelocityDensity(const PlotOutputs& p, const StoredResults& r, const Res
         if (!fit.breakpointResolved[0])
             std::snprintf(label, sizeof label, "best break ρ = %.1f m⁻², not resolved", fit.breakpoints[0]);
         else if (std::isfinite(error))
-            std::snprintf(label, sizeof label, "ρ_c = %.1f ± %.1f m⁻²", fit.breakpoints[0], error);
+        {
+            // The error to two significant figures and the value to as many decimals (at least one).
+            const int decimals = error > 0.0 ? std::clamp(1 - int(std::floor(std::log10(error))), 1, 4) : 1;
+            std::snprintf(label, sizeof label, "ρ_c = %.*f ± %.*f m⁻²", decimals, fit.breakpoints[0], decimals,
+                          error);
+        }
         else
             std::snprintf(label, sizeof label, "ρ_c = %.1f m⁻²", fit.breakpoints[0]);
         spec.verticalMarkers.push_back({fit.breakpoints[0], label, kBlack});
