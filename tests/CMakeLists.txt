@@ -24,6 +24,7 @@ add_executable(sim_tests
   physics/IntegratorOrderTest.cpp
   physics/BandProbeTest.cpp
   physics/PolydispersityTest.cpp
+  physics/PairDampingMassTest.cpp
   physics/NeighborCompletenessTest.cpp)
 target_link_libraries(sim_tests PRIVATE hopperlab_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -59,6 +60,9 @@ add_executable(experiment_tests
   experiments/TrajectoryTest.cpp
   experiments/NumberTextTest.cpp
   experiments/ObstacleFitTest.cpp
+  experiments/VerdictArithmeticTest.cpp
+  experiments/OptimumArithmeticTest.cpp
+  experiments/KnownContrastsTest.cpp
   render/GoldenImage.cpp
   render/ImageCompare.cpp
   hardening/Launch.cpp)
