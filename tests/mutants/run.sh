@@ -5,6 +5,15 @@
 #
 #   tests/mutants/run.sh [mutant files...]     (default: all of them)
 #   tests/mutants/run.sh --check [mutant files...]   (do they still apply? no build)
+#   tests/mutants/run.sh --in-place BUILD [mutant files...]
+#
+# --in-place (what .ci/mutants uses, in CI's throwaway clone) mutates this
+# tree itself, one mutant at a time, and rebuilds in the existing build
+# folder BUILD, so only what a mutant touches is compiled again; each file
+# is put back (and BUILD rebuilt) after its mutant, also when the script is
+# interrupted. It refuses a tree with uncommitted changes to tracked files,
+# so `git checkout -- .` always recovers the tree should the script itself
+# be killed outright.
 #
 # Environment: HOPPERLAB_MUTANT_DIR (scratch folder, default
 # /tmp/hopperlab-mutants), JOBS (build jobs, default 2), NICE (default 15).
@@ -17,13 +26,22 @@
 # anchor that the code moved away from is noticed, not skipped).
 set -uo pipefail
 shopt -u patsub_replacement 2>/dev/null || true
+# The whole script is one function, read before it runs: bash reads a
+# script as it goes, so editing this file during a long run would
+# otherwise run the new text from the old offset.
+main() {
 here="$(cd "$(dirname "$0")" && pwd)"
 src="$(cd "$here/../.." && pwd)"
 scratch="${HOPPERLAB_MUTANT_DIR:-/tmp/hopperlab-mutants}"
 jobs="${JOBS:-2}"
 nice_level="${NICE:-15}"
-check_only=0
+check_only=0 in_place="" files=()
 if [[ "${1:-}" == "--check" ]]; then check_only=1; shift; fi
+if [[ "${1:-}" == "--in-place" ]]; then
+  [[ -n "${2:-}" ]] || { echo "run.sh: --in-place needs the build folder" >&2; exit 2; }
+  in_place="$(cd "$2" 2>/dev/null && pwd)" || { echo "run.sh: no build folder $2" >&2; exit 2; }
+  shift 2
+fi
 mutants=("$@")
 ((${#mutants[@]})) || mutants=("$here"/*.mutant)
 
@@ -107,20 +125,33 @@ if ((check_only)); then
 fi
 
 start=$(date +%s)
-tree="$scratch/src" build="$scratch/build" log="$scratch/log" originals="$scratch/originals"
-mkdir -p "$scratch" "$log"
-echo "copying $src to $tree"
-rm -rf "$tree" "$originals"
-mkdir -p "$tree" "$originals"
-if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
-  (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
+if [[ -n "$in_place" ]]; then
+  [[ -f "$in_place/CMakeCache.txt" ]] || { echo "run.sh: $in_place is not a configured build folder" >&2; exit 2; }
+  git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1 ||
+    { echo "run.sh: --in-place needs a git checkout (to be recoverable)" >&2; exit 2; }
+  git -C "$src" diff --quiet HEAD -- ||
+    { echo "run.sh: --in-place refuses a tree with uncommitted changes (commit them or use a scratch copy)" >&2; exit 2; }
+  tree="$src" build="$in_place" log="$(mktemp -d)" originals="$(mktemp -d)"
+  # Whatever stops the script, the mutated files go back first.
+  trap 'restore; rm -rf "$originals"' EXIT
+  trap 'exit 130' INT TERM
+  echo "mutating $tree in place, one mutant at a time; building in $build; logs in $log"
 else
-  (cd "$src" && tar --exclude='./build*' -cf - .) | tar -xf - -C "$tree"
-fi
-[[ "$tree" != "$src" ]] || { echo "refusing to mutate the working tree" >&2; exit 2; }
+  tree="$scratch/src" build="$scratch/build" log="$scratch/log" originals="$scratch/originals"
+  mkdir -p "$scratch" "$log"
+  echo "copying $src to $tree"
+  rm -rf "$tree" "$originals"
+  mkdir -p "$tree" "$originals"
+  if git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    (cd "$src" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$tree"
+  else
+    (cd "$src" && tar --exclude='./build*' -cf - .) | tar -xf - -C "$tree"
+  fi
+  [[ "$tree" != "$src" ]] || { echo "refusing to mutate the working tree" >&2; exit 2; }
 
-nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
-  { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
+  nice -n "$nice_level" cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release >"$log/configure.txt" 2>&1 ||
+    { echo "configure failed, see $log/configure.txt" >&2; exit 2; }
+fi
 
 # The killing tests must pass on the unmutated copy, or a kill means nothing.
 echo "baseline: the killing tests on the unmutated copy"
@@ -173,3 +204,5 @@ nice -n "$nice_level" cmake --build "$build" -j"$jobs" --target $(printf '%s\n' 
 echo "$killed of $total killed ($(($(date +%s) - start)) s)"
 for b in "${bad[@]}"; do echo "  not killed: $b"; done
 ((killed == total))
+}
+main "$@"
