@@ -29,24 +29,17 @@ PlotSpec twoLevelPlot(std::vector<AxisTick> ticks) {
     return spec;
 }
 
-Image draw(const PlotSpec& spec) {
-    Image image;
-    std::string error;
-    EXPECT_TRUE(renderApi().plot(spec, &image, &error)) << error;
-    return image;
-}
-
 TEST(AxisTicks, TicksGivenByHandReplaceTheRoundNumbers) {
-    const Image automatic = draw(twoLevelPlot({}));
-    const Image byHand = draw(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}}));
+    const Image automatic = drawPlot(twoLevelPlot({}));
+    const Image byHand = drawPlot(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}}));
     EXPECT_NE(automatic.rgba, byHand.rgba);
     // The labels are the ones given: other words draw other pixels.
-    EXPECT_NE(byHand.rgba, draw(twoLevelPlot({{-1.0, "keep"}, {1.0, "rest"}})).rgba);
+    EXPECT_NE(byHand.rgba, drawPlot(twoLevelPlot({{-1.0, "keep"}, {1.0, "rest"}})).rgba);
 }
 
 TEST(AxisTicks, AHandTickOutsideTheLimitsIsLeftOut) {
-    EXPECT_EQ(draw(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}})).rgba,
-              draw(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}, {5.0, "beyond"}})).rgba);
+    EXPECT_EQ(drawPlot(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}})).rgba,
+              drawPlot(twoLevelPlot({{-1.0, "low"}, {1.0, "high"}, {5.0, "beyond"}})).rgba);
 }
 
 TEST(AxisTicks, HandTicksOutOfOrderOrNotFiniteAreRefused) {
@@ -86,7 +79,7 @@ std::vector<PixelBox> yTickLabels(const Image& image, PixelBox* area) {
 
 TEST(AxisTicks, YTicksGivenByHandAreLabelledAtTheRowsOfTheirValues) {
     PixelBox area;
-    const Image image = draw(categoryPlot({{1.0, "G_D"}, {2.0, "wall r_w"}, {3.0, "μ_{w}"}}));
+    const Image image = drawPlot(categoryPlot({{1.0, "G_D"}, {2.0, "wall r_w"}, {3.0, "μ_{w}"}}));
     const std::vector<PixelBox> labels = yTickLabels(image, &area);
     ASSERT_EQ(labels.size(), 3u);
     for (int k = 0; k < 3; ++k) {
@@ -98,13 +91,13 @@ TEST(AxisTicks, YTicksGivenByHandAreLabelledAtTheRowsOfTheirValues) {
     }
     // The round-number ticks (0.5 apart: six or more labels) are gone.
     PixelBox automaticArea;
-    EXPECT_GT(yTickLabels(draw(categoryPlot({})), &automaticArea).size(), 3u);
+    EXPECT_GT(yTickLabels(drawPlot(categoryPlot({})), &automaticArea).size(), 3u);
 }
 
 TEST(AxisTicks, TheLeftMarginHoldsTheLongestYLabel) {
     PixelBox shortArea, longArea;
-    const std::vector<PixelBox> shortLabels = yTickLabels(draw(categoryPlot({{1.0, "D"}, {2.0, "H"}})), &shortArea);
-    const Image longImage = draw(categoryPlot({{1.0, "D"}, {2.0, "obstacle height × wall friction μ_w"}}));
+    const std::vector<PixelBox> shortLabels = yTickLabels(drawPlot(categoryPlot({{1.0, "D"}, {2.0, "H"}})), &shortArea);
+    const Image longImage = drawPlot(categoryPlot({{1.0, "D"}, {2.0, "obstacle height × wall friction μ_w"}}));
     const std::vector<PixelBox> longLabels = yTickLabels(longImage, &longArea);
     ASSERT_EQ(shortLabels.size(), 2u);
     ASSERT_EQ(longLabels.size(), 2u);
@@ -115,8 +108,8 @@ TEST(AxisTicks, TheLeftMarginHoldsTheLongestYLabel) {
 }
 
 TEST(AxisTicks, AYTickOutsideTheLimitsIsLeftOut) {
-    EXPECT_EQ(draw(categoryPlot({{1.0, "D"}, {2.0, "H"}})).rgba,
-              draw(categoryPlot({{1.0, "D"}, {2.0, "H"}, {7.0, "beyond"}})).rgba);
+    EXPECT_EQ(drawPlot(categoryPlot({{1.0, "D"}, {2.0, "H"}})).rgba,
+              drawPlot(categoryPlot({{1.0, "D"}, {2.0, "H"}, {7.0, "beyond"}})).rgba);
 }
 
 TEST(AxisTicks, BadYTicksAreRefusedNamingTheYTick) {

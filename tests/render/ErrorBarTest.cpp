@@ -36,13 +36,6 @@ PlotSpec plotOf(std::vector<Series> series) {
     return spec;
 }
 
-Image draw(const PlotSpec& spec) {
-    Image image;
-    std::string error;
-    EXPECT_TRUE(renderApi().plot(spec, &image, &error)) << error;
-    return image;
-}
-
 // Mostly vermillion (213, 94, 0): a marker or an error bar of that colour.
 bool vermillion(const Image& image, int column, int row) {
     const auto rgb = pixelAt(image, column, row);
@@ -51,8 +44,8 @@ bool vermillion(const Image& image, int column, int row) {
 
 TEST(ErrorBars, AnErrorSmallerThanTheMarkerShowsACapEachSide) {
     // 0.05 on an axis of 10 over about 600 px: 3 px, inside a 7 px marker.
-    const Image bare = draw(plotOf({point(5, 5, kVermillion)}));
-    const Image withError = draw(plotOf({point(5, 5, kVermillion, {0.05})}));
+    const Image bare = drawPlot(plotOf({point(5, 5, kVermillion)}));
+    const Image withError = drawPlot(plotOf({point(5, 5, kVermillion, {0.05})}));
     const PixelBox marker = boundingBox(bare, wholeImage(bare), vermillion);
     ASSERT_FALSE(marker.empty());
     const PixelBox all = boundingBox(withError, wholeImage(withError), vermillion);
@@ -72,8 +65,8 @@ TEST(ErrorBars, AnErrorSmallerThanTheMarkerShowsACapEachSide) {
 TEST(ErrorBars, AreDrawnOverTheMarkers) {
     // A blue point at y = 8 whose bar (4 to 12) runs through a vermillion
     // marker at y = 5: at that marker's centre the bar shows.
-    const Image image = draw(plotOf({point(5, 5, kVermillion), point(5, 8, kBlue, {4.0})}));
-    const Image alone = draw(plotOf({point(5, 5, kVermillion)}));
+    const Image image = drawPlot(plotOf({point(5, 5, kVermillion), point(5, 8, kBlue, {4.0})}));
+    const Image alone = drawPlot(plotOf({point(5, 5, kVermillion)}));
     const PixelBox marker = boundingBox(alone, wholeImage(alone), vermillion);
     ASSERT_FALSE(marker.empty());
     // Along the marker's middle row, inside its rim: a pixel of the blue bar,

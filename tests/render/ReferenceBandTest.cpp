@@ -43,13 +43,6 @@ PlotSpec bandPlot(double halfWidth, const std::string& label = "") {
     return spec;
 }
 
-Image draw(const PlotSpec& spec) {
-    Image image;
-    std::string error;
-    EXPECT_TRUE(renderApi().plot(spec, &image, &error)) << error;
-    return image;
-}
-
 // The pixel of data point (x, y) on axes running from 0 to 10 both ways.
 std::array<int, 3> at(const Image& image, const PixelBox& area, double x, double y) {
     const int column = static_cast<int>(area.left + x / 10.0 * (area.right + 1 - area.left));
@@ -64,7 +57,7 @@ bool bandTinted(std::array<int, 3> rgb) {
 }
 
 TEST(ReferenceBands, ABandIsDrawnBetweenTheCurvesBehindTheData) {
-    const Image band = draw(bandPlot(1.0)), none = draw(bandPlot(0.0));
+    const Image band = drawPlot(bandPlot(1.0)), none = drawPlot(bandPlot(0.0));
     const PixelBox area = axesArea(band);
     ASSERT_FALSE(area.empty());
     // Inside the band, off the dotted line: tinted; without the band white.
@@ -86,7 +79,7 @@ TEST(ReferenceBands, DefaultLimitsHoldTheBand) {
     PlotSpec spec = bandPlot(8.0);
     spec.yMin.reset();
     spec.yMax.reset();
-    const Image image = draw(spec);
+    const Image image = drawPlot(spec);
     const PixelBox area = axesArea(image);
     ASSERT_FALSE(area.empty());
     // Between the x ticks, which reach in from the top and bottom edges.
@@ -129,8 +122,8 @@ Swatch legendSwatch(const Image& image) {
 }
 
 TEST(ReferenceBands, TheLegendShowsTheDashesOverAPatchOfTheBand) {
-    const Swatch band = legendSwatch(draw(bandPlot(1.0, "no obstacle ± s.e.")));
-    const Swatch none = legendSwatch(draw(bandPlot(0.0, "no obstacle")));
+    const Swatch band = legendSwatch(drawPlot(bandPlot(1.0, "no obstacle ± s.e.")));
+    const Swatch none = legendSwatch(drawPlot(bandPlot(0.0, "no obstacle")));
     EXPECT_GT(band.dashRows, 0);
     EXPECT_EQ(band.dashRows, none.dashRows);
     EXPECT_TRUE(band.tintedAbove);
@@ -145,7 +138,7 @@ TEST(ReferenceBands, ALogAxisBandReachingZeroRunsOutThroughTheBottom) {
     spec.yMin = 0.1;
     spec.yMax = 100.0;
     spec.referenceLines[0] = {1.0, "", kBlue, 1, 2.0};  // 1 ± 2: from below zero to 3
-    const Image image = draw(spec);
+    const Image image = drawPlot(spec);
     const PixelBox area = axesArea(image);
     ASSERT_FALSE(area.empty());
     // Between the x ticks, which reach in from the top and bottom edges.

@@ -23,6 +23,14 @@ inline const Api& renderApi() {
     return *api;
 }
 
+// A plot drawn by the module; a failure fails the test and leaves an empty image.
+inline Image drawPlot(const PlotSpec& spec) {
+    Image image;
+    std::string error;
+    EXPECT_TRUE(renderApi().plot(spec, &image, &error)) << error;
+    return image;
+}
+
 // The RGB of pixel (column, row); row 0 is the top.
 inline std::array<int, 3> pixelAt(const Image& image, int column, int row) {
     const size_t i = 4 * (static_cast<size_t>(row) * image.width + column);
